@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(isph VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(ISPH_BUILD_TESTS "Build the test suite" ON)
+option(ISPH_NATIVE "Optimise for the build machine (-march=native)" ON)
+option(ISPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(ISPH_NATIVE)
+  # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings in its intrinsics
+  # under Eigen, and 256-bit vectors are as fast for these memory-bound loops.
+  add_compile_options(-march=native -mno-avx512f)
+endif()
+if(ISPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# SuiteSparse 5.12 ships neither a CMake config nor a .pc file (see shared toolchain notes).
+find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+set(_ss_libs)
+foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
+  find_library(SUITESPARSE_${lib}_LIBRARY ${lib} REQUIRED)
+  list(APPEND _ss_libs ${SUITESPARSE_${lib}_LIBRARY})
+endforeach()
+add_library(SuiteSparse::SuiteSparse INTERFACE IMPORTED)
+target_include_directories(SuiteSparse::SuiteSparse INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(SuiteSparse::SuiteSparse INTERFACE ${_ss_libs})
+
+add_subdirectory(libgeom)
+add_subdirectory(libisph)
+add_subdirectory(apps)
+
+if(ISPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

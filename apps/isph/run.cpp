@@ -1,0 +1,134 @@
+#include "run.hpp"
+#include "isph/output.hpp"
+#include "isph/simulation.hpp"
+#include "scene.hpp"
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <omp.h>
+#include <unistd.h>
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string clock_text(double s) {
+  if (!std::isfinite(s) || s < 0) return "--:--";
+  const long t = std::lround(s);
+  return t >= 3600 ? fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60)
+                   : fmt::format("{:02d}:{:02d}", t / 60, t % 60);
+}
+
+/// Progress on a terminal (one rewritten line) or plain log lines every 10 s otherwise.
+class Progress {
+public:
+  Progress(double end, bool quiet) : end_(end), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
+
+  void update(const isph::StepStats& s, bool force = false) {
+    if (quiet_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (!force && since < (tty_ ? 0.25 : 10.0)) return;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double rate = (s.step - last_step_) / std::max(since, 1e-9);
+    const double eta = s.time > 0 ? elapsed * (end_ - s.time) / s.time : -1;
+    const auto line = fmt::format("t = {:.4f} / {:.4g} s  step {}  dt {:.2e} s  {:.1f} steps/s  "
+                                  "PPE {} it  ETA {}",
+                                  s.time, end_, s.step, s.dt, rate, s.ppe.iterations, clock_text(eta));
+    if (tty_) fmt::print(stderr, "\r{:<100}", line);
+    else fmt::print(stderr, "{}\n", line);
+    last_ = now;
+    last_step_ = s.step;
+  }
+  void done() {
+    if (tty_ && !quiet_) fmt::print(stderr, "\n");
+  }
+
+private:
+  double end_;
+  bool quiet_, tty_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+  long last_step_ = 0;
+};
+
+template <int D>
+int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
+  auto particles = scene::seed_particles<D>(sc);
+  isph::Simulation<D> sim(sc.config, std::move(particles));
+  const auto& cfg = sim.config();
+  fs::create_directories(out);
+  {
+    std::ofstream f(out / "scene.yaml");
+    f << "# scene as run (overrides applied), from " << sc.file.string() << "\n" << sc.resolved_yaml;
+  }
+  isph::FrameWriter frames(out);
+  isph::DiagnosticsLog diag(out / "diagnostics.csv");
+  frames.write(sim.particles(), 0.0);
+  if (!quiet)
+    fmt::print(stderr, "isph: {}D, {} particles, dx = {} m, h = {} m, end {} s, {} threads -> {}\n", D,
+               sim.particles().size(), cfg.dx, cfg.h(), cfg.time.end, omp_get_max_threads(), out.string());
+  Progress progress(cfg.time.end, quiet);
+  const double end = cfg.time.end, interval = cfg.time.output_interval;
+  long frame = 1;
+  isph::StepStats s;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    while (sim.time() < end * (1 - 1e-12)) {
+      const double next = std::min(end, frame * interval);
+      s = sim.step(next - sim.time());
+      diag.row(s);
+      if (sim.time() >= next * (1 - 1e-12)) {
+        frames.write(sim.particles(), sim.time());
+        diag.flush();
+        ++frame;
+      }
+      progress.update(s);
+    }
+  } catch (const isph::BlowUp& e) {
+    progress.done();
+    diag.flush();
+    std::ofstream(out / "blowup.txt") << e.what() << "\n";
+    fmt::print(stderr, "isph: run stopped: {}\nisph: the last good frame (t = {:.6g} s) is kept in {}\n",
+               e.what(), (frames.frames() - 1) * interval, out.string());
+    return BlowUpCode;
+  }
+  progress.update(s, true);
+  progress.done();
+  if (!quiet)
+    fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall\n", sim.steps(), frames.frames(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return Ok;
+}
+
+} // namespace
+
+int run(const RunOptions& opt) {
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  scene::Scene sc;
+  auto overrides = opt.overrides;
+  if (opt.end_time >= 0) overrides.push_back(fmt::format("time.end={}", opt.end_time));
+  try {
+    sc = scene::load_scene(opt.scene, overrides);
+  } catch (const scene::SceneError& e) {
+    fmt::print(stderr, "isph: {}\n", e.what());
+    return InputError;
+  }
+  const fs::path out = opt.out.empty() ? fs::path("runs") / opt.scene.stem() : opt.out;
+  try {
+    return sc.config.dim == 2 ? run_dim<2>(sc, out, opt.quiet) : run_dim<3>(sc, out, opt.quiet);
+  } catch (const scene::SceneError& e) {
+    fmt::print(stderr, "isph: {}\n", e.what());
+    return InputError;
+  } catch (const isph::ConfigError& e) {
+    fmt::print(stderr, "isph: {}: {}\n", opt.scene.string(), e.what());
+    return InputError;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "isph: {}\n", e.what());
+    return RuntimeFailure;
+  }
+}
+
+} // namespace app

@@ -1,0 +1,25 @@
+#pragma once
+/// \file run.hpp
+/// The `isph run` verb: a scene from file to output directory.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace app {
+
+/// Process exit codes (documented in README.md).
+enum ExitCode : int { Ok = 0, RuntimeFailure = 1, InputError = 2, BlowUpCode = 3 };
+
+struct RunOptions {
+  std::filesystem::path scene;
+  std::filesystem::path out;            ///< empty: runs/<scene name>
+  std::vector<std::string> overrides;   ///< --set key.path=value
+  double end_time = -1.0;               ///< --end-time, < 0: the scene's
+  int threads = 0;                      ///< 0: OpenMP default
+  bool quiet = false;
+};
+
+/// Runs the scene to its end; returns an ExitCode. Errors are printed to stderr.
+int run(const RunOptions& opt);
+
+} // namespace app

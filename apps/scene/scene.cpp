@@ -1,0 +1,375 @@
+#include "scene.hpp"
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+namespace scene {
+
+namespace {
+
+/// Walks a YAML document, checking keys and types and naming file, line and key on any fault.
+class Reader {
+public:
+  Reader(std::string file, std::set<std::string> overridden)
+      : file_(std::move(file)), overridden_(std::move(overridden)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
+    std::string where = file_;
+    if (overridden_.count(key)) where = fmt::format("--set {}", key);
+    else if (n.IsDefined() && n.Mark().line >= 0)
+      where = fmt::format("{}:{}:{}", file_, n.Mark().line + 1, n.Mark().column + 1);
+    throw SceneError(fmt::format("{}: key '{}': {}", where, key, why));
+  }
+
+  /// Fails on any key of map `n` (at path `path`) not in `allowed`.
+  void keys(const YAML::Node& n, const std::string& path, std::initializer_list<const char*> allowed) const {
+    if (!n.IsMap()) fail(n, path, "expected a mapping of keys to values");
+    for (const auto& kv : n) {
+      const auto k = kv.first.as<std::string>();
+      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
+        std::string list;
+        for (const char* a : allowed) list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
+        fail(kv.first, join(path, k), fmt::format("unknown key (allowed here: {})", list));
+      }
+    }
+  }
+
+  static std::string join(const std::string& path, const std::string& k) {
+    return path.empty() ? k : path + "." + k;
+  }
+
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a number");
+    try {
+      const double v = n.as<double>();
+      if (!std::isfinite(v)) fail(n, key, "expected a finite number");
+      return v;
+    } catch (const YAML::Exception&) {
+      fail(n, key, fmt::format("expected a number, got '{}'", n.Scalar()));
+    }
+  }
+
+  void number(const YAML::Node& map, const std::string& path, const char* k, double& out) const {
+    if (const auto n = map[k]) out = number(n, join(path, k));
+  }
+
+  void integer(const YAML::Node& map, const std::string& path, const char* k, int& out) const {
+    if (const auto n = map[k]) {
+      const double v = number(n, join(path, k));
+      if (v != std::floor(v) || std::abs(v) > 1e9) fail(n, join(path, k), "expected an integer");
+      out = static_cast<int>(v);
+    }
+  }
+
+  void boolean(const YAML::Node& map, const std::string& path, const char* k, bool& out) const {
+    if (const auto n = map[k]) {
+      try {
+        out = n.as<bool>();
+      } catch (const YAML::Exception&) {
+        fail(n, join(path, k), "expected true or false");
+      }
+    }
+  }
+
+  std::string word(const YAML::Node& n, const std::string& key,
+                   std::initializer_list<const char*> choices) const {
+    if (!n.IsScalar()) fail(n, key, "expected a word");
+    const auto s = n.Scalar();
+    std::string list;
+    for (const char* c : choices) {
+      if (s == c) return s;
+      list += fmt::format("{}{}", list.empty() ? "" : ", ", c);
+    }
+    fail(n, key, fmt::format("'{}' is not one of: {}", s, list));
+  }
+
+  /// A vector of exactly `dim` numbers.
+  std::array<double, 3> vec(const YAML::Node& n, const std::string& key, int dim) const {
+    if (!n.IsSequence() || static_cast<int>(n.size()) != dim)
+      fail(n, key, fmt::format("expected a list of {} numbers", dim));
+    std::array<double, 3> v{0, 0, 0};
+    for (int a = 0; a < dim; ++a) v[a] = number(n[a], fmt::format("{}.{}", key, a));
+    return v;
+  }
+
+  geom::Box box(const YAML::Node& n, const std::string& key, int dim) const {
+    keys(n, key, {"lo", "hi"});
+    if (!n["lo"] || !n["hi"]) fail(n, key, "a box needs both lo and hi");
+    geom::Box b{vec(n["lo"], key + ".lo", dim), vec(n["hi"], key + ".hi", dim)};
+    for (int a = 0; a < dim; ++a)
+      if (!(b.hi[a] > b.lo[a])) fail(n["hi"], key + ".hi", fmt::format("hi must exceed lo along axis {}", a));
+    return b;
+  }
+
+private:
+  std::string file_;
+  std::set<std::string> overridden_;
+};
+
+/// Applies one "a.b.c=value" override to the document.
+std::string apply_override(YAML::Node root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError(fmt::format("--set '{}': expected key.path=value", assignment));
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw SceneError(fmt::format("--set {}: the value is not valid YAML ({})", path, e.msg));
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  // yaml-cpp nodes are handles: descend by reassigning a handle from a fresh lookup each time.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+    YAML::Node cur = chain.back();
+    const auto& p = parts[k];
+    if (cur.IsSequence()) {
+      const auto idx = std::stoul(p);
+      if (idx >= cur.size()) throw SceneError(fmt::format("--set {}: no item {} in '{}'", path, p, p));
+      chain.push_back(cur[idx]);
+    } else {
+      if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(cur[p]);
+    }
+  }
+  YAML::Node last = chain.back();
+  if (last.IsSequence()) {
+    const auto idx = std::stoul(parts.back());
+    if (idx >= last.size()) throw SceneError(fmt::format("--set {}: no such list item", path));
+    last[idx] = value;
+  } else {
+    last[parts.back()] = value;
+  }
+  return path;
+}
+
+isph::LinearSolver solver_of(const std::string& s) {
+  if (s == "cg") return isph::LinearSolver::CG;
+  if (s == "bicgstab") return isph::LinearSolver::BiCGSTAB;
+  if (s == "cholmod") return isph::LinearSolver::Cholmod;
+  return isph::LinearSolver::Umfpack;
+}
+
+isph::Preconditioner preconditioner_of(const std::string& s) {
+  if (s == "jacobi") return isph::Preconditioner::Jacobi;
+  if (s == "ic") return isph::Preconditioner::IncompleteCholesky;
+  return isph::Preconditioner::IncompleteLU;
+}
+
+Scene read(const YAML::Node& root, const std::string& name, const std::set<std::string>& overridden) {
+  const Reader r(name, overridden);
+  Scene s;
+  s.file = name;
+  auto& c = s.config;
+  if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
+  r.keys(root, "", {"dimension", "dx", "h_over_dx", "kernel", "gravity", "domain", "materials",
+                    "bodies", "time", "pressure", "turbulence", "neighbours"});
+  if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
+  r.integer(root, "", "dimension", c.dim);
+  if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
+  if (!root["dx"]) r.fail(root, "dx", "missing (the particle spacing in metres)");
+  r.number(root, "", "dx", c.dx);
+  if (!(c.dx > 0)) r.fail(root["dx"], "dx", "must be positive");
+  r.number(root, "", "h_over_dx", c.h_over_dx);
+  if (const auto k = root["kernel"])
+    c.kernel = r.word(k, "kernel", {"quintic", "wendland"}) == "quintic" ? isph::KernelType::Quintic
+                                                                        : isph::KernelType::WendlandC2;
+  if (const auto g = root["gravity"]) c.gravity = r.vec(g, "gravity", c.dim);
+  else c.gravity = c.dim == 2 ? std::array<double, 3>{0, -9.81, 0} : std::array<double, 3>{0, 0, -9.81};
+
+  if (const auto d = root["domain"]) {
+    r.keys(d, "domain", {"lo", "hi", "periodic"});
+    if (d["lo"] || d["hi"]) {
+      const auto b = r.box(d, "domain", c.dim); // validates lo/hi only; periodic read below
+      c.domain_lo = b.lo;
+      c.domain_hi = b.hi;
+      s.domain_given = true;
+    }
+    if (const auto p = d["periodic"]) {
+      if (!p.IsSequence() || static_cast<int>(p.size()) != c.dim)
+        r.fail(p, "domain.periodic", fmt::format("expected a list of {} booleans", c.dim));
+      for (int a = 0; a < c.dim; ++a) {
+        try {
+          c.periodic[a] = p[a].as<bool>();
+        } catch (const YAML::Exception&) {
+          r.fail(p[a], "domain.periodic", "expected true or false");
+        }
+      }
+      if (!s.domain_given && std::any_of(c.periodic.begin(), c.periodic.end(), [](bool b) { return b; }))
+        r.fail(d, "domain", "a periodic domain needs lo and hi");
+    }
+  }
+
+  if (const auto m = root["materials"]) {
+    r.keys(m, "materials", {"water"});
+    if (const auto w = m["water"]) {
+      r.keys(w, "materials.water", {"density", "viscosity"});
+      r.number(w, "materials.water", "density", c.water.density);
+      r.number(w, "materials.water", "viscosity", c.water.viscosity);
+      if (!(c.water.density > 0)) r.fail(w["density"], "materials.water.density", "must be positive");
+      if (!(c.water.viscosity >= 0)) r.fail(w["viscosity"], "materials.water.viscosity", "must not be negative");
+    }
+  }
+
+  if (const auto t = root["time"]) {
+    const std::string p = "time";
+    r.keys(t, p, {"end", "output_interval", "cfl", "viscous", "force", "dt_max", "dt_min"});
+    r.number(t, p, "end", c.time.end);
+    r.number(t, p, "output_interval", c.time.output_interval);
+    r.number(t, p, "cfl", c.time.cfl);
+    r.number(t, p, "viscous", c.time.viscous);
+    r.number(t, p, "force", c.time.force);
+    r.number(t, p, "dt_max", c.time.dt_max);
+    r.number(t, p, "dt_min", c.time.dt_min);
+  }
+  if (const auto t = root["pressure"]) {
+    const std::string p = "pressure";
+    r.keys(t, p, {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold"});
+    if (t["solver"]) c.pressure.solver = solver_of(r.word(t["solver"], "pressure.solver", {"cg", "bicgstab", "cholmod", "umfpack"}));
+    if (t["preconditioner"])
+      c.pressure.preconditioner = preconditioner_of(r.word(t["preconditioner"], "pressure.preconditioner", {"jacobi", "ic", "ilu"}));
+    r.number(t, p, "tolerance", c.pressure.tolerance);
+    r.integer(t, p, "max_iterations", c.pressure.max_iterations);
+    r.number(t, p, "gamma", c.pressure.gamma);
+    r.number(t, p, "surface_threshold", c.pressure.surface_threshold);
+  }
+  if (const auto t = root["turbulence"]) {
+    const std::string p = "turbulence";
+    r.keys(t, p, {"enabled", "cs", "length_over_h"});
+    r.boolean(t, p, "enabled", c.turbulence.enabled);
+    r.number(t, p, "cs", c.turbulence.cs);
+    r.number(t, p, "length_over_h", c.turbulence.length_over_h);
+  }
+  if (const auto t = root["neighbours"]) {
+    const std::string p = "neighbours";
+    r.keys(t, p, {"skin_over_h", "reorder_every"});
+    r.number(t, p, "skin_over_h", c.neighbours.skin_over_h);
+    r.integer(t, p, "reorder_every", c.neighbours.reorder_every);
+  }
+
+  const auto bodies = root["bodies"];
+  if (!bodies) r.fail(root, "bodies", "missing: a scene needs at least one body of water");
+  if (!bodies.IsSequence()) r.fail(bodies, "bodies", "expected a list of bodies");
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const auto b = bodies[k];
+    const auto path = fmt::format("bodies.{}", k);
+    r.keys(b, path, {"name", "kind", "box", "inner", "velocity", "open_top"});
+    Body body;
+    body.name = b["name"] ? b["name"].as<std::string>() : fmt::format("body{}", k);
+    if (!b["kind"]) r.fail(b, path + ".kind", "missing (water, wall or container)");
+    const auto kind = r.word(b["kind"], path + ".kind", {"water", "wall", "container"});
+    body.kind = kind == "water" ? Body::Kind::Water : kind == "wall" ? Body::Kind::Wall : Body::Kind::Container;
+    const char* box_key = body.kind == Body::Kind::Container ? "inner" : "box";
+    if (!b[box_key]) r.fail(b, path + "." + box_key, fmt::format("missing: a {} needs '{}'", kind, box_key));
+    body.box = r.box(b[box_key], path + "." + box_key, c.dim);
+    if (b["velocity"]) {
+      if (body.kind != Body::Kind::Water) r.fail(b["velocity"], path + ".velocity", "only water bodies move");
+      body.velocity = r.vec(b["velocity"], path + ".velocity", c.dim);
+    }
+    if (b["open_top"]) {
+      if (body.kind != Body::Kind::Container) r.fail(b["open_top"], path + ".open_top", "only containers have a top");
+      r.boolean(b, path, "open_top", body.open_top);
+    }
+    s.bodies.push_back(body);
+  }
+  if (std::none_of(s.bodies.begin(), s.bodies.end(), [](const Body& b) { return b.kind == Body::Kind::Water; }))
+    r.fail(bodies, "bodies", "no body of kind water");
+  try {
+    isph::validate(c);
+  } catch (const isph::ConfigError& e) {
+    throw SceneError(fmt::format("{}: {}", name, e.what()));
+  }
+  YAML::Emitter out;
+  out << root;
+  s.resolved_yaml = std::string(out.c_str()) + "\n";
+  return s;
+}
+
+} // namespace
+
+Scene parse_scene(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(fmt::format("{}:{}:{}: not valid YAML: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  if (!root.IsDefined() || root.IsNull()) throw SceneError(fmt::format("{}: the scene is empty", name));
+  std::set<std::string> overridden;
+  for (const auto& o : overrides) overridden.insert(apply_override(root, o));
+  return read(root, name, overridden);
+}
+
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw SceneError(fmt::format("{}: cannot open the scene file (does it exist?)", file.string()));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  auto s = parse_scene(ss.str(), file.string(), overrides);
+  s.file = file;
+  return s;
+}
+
+template <int D>
+isph::Particles<D> seed_particles(Scene& s) {
+  auto& c = s.config;
+  const double dx = c.dx;
+  // Enough wall layers to cover the kernel support next to the fluid.
+  const double radius = (c.kernel == isph::KernelType::Quintic ? 3.0 : 2.0) * c.h();
+  const int layers = static_cast<int>(std::ceil(radius / dx - 1e-9));
+  geom::LatticeOccupancy taken(dx, D);
+  isph::Particles<D> P;
+  const double wall_density = c.water.density;
+  auto add = [&](const std::vector<geom::Point>& pts, isph::Phase ph, const std::array<double, 3>& vel, double rho) {
+    for (const auto& q : pts) {
+      if (!taken.claim(q)) continue;
+      isph::Vec<D> x, v;
+      for (int a = 0; a < D; ++a) {
+        x[a] = q[a];
+        v[a] = vel[a];
+      }
+      P.add(x, v, rho * std::pow(dx, D), rho, ph);
+    }
+  };
+  const std::array<double, 3> still{0, 0, 0};
+  for (const auto& b : s.bodies) {
+    if (b.kind == Body::Kind::Container) add(geom::container_walls(b.box, dx, layers, D, b.open_top), isph::Phase::Wall, still, wall_density);
+    if (b.kind == Body::Kind::Wall) add(geom::lattice_fill(b.box, dx, D), isph::Phase::Wall, still, wall_density);
+  }
+  for (const auto& b : s.bodies)
+    if (b.kind == Body::Kind::Water) add(geom::lattice_fill(b.box, dx, D), isph::Phase::Water, b.velocity, c.water.density);
+  if (P.size() == 0) throw SceneError(fmt::format("{}: the bodies hold no particles at dx = {} m", s.file.string(), dx));
+
+  if (!s.domain_given) {
+    // Bounding box of the particles, with a kernel support of margin, and as much room again
+    // above (against gravity) as the scene is tall, for splashes.
+    for (int a = 0; a < D; ++a) {
+      double lo = 1e300, hi = -1e300;
+      for (const auto& x : P.x) {
+        lo = std::min(lo, x[a]);
+        hi = std::max(hi, x[a]);
+      }
+      c.domain_lo[a] = lo - radius;
+      c.domain_hi[a] = hi + radius + (a == D - 1 ? hi - lo : 0.0);
+    }
+  }
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    bool inside = true;
+    for (int a = 0; a < D; ++a) inside = inside && P.x[i][a] >= c.domain_lo[a] && P.x[i][a] <= c.domain_hi[a];
+    if (!inside) throw SceneError(fmt::format("{}: domain: bodies reach outside the domain; enlarge domain.lo/hi", s.file.string()));
+  }
+  return P;
+}
+
+template isph::Particles<2> seed_particles<2>(Scene&);
+template isph::Particles<3> seed_particles<3>(Scene&);
+
+} // namespace scene

@@ -1,0 +1,52 @@
+#pragma once
+/// \file scene.hpp
+/// YAML scenes: parsing with full validation (file, line and key in every message), command-line
+/// overrides, and seeding of the particles on the global lattice (through libgeom).
+#include "geom/lattice.hpp"
+#include "isph/config.hpp"
+#include "isph/particles.hpp"
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace scene {
+
+/// A scene that cannot be used; the message names the file, line and key.
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A region of the scene, in priority order (an earlier body keeps contested lattice nodes).
+struct Body {
+  enum class Kind { Water, Wall, Container };
+  std::string name;
+  Kind kind = Kind::Water;
+  geom::Box box;               ///< the filled box, or the inside of a container
+  std::array<double, 3> velocity{0, 0, 0};
+  bool open_top = true;        ///< containers only
+};
+
+struct Scene {
+  std::filesystem::path file;
+  isph::SimulationConfig config;
+  std::vector<Body> bodies;
+  bool domain_given = false;
+  std::string resolved_yaml;   ///< the scene as run, overrides applied
+};
+
+/// Reads and validates a scene. `overrides` are "key.path=value" strings (YAML values), applied
+/// before validation; list items are addressed by index (bodies.1.velocity=[1,0]).
+Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+/// Same, from YAML text (`name` stands for the file in messages).
+Scene parse_scene(const std::string& text, const std::string& name,
+                  const std::vector<std::string>& overrides = {});
+
+/// Seeds the particles of every body: walls and containers first (enough layers to cover the
+/// kernel support), then water; a later body never duplicates a node of an earlier one. Sets the
+/// domain to the particles' bounding box with margins unless the scene gave one.
+template <int D>
+isph::Particles<D> seed_particles(Scene& s);
+
+} // namespace scene

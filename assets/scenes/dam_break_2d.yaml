@@ -1,0 +1,16 @@
+# Dry dam break of Martin & Moyce (1952): a water column a x 2a (a = 2.25 in = 0.05715 m) on a dry
+# floor, released at t = 0. The tank is 8a long so that the surge meets the far wall only after the
+# tabulated range of the experiment.
+dimension: 2
+dx: 0.0014288        # a / 40
+h_over_dx: 1.0
+kernel: quintic
+gravity: [0, -9.81]
+materials:
+  water: {density: 1000, viscosity: 1.0e-3}
+bodies:
+  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.4572, 0.2286]}, open_top: true}
+  - {name: column, kind: water, box: {lo: [0, 0], hi: [0.05715, 0.1143]}}
+time: {end: 0.6, output_interval: 0.01, cfl: 0.2}
+pressure: {solver: cg, preconditioner: jacobi, tolerance: 1.0e-6, gamma: 0.02}
+turbulence: {enabled: true, cs: 0.2, length_over_h: 3}

@@ -1,0 +1,41 @@
+#pragma once
+/// \file lattice.hpp
+/// The global particle lattice: every region of a scene is seeded on the same lattice (nodes at
+/// (k + 1/2) dx along each axis), so that neighbouring regions tile with neither gaps nor overlaps.
+#include <array>
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+namespace geom {
+
+using Point = std::array<double, 3>;
+
+/// An axis-aligned box [lo, hi); in 2D the third coordinate is ignored.
+struct Box {
+  Point lo{0, 0, 0};
+  Point hi{0, 0, 0};
+};
+
+/// Lattice nodes of spacing dx inside the box (lo <= x < hi on each of the first `dim` axes).
+std::vector<Point> lattice_fill(const Box& box, double dx, int dim);
+
+/// The walls of a container whose inside is `inner`: `layers` lattice layers thick below it and
+/// on its sides (and above it unless `open_top`); "above" is the last axis (y in 2D, z in 3D).
+std::vector<Point> container_walls(const Box& inner, double dx, int layers, int dim, bool open_top);
+
+/// Remembers which lattice nodes a region has taken, so that a later region never duplicates a
+/// particle of an earlier one (region priority is the order of claiming).
+class LatticeOccupancy {
+public:
+  LatticeOccupancy(double dx, int dim) : dx_(dx), dim_(dim) {}
+  /// True (and the node is marked taken) when no earlier region took the node of p.
+  bool claim(const Point& p);
+
+private:
+  double dx_;
+  int dim_;
+  std::unordered_set<std::uint64_t> taken_;
+};
+
+} // namespace geom

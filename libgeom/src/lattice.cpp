@@ -1,0 +1,50 @@
+#include "geom/lattice.hpp"
+#include <cmath>
+
+namespace geom {
+
+namespace {
+/// Index k of the lattice node (k + 1/2) dx nearest to coordinate x.
+long node_index(double x, double dx) { return std::lround(x / dx - 0.5); }
+} // namespace
+
+std::vector<Point> lattice_fill(const Box& box, double dx, int dim) {
+  std::array<long, 3> first{0, 0, 0}, last{0, 0, 0};
+  for (int a = 0; a < dim; ++a) {
+    // Nodes with lo <= (k + 1/2) dx < hi; the small tolerance makes boxes on multiples of dx exact.
+    first[a] = static_cast<long>(std::ceil(box.lo[a] / dx - 0.5 - 1e-9));
+    last[a] = static_cast<long>(std::ceil(box.hi[a] / dx - 0.5 - 1e-9)) - 1;
+  }
+  std::vector<Point> out;
+  for (long k = first[2]; k <= last[2]; ++k)
+    for (long j = first[1]; j <= last[1]; ++j)
+      for (long i = first[0]; i <= last[0]; ++i)
+        out.push_back({(i + 0.5) * dx, (j + 0.5) * dx, dim == 3 ? (k + 0.5) * dx : 0.0});
+  return out;
+}
+
+std::vector<Point> container_walls(const Box& inner, double dx, int layers, int dim, bool open_top) {
+  const int up = dim - 1;
+  const double t = layers * dx;
+  Box outer = inner;
+  for (int a = 0; a < dim; ++a) {
+    outer.lo[a] -= t;
+    outer.hi[a] += (a == up && open_top) ? 0.0 : t;
+  }
+  std::vector<Point> out;
+  for (const Point& p : lattice_fill(outer, dx, dim)) {
+    bool inside = true;
+    for (int a = 0; a < dim; ++a) inside = inside && p[a] >= inner.lo[a] && p[a] < inner.hi[a];
+    if (!inside) out.push_back(p);
+  }
+  return out;
+}
+
+bool LatticeOccupancy::claim(const Point& p) {
+  std::uint64_t key = 0;
+  for (int a = 0; a < dim_; ++a)
+    key |= (static_cast<std::uint64_t>(node_index(p[a], dx_) + (1L << 20)) & 0x1FFFFF) << (21 * a);
+  return taken_.insert(key).second;
+}
+
+} // namespace geom

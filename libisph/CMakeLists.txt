@@ -1,0 +1,12 @@
+add_library(isph_core
+  src/config.cpp
+  src/neighbours.cpp
+  src/output.cpp
+  src/particles.cpp
+  src/pressure_poisson.cpp
+  src/simulation.cpp
+  src/viscosity.cpp)
+target_include_directories(isph_core PUBLIC include)
+target_link_libraries(isph_core
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
+  PRIVATE HDF5::HDF5 SuiteSparse::SuiteSparse)

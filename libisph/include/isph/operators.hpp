@@ -1,0 +1,86 @@
+#pragma once
+/// \file operators.hpp
+/// The SPH operators of Eqs. 27-34, each evaluated at one particle i.
+#include "isph/sph.hpp"
+
+namespace isph {
+
+/// Eq. 27: rho_i = sum_j m_j W_ij (all phases, self included).
+template <int D>
+double density(const SphContext<D>& c, std::size_t i) {
+  double rho = c.particles.m[i] * c.kernel.W(0.0);
+  c.for_each_pair(i, [&](const Pair<D>& q) { rho += c.particles.m[q.j] * q.W; });
+  return rho;
+}
+
+/// Normalised number density sum_j V_j W_ij: 1 inside a full support, less at a free surface.
+template <int D>
+double kernel_sum(const SphContext<D>& c, std::size_t i) {
+  double s = c.volume(i) * c.kernel.W(0.0);
+  c.for_each_pair(i, [&](const Pair<D>& q) { s += c.volume(q.j) * q.W; });
+  return s;
+}
+
+/// Eq. 28/32: div f_i = sum_j V_j (f_j - f_i) . grad_i W_ij.
+template <int D>
+double divergence(const SphContext<D>& c, const std::vector<Vec<D>>& f, std::size_t i) {
+  double d = 0.0;
+  c.for_each_pair(i, [&](const Pair<D>& q) { d += c.volume(q.j) * (f[q.j] - f[i]).dot(q.gradW()); });
+  return d;
+}
+
+/// grad f_i = sum_j V_j (f_j - f_i) grad_i W_ij (exact for a linear field in a full support).
+template <int D>
+Vec<D> gradient(const SphContext<D>& c, const std::vector<double>& f, std::size_t i) {
+  Vec<D> g = Vec<D>::Zero();
+  c.for_each_pair(i, [&](const Pair<D>& q) { g += c.volume(q.j) * (f[q.j] - f[i]) * q.gradW(); });
+  return g;
+}
+
+/// Velocity gradient (grad v)_ab = d v_a / d x_b = sum_j V_j (v_j - v_i)_a (grad_i W_ij)_b.
+template <int D>
+Mat<D> velocity_gradient(const SphContext<D>& c, const std::vector<Vec<D>>& v, std::size_t i) {
+  Mat<D> g = Mat<D>::Zero();
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    g.noalias() += c.volume(q.j) * (v[q.j] - v[i]) * q.gradW().transpose();
+  });
+  return g;
+}
+
+/// Eq. 29/31, symmetric (momentum-conserving) pressure gradient divided by density:
+/// (grad p / rho)_i = sum_j m_j (p_i / rho_i^2 + p_j / rho_j^2) grad_i W_ij, with rest densities.
+template <int D>
+Vec<D> pressure_acceleration(const SphContext<D>& c, const std::vector<double>& p, std::size_t i) {
+  const auto& P = c.particles;
+  const double pi = p[i] / (P.rho0[i] * P.rho0[i]);
+  Vec<D> g = Vec<D>::Zero();
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    g += P.m[q.j] * (pi + p[q.j] / (P.rho0[q.j] * P.rho0[q.j])) * q.gradW();
+  });
+  return g;
+}
+
+/// eta^2 = 1e-4 h^2 keeps the Morris-type Laplacians finite as r -> 0 (Eq. 33-34).
+inline double laplacian_eta2(const Kernel& k) { return 1e-4 * k.h() * k.h(); }
+
+/// Coupling c_ij >= 0 of the Laplacian div((1/rho) grad f)_i = -sum_j c_ij (f_i - f_j)
+/// (Eq. 34 with the denominator r^2 + eta^2, the paper's r + eta^2 being a misprint, and the
+/// Cummins-Rudman density average 8 m / (rho_i + rho_j)^2 written symmetrically as
+/// 4 (m_i + m_j) / (rho_i + rho_j)^2, which equals it for equal masses and makes c_ij = c_ji).
+template <int D>
+double laplacian_coefficient(const SphContext<D>& c, std::size_t i, const Pair<D>& q) {
+  const auto& P = c.particles;
+  const double rs = P.rho0[i] + P.rho0[q.j];
+  return -4.0 * (P.m[i] + P.m[q.j]) / (rs * rs) * q.r * q.r * q.F /
+         (q.r * q.r + laplacian_eta2(c.kernel));
+}
+
+/// div((1/rho) grad f)_i (Eq. 34); times rho0 it is the Laplacian of f for a single density.
+template <int D>
+double laplacian(const SphContext<D>& c, const std::vector<double>& f, std::size_t i) {
+  double l = 0.0;
+  c.for_each_pair(i, [&](const Pair<D>& q) { l -= laplacian_coefficient(c, i, q) * (f[i] - f[q.j]); });
+  return l;
+}
+
+} // namespace isph

@@ -1,0 +1,56 @@
+#pragma once
+/// \file output.hpp
+/// Run output: particles.h5 (one group per frame), particles.xmf (XDMF time series for
+/// ParaView) and diagnostics.csv (one row per step). Every file stays readable if the process is
+/// killed: HDF5 is flushed after each frame, the XDMF index is written aside and renamed into place.
+#include "isph/particles.hpp"
+#include "isph/simulation.hpp"
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace isph {
+
+class FrameWriter {
+public:
+  /// Creates (truncating) DIR/particles.h5 and DIR/particles.xmf.
+  explicit FrameWriter(const std::filesystem::path& dir);
+  ~FrameWriter();
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  /// Appends group /frame_NNNNN with datasets position, velocity (N x 3, z = 0 in 2D), pressure,
+  /// density, phase, id, and attribute `time`.
+  template <int D>
+  void write(const Particles<D>& p, double time);
+
+  int frames() const { return static_cast<int>(frames_.size()); }
+
+private:
+  void write_xdmf() const;
+  struct Frame {
+    double time;
+    std::size_t count;
+  };
+  std::filesystem::path dir_;
+  long long file_ = -1; // hid_t
+  std::vector<Frame> frames_;
+};
+
+/// diagnostics.csv: time, dt, particles, PPE iterations, PPE residual, max |v|, kinetic energy,
+/// total mass, wall seconds, and the step's time split.
+class DiagnosticsLog {
+public:
+  explicit DiagnosticsLog(const std::filesystem::path& file);
+  ~DiagnosticsLog();
+  DiagnosticsLog(const DiagnosticsLog&) = delete;
+  DiagnosticsLog& operator=(const DiagnosticsLog&) = delete;
+  void row(const StepStats& s);
+  void flush();
+
+private:
+  std::FILE* f_ = nullptr;
+};
+
+} // namespace isph

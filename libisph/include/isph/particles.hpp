@@ -1,0 +1,46 @@
+#pragma once
+/// \file particles.hpp
+/// The particle store: one array per field (structure of arrays), shared by every physics model.
+#include "isph/types.hpp"
+#include <cstdint>
+#include <vector>
+
+namespace isph {
+
+/// Structure-of-arrays particle storage. Every per-particle field is a separate contiguous
+/// array indexed by the particle's current slot; `id` is the particle's permanent number, kept
+/// through the space-filling-curve reordering so that output can be matched across frames.
+template <int D>
+struct Particles {
+  std::vector<Vec<D>> x;               ///< position [m]
+  std::vector<Vec<D>> v;               ///< velocity [m/s]
+  std::vector<double> p;               ///< pressure [Pa]
+  std::vector<double> rho;             ///< SPH density sum_j m_j W_ij [kg/m^3]
+  std::vector<double> rho0;            ///< rest density of the particle's material [kg/m^3]
+  std::vector<double> m;               ///< mass [kg]
+  std::vector<double> mu;              ///< effective dynamic viscosity this step [Pa s]
+  std::vector<Phase> phase;            ///< what the particle is
+  std::vector<std::uint8_t> surface;   ///< 1 where the particle is on the free surface (p = 0)
+  std::vector<std::uint32_t> id;       ///< permanent particle number
+
+  std::size_t size() const { return x.size(); }
+
+  /// Appends one particle; derived fields (rho, p, mu, surface) start at rest values.
+  void add(const Vec<D>& pos, const Vec<D>& vel, double mass, double rest_density, Phase ph) {
+    x.push_back(pos);
+    v.push_back(vel);
+    p.push_back(0.0);
+    rho.push_back(rest_density);
+    rho0.push_back(rest_density);
+    m.push_back(mass);
+    mu.push_back(0.0);
+    phase.push_back(ph);
+    surface.push_back(0);
+    id.push_back(static_cast<std::uint32_t>(id.size()));
+  }
+
+  /// Reorders every field so that new slot k holds old slot order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+};
+
+} // namespace isph

@@ -1,0 +1,66 @@
+#pragma once
+/// \file simulation.hpp
+/// The ISPH time step (Section 2.1.1, Fig. 1) over the shared particle store.
+#include "isph/config.hpp"
+#include "isph/pressure_poisson.hpp"
+#include "isph/sph.hpp"
+#include <memory>
+
+namespace isph {
+
+/// What one step did and measured (one row of diagnostics.csv).
+struct StepStats {
+  long step = 0;
+  double time = 0.0;            ///< simulated time after the step [s]
+  double dt = 0.0;              ///< [s]
+  std::size_t particles = 0;
+  PressureStats ppe;
+  double max_speed = 0.0;       ///< max |v| over fluid particles [m/s]
+  double kinetic_energy = 0.0;  ///< sum m |v|^2 / 2 over fluid particles [J, or J/m in 2D]
+  double total_mass = 0.0;      ///< fluid mass [kg, or kg/m in 2D]
+  double neighbour_seconds = 0.0;
+  double other_seconds = 0.0;   ///< everything but neighbour search and the PPE
+  double wall_seconds = 0.0;    ///< whole step
+};
+
+/// A water run: owns the particles, the neighbour lists and the PPE solver.
+template <int D>
+class Simulation {
+public:
+  Simulation(const SimulationConfig& cfg, Particles<D> particles);
+
+  /// Advances one step with dt no larger than dt_cap (used to land on output times).
+  /// Throws BlowUp with a diagnosis when the state becomes unphysical.
+  StepStats step(double dt_cap = 1e300);
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const Particles<D>& particles() const { return particles_; }
+  Particles<D>& particles() { return particles_; }
+  const Domain<D>& domain() const { return domain_; }
+  const Kernel& kernel() const { return kernel_; }
+  const SimulationConfig& config() const { return cfg_; }
+  SphContext<D> context() { return {particles_, neighbours_, kernel_, domain_}; }
+  /// Brings the neighbour lists up to date with the current positions; when `may_reorder`, also
+  /// renumbers the particles along the Morton curve if due (never between predictor and corrector).
+  void update_neighbours(bool may_reorder = true);
+
+private:
+  double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
+  void check_health(const StepStats& s) const;
+
+  SimulationConfig cfg_;
+  Domain<D> domain_;
+  Kernel kernel_;
+  Particles<D> particles_;
+  NeighbourList<D> neighbours_;
+  PressurePoisson<D> ppe_;
+  Vec<D> gravity_;
+  double time_ = 0.0;
+  long steps_ = 0;
+  long rebuilds_ = 0;
+  long rebuilds_since_reorder_ = 1L << 30;
+  double last_dt_ = 0.0;
+};
+
+} // namespace isph

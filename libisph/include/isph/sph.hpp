@@ -1,0 +1,52 @@
+#pragma once
+/// \file sph.hpp
+/// The SPH context every model works on (particles, neighbours, kernel, domain) and the pair
+/// loop they share, so that no model repeats the neighbour traversal.
+#include "isph/domain.hpp"
+#include "isph/kernel.hpp"
+#include "isph/neighbours.hpp"
+#include "isph/particles.hpp"
+#include <cmath>
+
+namespace isph {
+
+/// What a pair visit sees: the neighbour j, r_ij = x_i - x_j (minimum image), |r_ij|, W_ij and
+/// dW/dr / r (so that grad_i W_ij = rij * F).
+template <int D>
+struct Pair {
+  std::uint32_t j;
+  Vec<D> rij;
+  double r;
+  double W;
+  double F;
+  Vec<D> gradW() const { return rij * F; }
+};
+
+template <int D>
+struct SphContext {
+  Particles<D>& particles;
+  const NeighbourList<D>& neighbours;
+  const Kernel& kernel;
+  const Domain<D>& domain;
+
+  /// Calls f(pair) for every neighbour j of i within the kernel support.
+  template <class F>
+  void for_each_pair(std::size_t i, F&& f) const {
+    const double rs2 = kernel.support() * kernel.support();
+    const Vec<D>& xi = particles.x[i];
+    for (auto it = neighbours.begin(i); it != neighbours.end(i); ++it) {
+      const std::uint32_t j = *it;
+      const Vec<D> rij = domain.separation(xi, particles.x[j]);
+      const double r2 = rij.squaredNorm();
+      if (r2 >= rs2) continue;
+      const double r = std::sqrt(r2);
+      f(Pair<D>{j, rij, r, kernel.W(r), kernel.dW_over_r(r)});
+    }
+  }
+
+  /// Rest volume m / rho0 of particle j: the operators use rest volumes, so that wall particles
+  /// (whose kernel sums are truncated) and fluid particles are weighted alike.
+  double volume(std::size_t j) const { return particles.m[j] / particles.rho0[j]; }
+};
+
+} // namespace isph

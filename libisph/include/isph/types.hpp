@@ -1,0 +1,36 @@
+#pragma once
+/// \file types.hpp
+/// Basic types shared by every part of the solver: fixed-size vectors for 2D and 3D, phases.
+#include <Eigen/Core>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace isph {
+
+/// A position, velocity or force in D dimensions (D = 2 or 3).
+template <int D>
+using Vec = Eigen::Matrix<double, D, 1>;
+
+/// A D x D tensor (velocity gradient, strain rate, stress).
+template <int D>
+using Mat = Eigen::Matrix<double, D, D>;
+
+/// What a particle is. The numeric values are written to the output files (dataset `phase`).
+enum class Phase : std::uint8_t { Water = 0, Wall = 1, Soil = 2, Structure = 3 };
+
+/// True for the phases whose velocity is solved for (not fixed boundaries).
+inline bool is_fluid(Phase p) { return p == Phase::Water || p == Phase::Soil; }
+
+/// Raised when a run cannot go on (NaN, particles escaping, PPE not converging). The run stops,
+/// keeps its last good frame and reports `what()` as the diagnosis.
+struct BlowUp : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Raised for a configuration that is impossible (negative density, dx larger than the domain...).
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+} // namespace isph

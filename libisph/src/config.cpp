@@ -1,0 +1,46 @@
+#include "isph/config.hpp"
+#include "isph/types.hpp"
+#include <fmt/format.h>
+
+namespace isph {
+
+void validate(const SimulationConfig& c) {
+  auto fail = [](const std::string& key, const std::string& why) {
+    throw ConfigError(fmt::format("{}: {}", key, why));
+  };
+  if (c.dim != 2 && c.dim != 3) fail("dimension", "must be 2 or 3");
+  if (!(c.dx > 0)) fail("dx", "must be positive");
+  if (!(c.h_over_dx >= 0.8 && c.h_over_dx <= 2.0)) fail("h_over_dx", "must lie in [0.8, 2]");
+  for (int a = 0; a < c.dim; ++a) {
+    const double L = c.domain_hi[a] - c.domain_lo[a];
+    if (!(L > 0)) fail("domain", fmt::format("hi must exceed lo along axis {}", a));
+    if (c.dx > L) fail("dx", fmt::format("{} m is larger than the domain ({} m along axis {})", c.dx, L, a));
+    if (c.periodic[a] && L < 2.0 * 3.0 * c.h())
+      fail("domain.periodic", fmt::format("a periodic axis must be at least two kernel supports long ({} m)", 6.0 * c.h()));
+  }
+  if (!(c.water.density > 0)) fail("materials.water.density", "must be positive");
+  if (!(c.water.viscosity >= 0)) fail("materials.water.viscosity", "must not be negative");
+  const auto& p = c.pressure;
+  if (!(p.tolerance > 0 && p.tolerance < 1)) fail("pressure.tolerance", "must lie in (0, 1)");
+  if (p.max_iterations < 1) fail("pressure.max_iterations", "must be at least 1");
+  if (!(p.gamma >= 0 && p.gamma <= 1)) fail("pressure.gamma", "must lie in [0, 1] (Eq. 18)");
+  if (!(p.surface_threshold > 0 && p.surface_threshold < 1))
+    fail("pressure.surface_threshold", "must lie in (0, 1)");
+  if (p.solver == LinearSolver::CG && p.preconditioner == Preconditioner::IncompleteLU)
+    fail("pressure.preconditioner", "ilu goes with bicgstab; cg takes jacobi or ic");
+  if (p.solver == LinearSolver::BiCGSTAB && p.preconditioner == Preconditioner::IncompleteCholesky)
+    fail("pressure.preconditioner", "ic goes with cg; bicgstab takes jacobi or ilu");
+  const auto& t = c.time;
+  if (!(t.end > 0)) fail("time.end", "must be positive");
+  if (!(t.output_interval > 0)) fail("time.output_interval", "must be positive");
+  if (!(t.cfl > 0 && t.cfl <= 1)) fail("time.cfl", "must lie in (0, 1]");
+  if (!(t.viscous > 0 && t.viscous <= 0.5)) fail("time.viscous", "must lie in (0, 0.5]");
+  if (!(t.force > 0 && t.force <= 1)) fail("time.force", "must lie in (0, 1]");
+  if (!(t.dt_max > t.dt_min && t.dt_min > 0)) fail("time.dt_max", "must exceed time.dt_min > 0");
+  if (!(c.turbulence.cs >= 0)) fail("turbulence.cs", "must not be negative");
+  if (!(c.turbulence.length_over_h > 0)) fail("turbulence.length_over_h", "must be positive");
+  if (!(c.neighbours.skin_over_h >= 0 && c.neighbours.skin_over_h <= 1))
+    fail("neighbours.skin_over_h", "must lie in [0, 1]");
+}
+
+} // namespace isph

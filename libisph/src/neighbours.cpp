@@ -1,0 +1,171 @@
+#include "isph/neighbours.hpp"
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <omp.h>
+
+namespace isph {
+
+namespace {
+
+/// The cell grid over the domain: cells at least `cell` wide along every axis.
+template <int D>
+struct CellGrid {
+  std::array<long, D> n{};
+  Vec<D> width;
+  Vec<D> lo;
+
+  CellGrid(const Domain<D>& domain, double cell) : lo(domain.lo) {
+    for (int a = 0; a < D; ++a) {
+      const double L = domain.hi[a] - domain.lo[a];
+      n[a] = std::max(1L, static_cast<long>(std::floor(L / cell)));
+      width[a] = L / static_cast<double>(n[a]);
+    }
+  }
+
+  std::array<long, D> coords(const Vec<D>& x) const {
+    std::array<long, D> c{};
+    for (int a = 0; a < D; ++a)
+      c[a] = std::clamp(static_cast<long>(std::floor((x[a] - lo[a]) / width[a])), 0L, n[a] - 1);
+    return c;
+  }
+
+  std::size_t flat(const std::array<long, D>& c) const {
+    std::size_t k = 0;
+    for (int a = D - 1; a >= 0; --a) k = k * static_cast<std::size_t>(n[a]) + c[a];
+    return k;
+  }
+
+  std::size_t cells() const {
+    std::size_t k = 1;
+    for (int a = 0; a < D; ++a) k *= static_cast<std::size_t>(n[a]);
+    return k;
+  }
+};
+
+/// Spreads the low 21 bits of v so that two zero bits follow each (3D) or one (2D).
+std::uint64_t spread_bits(std::uint64_t v, int dims) {
+  std::uint64_t r = 0;
+  const int bits = dims == 2 ? 32 : 21;
+  for (int b = 0; b < bits; ++b) r |= ((v >> b) & 1ULL) << (b * dims);
+  return r;
+}
+
+} // namespace
+
+template <int D>
+void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain,
+                             double radius) {
+  const std::size_t n = x.size();
+  const CellGrid<D> grid(domain, radius);
+  const std::size_t ncells = grid.cells();
+
+  // Counting sort of the particles by cell.
+  std::vector<std::size_t> cell_of(n);
+  std::vector<std::size_t> start(ncells + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell_of[i] = grid.flat(grid.coords(x[i]));
+    ++start[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < ncells; ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> sorted(n);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+  }
+
+  const double r2 = radius * radius;
+  std::array<long, D> stencil_lo{}, stencil_n{};
+  for (int a = 0; a < D; ++a) {
+    // With fewer than three cells along a periodic axis the wrapped stencil would visit a cell
+    // twice; visiting each cell once is enough because the cell is then the whole axis.
+    stencil_lo[a] = grid.n[a] >= 3 || !domain.periodic[a] ? -1 : 0;
+    stencil_n[a] = grid.n[a] >= 3 || !domain.periodic[a] ? 3 : grid.n[a];
+  }
+
+  offset_.assign(n + 1, 0);
+  const int threads = omp_get_max_threads();
+  std::vector<std::vector<std::uint32_t>> chunk(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    auto& local = chunk[omp_get_thread_num()];
+    local.clear();
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto ci = grid.coords(x[i]);
+      const std::size_t first = local.size();
+      std::array<long, D> s{};
+      int total = 1;
+      for (int a = 0; a < D; ++a) total *= static_cast<int>(stencil_n[a]);
+      for (int k = 0; k < total; ++k) {
+        int rest = k;
+        bool inside = true;
+        std::array<long, D> c{};
+        for (int a = 0; a < D; ++a) {
+          s[a] = stencil_lo[a] + rest % stencil_n[a];
+          rest /= static_cast<int>(stencil_n[a]);
+          c[a] = ci[a] + s[a];
+          if (c[a] < 0 || c[a] >= grid.n[a]) {
+            if (!domain.periodic[a]) {
+              inside = false;
+              break;
+            }
+            c[a] = (c[a] + grid.n[a]) % grid.n[a];
+          }
+        }
+        if (!inside) continue;
+        const std::size_t cell = grid.flat(c);
+        for (std::size_t q = start[cell]; q < start[cell + 1]; ++q) {
+          const std::uint32_t j = sorted[q];
+          if (j == i) continue;
+          if (domain.separation(x[i], x[j]).squaredNorm() < r2) local.push_back(j);
+        }
+      }
+      std::sort(local.begin() + static_cast<long>(first), local.end());
+      offset_[i + 1] = local.size() - first;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+  j_.resize(offset_[n]);
+  std::size_t pos = 0;
+  for (auto& c : chunk) {
+    std::copy(c.begin(), c.end(), j_.begin() + static_cast<long>(pos));
+    pos += c.size();
+  }
+  x_at_build_ = x;
+}
+
+template <int D>
+bool NeighbourList<D>::stale(const std::vector<Vec<D>>& x, const Domain<D>& domain,
+                             double skin) const {
+  if (x.size() != x_at_build_.size()) return true;
+  const double limit2 = 0.25 * skin * skin;
+  bool moved = false;
+#pragma omp parallel for reduction(|| : moved) schedule(static)
+  for (std::size_t i = 0; i < x.size(); ++i)
+    moved = moved || domain.separation(x[i], x_at_build_[i]).squaredNorm() > limit2;
+  return moved;
+}
+
+template <int D>
+std::vector<std::uint32_t> NeighbourList<D>::morton_order(const std::vector<Vec<D>>& x,
+                                                          const Domain<D>& domain, double cell) {
+  const CellGrid<D> grid(domain, cell);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> key(x.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const auto c = grid.coords(x[i]);
+    std::uint64_t code = 0;
+    for (int a = 0; a < D; ++a) code |= spread_bits(static_cast<std::uint64_t>(c[a]), D) << a;
+    key[i] = {code, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(key.begin(), key.end());
+  std::vector<std::uint32_t> order(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) order[k] = key[k].second;
+  return order;
+}
+
+template class NeighbourList<2>;
+template class NeighbourList<3>;
+
+} // namespace isph

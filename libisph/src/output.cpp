@@ -1,0 +1,142 @@
+#include "isph/output.hpp"
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <fstream>
+#include <hdf5.h>
+#include <stdexcept>
+
+namespace isph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void check(herr_t status, const char* what) {
+  if (status < 0) throw std::runtime_error(fmt::format("HDF5 error while writing {}", what));
+}
+
+void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
+                   hsize_t cols) {
+  const hsize_t dims[2] = {rows, cols};
+  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error(fmt::format("HDF5: cannot create dataset {}", name));
+  check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+std::string frame_name(std::size_t k) { return fmt::format("frame_{:05d}", k); }
+
+} // namespace
+
+FrameWriter::FrameWriter(const fs::path& dir) : dir_(dir) {
+  fs::create_directories(dir_);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  file_ = H5Fcreate((dir_ / "particles.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0)
+    throw std::runtime_error(fmt::format("cannot create {}", (dir_ / "particles.h5").string()));
+  write_xdmf();
+}
+
+FrameWriter::~FrameWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+template <int D>
+void FrameWriter::write(const Particles<D>& p, double time) {
+  const std::size_t n = p.size();
+  const hid_t g = H5Gcreate2(file_, frame_name(frames_.size()).c_str(), H5P_DEFAULT, H5P_DEFAULT,
+                             H5P_DEFAULT);
+  if (g < 0) throw std::runtime_error("HDF5: cannot create frame group");
+  std::vector<double> xyz(3 * n, 0.0), uvw(3 * n, 0.0);
+  std::vector<int> phase(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a) {
+      xyz[3 * i + a] = p.x[i][a];
+      uvw[3 * i + a] = p.v[i][a];
+    }
+    phase[i] = static_cast<int>(p.phase[i]);
+  }
+  write_dataset(g, "position", H5T_NATIVE_DOUBLE, xyz.data(), n, 3);
+  write_dataset(g, "velocity", H5T_NATIVE_DOUBLE, uvw.data(), n, 3);
+  write_dataset(g, "pressure", H5T_NATIVE_DOUBLE, p.p.data(), n, 1);
+  write_dataset(g, "density", H5T_NATIVE_DOUBLE, p.rho.data(), n, 1);
+  write_dataset(g, "phase", H5T_NATIVE_INT, phase.data(), n, 1);
+  write_dataset(g, "id", H5T_NATIVE_UINT32, p.id.data(), n, 1);
+  const hid_t scalar = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(g, "time", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
+  H5Aclose(attr);
+  H5Sclose(scalar);
+  H5Gclose(g);
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+  frames_.push_back({time, n});
+  write_xdmf();
+}
+
+void FrameWriter::write_xdmf() const {
+  std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+                  "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < frames_.size(); ++k) {
+    const auto name = frame_name(k);
+    const auto n = frames_[k].count;
+    auto item = [&](const char* set, const char* type, int precision, int cols) {
+      const auto dims = cols == 1 ? fmt::format("{}", n) : fmt::format("{} {}", n, cols);
+      return fmt::format("<DataItem Dimensions=\"{}\" NumberType=\"{}\" Precision=\"{}\" "
+                         "Format=\"HDF\">particles.h5:/{}/{}</DataItem>",
+                         dims, type, precision, name, set);
+    };
+    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", name,
+                     frames_[k].time);
+    x += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" "
+                     "NodesPerElement=\"1\"/>\n",
+                     n);
+    x += fmt::format("    <Geometry GeometryType=\"XYZ\">{}</Geometry>\n",
+                     item("position", "Float", 8, 3));
+    x += fmt::format("    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">{}"
+                     "</Attribute>\n",
+                     item("velocity", "Float", 8, 3));
+    for (auto [set, type, prec] : {std::tuple{"pressure", "Float", 8}, {"density", "Float", 8},
+                                   {"phase", "Int", 4}, {"id", "UInt", 4}})
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}"
+                       "</Attribute>\n",
+                       set, item(set, type, prec, 1));
+    x += "   </Grid>\n";
+  }
+  x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const auto tmp = dir_ / "particles.xmf.tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << x;
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+  }
+  fs::rename(tmp, dir_ / "particles.xmf");
+}
+
+template void FrameWriter::write<2>(const Particles<2>&, double);
+template void FrameWriter::write<3>(const Particles<3>&, double);
+
+DiagnosticsLog::DiagnosticsLog(const fs::path& file) {
+  f_ = std::fopen(file.c_str(), "w");
+  if (!f_) throw std::runtime_error(fmt::format("cannot create {}", file.string()));
+  std::fputs("step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
+             "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
+             "ppe_solve_seconds,other_seconds\n",
+             f_);
+}
+
+DiagnosticsLog::~DiagnosticsLog() {
+  if (f_) std::fclose(f_);
+}
+
+void DiagnosticsLog::row(const StepStats& s) {
+  fmt::print(f_, "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.9g},{:.4g},{:.4g},{:.4g},{:.4g},{:.4g}\n",
+             s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
+             s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
+             s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds);
+}
+
+void DiagnosticsLog::flush() { std::fflush(f_); }
+
+} // namespace isph

@@ -1,0 +1,32 @@
+#include "isph/particles.hpp"
+
+namespace isph {
+
+namespace {
+template <class T>
+void apply(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
+  std::vector<T> out(field.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = field[order[k]];
+  field.swap(out);
+}
+} // namespace
+
+template <int D>
+void Particles<D>::permute(const std::vector<std::uint32_t>& order) {
+  apply(x, order);
+  apply(v, order);
+  apply(p, order);
+  apply(rho, order);
+  apply(rho0, order);
+  apply(m, order);
+  apply(mu, order);
+  apply(phase, order);
+  apply(surface, order);
+  apply(id, order);
+}
+
+template struct Particles<2>;
+template struct Particles<3>;
+
+} // namespace isph

@@ -1,0 +1,177 @@
+#include "isph/simulation.hpp"
+#include "isph/operators.hpp"
+#include "isph/viscosity.hpp"
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+namespace isph {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+} // namespace
+
+template <int D>
+Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
+    : cfg_(cfg), kernel_(cfg.kernel, D, cfg.h()), particles_(std::move(particles)),
+      ppe_(cfg.pressure) {
+  validate(cfg_);
+  if (cfg_.dim != D) throw ConfigError(fmt::format("simulation built for {}D, scene is {}D", D, cfg_.dim));
+  for (int a = 0; a < D; ++a) {
+    domain_.lo[a] = cfg_.domain_lo[a];
+    domain_.hi[a] = cfg_.domain_hi[a];
+    domain_.periodic[a] = cfg_.periodic[a];
+    gravity_[a] = cfg_.gravity[a];
+  }
+  for (auto& x : particles_.x) domain_.wrap(x);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.phase[i] == Phase::Water) particles_.mu[i] = cfg_.water.viscosity;
+  update_neighbours();
+}
+
+template <int D>
+void Simulation<D>::update_neighbours(bool may_reorder) {
+  const double skin = cfg_.neighbours.skin_over_h * kernel_.h();
+  if (rebuilds_ > 0 && !neighbours_.stale(particles_.x, domain_, skin)) return;
+  const int every = cfg_.neighbours.reorder_every;
+  if (may_reorder && every > 0 && rebuilds_since_reorder_ >= every) {
+    particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
+    rebuilds_since_reorder_ = 0;
+  }
+  neighbours_.build(particles_.x, domain_, kernel_.support() + skin);
+  ++rebuilds_;
+  ++rebuilds_since_reorder_;
+}
+
+template <int D>
+double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const {
+  const auto& P = particles_;
+  double vmax = 0.0, amax = 0.0, numax = 0.0;
+#pragma omp parallel for reduction(max : vmax, amax, numax) schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    vmax = std::max(vmax, P.v[i].norm());
+    amax = std::max(amax, acc[i].norm());
+    numax = std::max(numax, P.mu[i] / P.rho0[i]);
+  }
+  const double h = kernel_.h();
+  const auto& t = cfg_.time;
+  double dt = std::min(t.dt_max, dt_cap);
+  if (vmax > 0.0) dt = std::min(dt, t.cfl * h / vmax);
+  if (amax > 0.0) dt = std::min(dt, t.force * std::sqrt(h / amax));
+  if (numax > 0.0) dt = std::min(dt, t.viscous * h * h / numax);
+  return dt;
+}
+
+template <int D>
+StepStats Simulation<D>::step(double dt_cap) {
+  const auto t0 = std::chrono::steady_clock::now();
+  StepStats s;
+  auto& P = particles_;
+  const std::size_t n = P.size();
+
+  update_neighbours();
+  s.neighbour_seconds = seconds_since(t0);
+  const SphContext<D> c = context();
+
+  // Viscosity and predictor (Eq. 12-13), at x_n.
+  const std::vector<Vec<D>> ghost = ghost_velocities(c);
+  water_viscosity(c, ghost, cfg_.water, cfg_.turbulence);
+  std::vector<Vec<D>> acc(n, Vec<D>::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) acc[i] = viscous_acceleration(c, ghost, i) + gravity_;
+  const double dt = choose_dt(acc, dt_cap);
+
+  std::vector<Vec<D>> x_n = P.x;
+  std::vector<Vec<D>> v_star = P.v;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    v_star[i] += dt * acc[i];
+    P.x[i] += dt * v_star[i];
+  }
+
+  // Pressure Poisson equation at x* (Eq. 18), free surface from the kernel sum.
+  const auto t1 = std::chrono::steady_clock::now();
+  update_neighbours(false);
+  s.neighbour_seconds += seconds_since(t1);
+  const double beta = cfg_.pressure.surface_threshold;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    P.surface[i] = is_fluid(P.phase[i]) && kernel_sum(c, i) < beta;
+  s.ppe = ppe_.solve(c, v_star, dt);
+
+  // Corrector (Eq. 15): v_{n+1} = v* - dt grad p / rho; x_{n+1} = x_n + dt v_{n+1}.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    P.v[i] = v_star[i] - dt * pressure_acceleration(c, P.p, i);
+    P.x[i] = x_n[i] + dt * P.v[i];
+    domain_.wrap(P.x[i]);
+  }
+
+  time_ += dt;
+  ++steps_;
+  last_dt_ = dt;
+  s.step = steps_;
+  s.time = time_;
+  s.dt = dt;
+  s.particles = n;
+  double vmax = 0.0, ke = 0.0, mass = 0.0;
+#pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    const double v2 = P.v[i].squaredNorm();
+    vmax = std::max(vmax, std::sqrt(v2));
+    ke += 0.5 * P.m[i] * v2;
+    mass += P.m[i];
+  }
+  s.max_speed = vmax;
+  s.kinetic_energy = ke;
+  s.total_mass = mass;
+  s.wall_seconds = seconds_since(t0);
+  s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds - s.ppe.solve_seconds;
+  check_health(s);
+  return s;
+}
+
+template <int D>
+void Simulation<D>::check_health(const StepStats& s) const {
+  const auto& P = particles_;
+  const auto where = [&](std::size_t i) {
+    std::string pos;
+    for (int a = 0; a < D; ++a) pos += fmt::format("{}{:.4g}", a ? ", " : "", P.x[i][a]);
+    return fmt::format("particle id {} at ({}) with |v| = {:.3g} m/s", P.id[i], pos, P.v[i].norm());
+  };
+  const auto context = fmt::format("step {}, t = {:.6g} s, dt = {:.3g} s", s.step, s.time, s.dt);
+  if (s.dt < cfg_.time.dt_min)
+    throw BlowUp(fmt::format("{}: time step fell below time.dt_min = {:.3g} s (max |v| = {:.3g} m/s); "
+                             "the flow is becoming singular: refine dx or lower time.cfl",
+                             context, cfg_.time.dt_min, s.max_speed));
+  const bool iterative = cfg_.pressure.solver == LinearSolver::CG ||
+                         cfg_.pressure.solver == LinearSolver::BiCGSTAB;
+  if (!std::isfinite(s.ppe.residual) ||
+      (iterative && s.ppe.residual > 10.0 * cfg_.pressure.tolerance))
+    throw BlowUp(fmt::format("{}: pressure Poisson equation not converging (relative residual {:.3g} "
+                             "after {} iterations, tolerance {:.3g}); try pressure.solver: cholmod, a "
+                             "larger pressure.max_iterations, or a smaller time.cfl",
+                             context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i]))
+      throw BlowUp(fmt::format("{}: NaN or Inf at {}; lower time.cfl or check the scene", context, where(i)));
+    if (!domain_.contains(P.x[i]))
+      throw BlowUp(fmt::format("{}: {} left the domain; enlarge `domain` or check that walls enclose "
+                               "the fluid (wall layers must cover the kernel support)",
+                               context, where(i)));
+  }
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+} // namespace isph
