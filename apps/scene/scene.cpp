@@ -188,9 +188,12 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (const auto d = root["domain"]) {
     r.keys(d, "domain", {"lo", "hi", "periodic"});
     if (d["lo"] || d["hi"]) {
-      const auto b = r.box(d, "domain", c.dim); // validates lo/hi only; periodic read below
-      c.domain_lo = b.lo;
-      c.domain_hi = b.hi;
+      if (!d["lo"] || !d["hi"]) r.fail(d, "domain", "needs both lo and hi");
+      c.domain_lo = r.vec(d["lo"], "domain.lo", c.dim);
+      c.domain_hi = r.vec(d["hi"], "domain.hi", c.dim);
+      for (int a = 0; a < c.dim; ++a)
+        if (!(c.domain_hi[a] > c.domain_lo[a]))
+          r.fail(d["hi"], "domain.hi", fmt::format("hi must exceed lo along axis {}", a));
       s.domain_given = true;
     }
     if (const auto p = d["periodic"]) {
@@ -232,7 +235,11 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   }
   if (const auto t = root["pressure"]) {
     const std::string p = "pressure";
-    r.keys(t, p, {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold"});
+    r.keys(t, p, {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold", "gradient"});
+    if (t["gradient"])
+      c.pressure.gradient = r.word(t["gradient"], "pressure.gradient", {"corrected", "symmetric"}) == "corrected"
+                                ? isph::PressureGradient::Corrected
+                                : isph::PressureGradient::Symmetric;
     if (t["solver"]) c.pressure.solver = solver_of(r.word(t["solver"], "pressure.solver", {"cg", "bicgstab", "cholmod", "umfpack"}));
     if (t["preconditioner"])
       c.pressure.preconditioner = preconditioner_of(r.word(t["preconditioner"], "pressure.preconditioner", {"jacobi", "ic", "ilu"}));

@@ -16,6 +16,8 @@ struct PressurePoisson<D>::Impl {
   RowMatrix A;
   Eigen::VectorXd b, p;
   std::vector<int> index; ///< unknown number of each particle, -1 when not in the system
+  Particles<D>* particles = nullptr;
+  std::vector<Vec<D>> normal; ///< unit normal of each wall particle that faces fluid
 };
 
 template <int D>
@@ -38,37 +40,113 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
   solver.setMaxIterations(s.max_iterations);
   solver.compute(A);
   p = solver.solveWithGuess(b, p);
-  st.iterations = static_cast<int>(solver.iterations());
+  st.iterations += static_cast<int>(solver.iterations());
 }
 
 } // namespace
+
+/// The wall-row target of fluid neighbour f: the pressure rise grad p . (x_w - x_f) from f to wall
+/// particle w, with the pressure gradient the projection needs at the wall: along the normal n_w,
+/// the one that stops the flow through the wall, rho ((v*_f - v_w) . n_w) / dt; along the wall,
+/// where the flow is free, the one that balances the predictor's acceleration a*_f = (v*_f - v_f) / dt
+/// (gravity and viscosity; at rest this is the hydrostatic extrapolation of Adami et al. 2012).
+template <int D>
+double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, const Vec<D>& n_w,
+                   std::size_t w, const Pair<D>& q, double dt) {
+  const auto& P = c.particles;
+  const std::uint32_t f = q.j;
+  const double rn = n_w.dot(q.rij);
+  const Vec<D> r_tangential = q.rij - rn * n_w;
+  return P.rho0[f] * ((v_star[f] - v_star[w]).dot(n_w) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
+}
 
 template <int D>
 PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                                         double dt) {
   auto& P = c.particles;
   auto& I = *impl_;
+  I.particles = &P;
   const std::size_t n = P.size();
   PressureStats st;
+
+  // Walls that face fluid, and the fluid's predicted velocity extended into them (Shepard
+  // average): the velocity divergence sees the fluid's own field there, so that the wall acts on
+  // the pressure through the wall rows only, never twice.
+  // The wall normal n_w points from the fluid side into the wall: the direction of
+  // sum_f V_f grad_w W_wf.
+  std::vector<std::uint8_t> faces_fluid(n, 0);
+  std::vector<Vec<D>> v_ext(v_star);
+  I.normal.assign(n, Vec<D>::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t w = 0; w < n; ++w) {
+    if (is_fluid(P.phase[w])) continue;
+    Vec<D> sum = Vec<D>::Zero(), normal = Vec<D>::Zero();
+    double weight = 0.0;
+    c.for_each_pair(w, [&](const Pair<D>& q) {
+      if (!is_fluid(P.phase[q.j])) return;
+      sum += q.W * v_star[q.j];
+      weight += q.W;
+      normal += c.volume(q.j) * q.gradW();
+    });
+    if (weight > 0.0) {
+      faces_fluid[w] = 1;
+      v_ext[w] = sum / weight;
+      I.normal[w] = normal.normalized();
+    }
+  }
+
+  // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
+  // (sucking) pressure; it is held at p = 0 instead, and released when its extrapolated pressure
+  // turns positive. The set carries over between steps in `surface` (so usually one pass).
+  for (int pass = 0; pass < 4; ++pass) {
+    assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    solve_system(st);
+    bool changed = false;
+#pragma omp parallel for schedule(static) reduction(|| : changed)
+    for (std::size_t w = 0; w < n; ++w) {
+      if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
+      if (!P.surface[w]) {
+        if (P.p[w] < 0.0) {
+          P.surface[w] = 1;
+          changed = true;
+        }
+        continue;
+      }
+      // Released with hysteresis (its extrapolated pressure must exceed the hydrostatic pressure of
+      // half a smoothing length), so that walls at the water line do not flicker wet and dry.
+      double num = 0.0, den = 0.0, accel = 0.0;
+      c.for_each_pair(w, [&](const Pair<D>& q) {
+        if (!is_fluid(P.phase[q.j])) return;
+        const double cwf = laplacian_coefficient(c, w, q);
+        num += cwf * (P.p[q.j] + wall_target(c, v_star, I.normal[w], w, q, dt));
+        den += cwf;
+        accel = std::max(accel, P.rho0[q.j] * (v_star[q.j] - P.v[q.j]).norm() / dt);
+      });
+      if (den > 0.0 && num > 0.5 * c.kernel.h() * accel * den) {
+        P.surface[w] = 0;
+        changed = true;
+      }
+    }
+    if (!changed) break;
+  }
+  return st;
+}
+
+template <int D>
+void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                  const std::vector<Vec<D>>& v_ext,
+                                  const std::vector<std::uint8_t>& faces_fluid, double dt,
+                                  PressureStats& st) {
+  auto& P = c.particles;
+  auto& I = *impl_;
+  const std::size_t n = P.size();
   const auto t0 = std::chrono::steady_clock::now();
 
-  // Which particles are unknowns: fluid off the free surface, walls that face fluid.
+  // Unknowns: fluid off the free surface, walls that face fluid and are not held at p = 0.
   I.index.assign(n, -1);
-  std::vector<int> wall_faces_fluid(n, 0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (is_fluid(P.phase[i])) continue;
-    for (auto it = c.neighbours.begin(i); it != c.neighbours.end(i); ++it)
-      if (is_fluid(P.phase[*it]) &&
-          c.domain.separation(P.x[i], P.x[*it]).squaredNorm() <
-              c.kernel.support() * c.kernel.support()) {
-        wall_faces_fluid[i] = 1;
-        break;
-      }
-  }
   int unknowns = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (is_fluid(P.phase[i]) ? !P.surface[i] : wall_faces_fluid[i]) I.index[i] = unknowns++;
+    if (!P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i])) I.index[i] = unknowns++;
   st.unknowns = unknowns;
 
   // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
@@ -83,7 +161,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   for (int r = 0; r < unknowns; ++r) {
     const std::size_t i = rows[r];
     int k = 1;
-    c.for_each_pair(i, [&](const Pair<D>& q) { k += couples(i, q.j); });
+    c.for_each_wet_pair(i, [&](const Pair<D>& q) { k += couples(i, q.j); });
     row_nnz[r + 1] = k;
   }
   for (int r = 0; r < unknowns; ++r) row_nnz[r + 1] += row_nnz[r];
@@ -95,22 +173,6 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   double* val = I.A.valuePtr();
   I.b.resize(unknowns);
   I.p.resize(unknowns);
-  // The velocity divergence sees, on wall particles, the fluid's own predicted velocity
-  // extended into the wall (Shepard average): the wall's effect on the pressure enters through the
-  // wall rows only, never twice.
-  std::vector<Vec<D>> v_ext(v_star);
-#pragma omp parallel for schedule(static)
-  for (std::size_t w = 0; w < n; ++w) {
-    if (is_fluid(P.phase[w]) || I.index[w] < 0) continue;
-    Vec<D> sum = Vec<D>::Zero();
-    double weight = 0.0;
-    c.for_each_pair(w, [&](const Pair<D>& q) {
-      if (!is_fluid(P.phase[q.j])) return;
-      sum += q.W * v_star[q.j];
-      weight += q.W;
-    });
-    v_ext[w] = sum / weight;
-  }
 
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < unknowns; ++r) {
@@ -119,7 +181,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     int k = row_nnz[r];
     int diag_pos = -1;
     double diag = 0.0, rhs = 0.0, div = 0.0, rho = P.m[i] * c.kernel.W(0.0);
-    c.for_each_pair(i, [&](const Pair<D>& q) {
+    c.for_each_wet_pair(i, [&](const Pair<D>& q) {
       const std::uint32_t j = q.j;
       if (!fluid && !is_fluid(P.phase[j])) return;
       const double cij = laplacian_coefficient(c, i, q);
@@ -128,12 +190,10 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
         div += c.volume(j) * (v_ext[j] - v_ext[i]).dot(q.gradW());
         rho += P.m[j] * q.W;
       } else {
-        rhs += cij * P.rho0[j] * (v_star[j] - v_star[i]).dot(q.rij) / dt;
+        rhs += cij * wall_target(c, v_star, I.normal[i], i, q, dt);
       }
       if (I.index[j] < 0) return; // Dirichlet neighbour, p_j = 0
-      if (diag_pos < 0 && I.index[j] > r) {
-        diag_pos = k++;
-      }
+      if (diag_pos < 0 && I.index[j] > r) diag_pos = k++;
       col[k] = I.index[j];
       val[k] = -cij;
       ++k;
@@ -143,14 +203,20 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     val[diag_pos] = diag;
     if (fluid) {
       // Eq. 18: div((1/rho) grad p) = s  <=>  sum_j c_ij (p_i - p_j) = -s.
+      rho /= c.full_support_sum;
       rhs = -(div / dt + settings_.gamma * (P.rho0[i] - rho) / (P.rho0[i] * dt * dt));
       P.rho[i] = rho;
     }
     I.b[r] = rhs;
     I.p[r] = P.p[i];
   }
-  st.assemble_seconds = seconds_since(t0);
+  st.assemble_seconds += seconds_since(t0);
+}
 
+template <int D>
+void PressurePoisson<D>::solve_system(PressureStats& st) {
+  auto& I = *impl_;
+  const int unknowns = static_cast<int>(I.b.size());
   const auto t1 = std::chrono::steady_clock::now();
   if (unknowns > 0) {
     switch (settings_.solver) {
@@ -183,7 +249,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       llt.compute(Ac);
       if (llt.info() != Eigen::Success) throw BlowUp("CHOLMOD could not factorise the PPE matrix");
       I.p = llt.solve(I.b);
-      st.iterations = 1;
+      st.iterations += 1;
       break;
     }
     case LinearSolver::Umfpack: {
@@ -192,18 +258,17 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       lu.compute(Ac);
       if (lu.info() != Eigen::Success) throw BlowUp("UMFPACK could not factorise the PPE matrix");
       I.p = lu.solve(I.b);
-      st.iterations = 1;
+      st.iterations += 1;
       break;
     }
     }
     const double bn = I.b.norm();
     st.residual = bn > 0.0 ? (I.b - I.A * I.p).norm() / bn : (I.A * I.p).norm();
   }
-  st.solve_seconds = seconds_since(t1);
-
+  st.solve_seconds += seconds_since(t1);
+  auto& P = *I.particles;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) P.p[i] = I.index[i] >= 0 ? I.p[I.index[i]] : 0.0;
-  return st;
+  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = I.index[i] >= 0 ? I.p[I.index[i]] : 0.0;
 }
 
 template class PressurePoisson<2>;

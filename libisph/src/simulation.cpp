@@ -17,7 +17,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 template <int D>
 Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
     : cfg_(cfg), kernel_(cfg.kernel, D, cfg.h()), particles_(std::move(particles)),
-      ppe_(cfg.pressure) {
+      ppe_(cfg.pressure), lattice_sum_(lattice_kernel_sum(kernel_, cfg.dx)) {
   validate(cfg_);
   if (cfg_.dim != D) throw ConfigError(fmt::format("simulation built for {}D, scene is {}D", D, cfg_.dim));
   for (int a = 0; a < D; ++a) {
@@ -59,10 +59,14 @@ double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) c
   }
   const double h = kernel_.h();
   const auto& t = cfg_.time;
-  double dt = std::min(t.dt_max, dt_cap);
+  double dt = t.dt_max;
   if (vmax > 0.0) dt = std::min(dt, t.cfl * h / vmax);
   if (amax > 0.0) dt = std::min(dt, t.force * std::sqrt(h / amax));
   if (numax > 0.0) dt = std::min(dt, t.viscous * h * h / numax);
+  // Land on dt_cap (an output time) in at most two equal steps rather than one tiny one: the
+  // projection's wall condition divides by dt.
+  if (dt_cap <= dt) return dt_cap;
+  if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
   return dt;
 }
 
@@ -77,7 +81,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.neighbour_seconds = seconds_since(t0);
   const SphContext<D> c = context();
 
-  // Viscosity and predictor (Eq. 12-13), at x_n.
+  // Viscosity and predictor velocity (Eq. 12-13).
   const std::vector<Vec<D>> ghost = ghost_velocities(c);
   water_viscosity(c, ghost, cfg_.water, cfg_.turbulence);
   std::vector<Vec<D>> acc(n, Vec<D>::Zero());
@@ -86,31 +90,30 @@ StepStats Simulation<D>::step(double dt_cap) {
     if (is_fluid(P.phase[i])) acc[i] = viscous_acceleration(c, ghost, i) + gravity_;
   const double dt = choose_dt(acc, dt_cap);
 
-  std::vector<Vec<D>> x_n = P.x;
   std::vector<Vec<D>> v_star = P.v;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(P.phase[i])) continue;
-    v_star[i] += dt * acc[i];
-    P.x[i] += dt * v_star[i];
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
 
-  // Pressure Poisson equation at x* (Eq. 18), free surface from the kernel sum.
-  const auto t1 = std::chrono::steady_clock::now();
-  update_neighbours(false);
-  s.neighbour_seconds += seconds_since(t1);
+  // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. Projection at x_n (see
+  // pressure_poisson.hpp for why not at x*).
   const double beta = cfg_.pressure.surface_threshold;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    P.surface[i] = is_fluid(P.phase[i]) && kernel_sum(c, i) < beta;
+    if (is_fluid(P.phase[i])) P.surface[i] = kernel_sum(c, i) < beta; // walls keep their dry flag
   s.ppe = ppe_.solve(c, v_star, dt);
 
-  // Corrector (Eq. 15): v_{n+1} = v* - dt grad p / rho; x_{n+1} = x_n + dt v_{n+1}.
+  // Corrector (Eq. 15): v_{n+1} = v* - dt grad p / rho; then x_{n+1} = x_n + dt v_{n+1}.
+  const bool symmetric = cfg_.pressure.gradient == PressureGradient::Symmetric;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i]))
+      P.v[i] = v_star[i] - dt * (symmetric ? pressure_acceleration(c, P.p, i)
+                                           : corrected_pressure_acceleration(c, P.p, i));
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid(P.phase[i])) continue;
-    P.v[i] = v_star[i] - dt * pressure_acceleration(c, P.p, i);
-    P.x[i] = x_n[i] + dt * P.v[i];
+    P.x[i] += dt * P.v[i];
     domain_.wrap(P.x[i]);
   }
 

@@ -10,6 +10,9 @@ namespace isph {
 
 enum class LinearSolver { CG, BiCGSTAB, Cholmod, Umfpack };
 enum class Preconditioner { Jacobi, IncompleteCholesky, IncompleteLU };
+/// The corrector's pressure gradient: the paper's symmetric form (Eq. 29, momentum-conserving) or
+/// the kernel-corrected difference form (first-order consistent; the default, see README).
+enum class PressureGradient { Corrected, Symmetric };
 
 struct PressureSettings {
   LinearSolver solver = LinearSolver::CG;
@@ -18,6 +21,7 @@ struct PressureSettings {
   int max_iterations = 2000;    ///< an iterative solve that reaches it without converging is a blow-up
   double gamma = 0.02;          ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
   double surface_threshold = 0.9; ///< beta: free surface where sum_j V_j W_ij < beta
+  PressureGradient gradient = PressureGradient::Corrected;
 };
 
 struct TurbulenceSettings {
@@ -31,7 +35,7 @@ struct TimeSettings {
   double output_interval = 0.05;///< time between output frames [s]
   double cfl = 0.2;             ///< dt <= cfl h / max|v|
   double viscous = 0.125;       ///< dt <= viscous rho h^2 / mu (explicit viscosity)
-  double force = 0.25;          ///< dt <= force sqrt(h / max|a|)
+  double force = 0.05;          ///< dt <= force sqrt(h / max|a|): per-step displacement by body force dt^2 a <= force^2 h (0.25, the WCSPH value, lets still water in a tank drift)
   double dt_max = 1e-2;         ///< upper bound [s]
   double dt_min = 1e-8;         ///< a step below it is a blow-up [s]
 };

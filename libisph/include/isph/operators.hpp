@@ -5,20 +5,33 @@
 
 namespace isph {
 
-/// Eq. 27: rho_i = sum_j m_j W_ij (all phases, self included).
+/// sum_k dx^D W(|k| dx) over the nodes k of an infinite regular lattice (see
+/// SphContext::full_support_sum).
+inline double lattice_kernel_sum(const Kernel& k, double dx) {
+  const int n = static_cast<int>(std::ceil(k.support() / dx)) + 1;
+  const int nz = k.dim() == 3 ? n : 0;
+  double s = 0.0;
+  for (int a = -n; a <= n; ++a)
+    for (int b = -n; b <= n; ++b)
+      for (int c = -nz; c <= nz; ++c) s += k.W(dx * std::sqrt(double(a * a + b * b + c * c)));
+  return s * std::pow(dx, k.dim());
+}
+
+/// Eq. 27: rho_i = sum_j m_j W_ij (all phases, self included), divided by the lattice sum.
 template <int D>
 double density(const SphContext<D>& c, std::size_t i) {
   double rho = c.particles.m[i] * c.kernel.W(0.0);
   c.for_each_pair(i, [&](const Pair<D>& q) { rho += c.particles.m[q.j] * q.W; });
-  return rho;
+  return rho / c.full_support_sum;
 }
 
-/// Normalised number density sum_j V_j W_ij: 1 inside a full support, less at a free surface.
+/// Number density sum_j V_j W_ij (dry walls left out) divided by the lattice sum: 1 inside a full
+/// support of the initial lattice, less at a free surface.
 template <int D>
 double kernel_sum(const SphContext<D>& c, std::size_t i) {
   double s = c.volume(i) * c.kernel.W(0.0);
-  c.for_each_pair(i, [&](const Pair<D>& q) { s += c.volume(q.j) * q.W; });
-  return s;
+  c.for_each_wet_pair(i, [&](const Pair<D>& q) { s += c.volume(q.j) * q.W; });
+  return s / c.full_support_sum;
 }
 
 /// Eq. 28/32: div f_i = sum_j V_j (f_j - f_i) . grad_i W_ij.
@@ -54,10 +67,31 @@ Vec<D> pressure_acceleration(const SphContext<D>& c, const std::vector<double>& 
   const auto& P = c.particles;
   const double pi = p[i] / (P.rho0[i] * P.rho0[i]);
   Vec<D> g = Vec<D>::Zero();
-  c.for_each_pair(i, [&](const Pair<D>& q) {
+  c.for_each_wet_pair(i, [&](const Pair<D>& q) {
     g += P.m[q.j] * (pi + p[q.j] / (P.rho0[q.j] * P.rho0[q.j])) * q.gradW();
   });
   return g;
+}
+
+/// First-order-consistent pressure gradient divided by density (kernel-gradient correction,
+/// Bonet & Lok 1999): M_i^{-1} sum_j V_j (p_j - p_i) grad_i W_ij / rho_i with
+/// M_i = -sum_j V_j grad_i W_ij (x) r_ij (the identity in a full support). Exact for a linear
+/// pressure also where the support is cut by the free surface or a wall, so still water stays
+/// still; where M_i is near-singular (a particle with few neighbours) the uncorrected difference is
+/// used. Not momentum-conserving pairwise, unlike pressure_acceleration().
+template <int D>
+Vec<D> corrected_pressure_acceleration(const SphContext<D>& c, const std::vector<double>& p, std::size_t i) {
+  Vec<D> g = Vec<D>::Zero();
+  Mat<D> M = Mat<D>::Zero();
+  c.for_each_wet_pair(i, [&](const Pair<D>& q) {
+    const double V = c.volume(q.j);
+    const Vec<D> gw = q.gradW();
+    g += V * (p[q.j] - p[i]) * gw;
+    M.noalias() -= V * gw * q.rij.transpose();
+  });
+  // M is near the identity in a full support; |det M| well below it means too few neighbours.
+  if (std::abs(M.determinant()) > 0.1) g = M.inverse() * g;
+  return g / c.particles.rho0[i];
 }
 
 /// eta^2 = 1e-4 h^2 keeps the Morris-type Laplacians finite as r -> 0 (Eq. 33-34).

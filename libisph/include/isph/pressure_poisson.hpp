@@ -19,14 +19,16 @@ struct PressureStats {
 /// Solves, at the predicted positions x*,
 ///   div((1/rho) grad p)_i = div(v*)_i / dt + gamma (rho0 - rho*_i) / (rho0 dt^2)   (Eq. 18)
 /// for every fluid particle not on the free surface (free-surface particles: p = 0, Dirichlet).
-/// Wall particles are unknowns too; their row is the projection's Neumann condition: the pressure
-/// gradient must bring the predicted velocity back to the wall's, grad p / rho = (v*_f - v_w) / dt,
-/// written as a pressure extrapolation from the fluid (the form of Adami et al. 2012; at rest
-/// v* = g dt and it is their hydrostatic p_w = p_f + rho g . (x_w - x_f)):
-///   sum_f c_wf (p_w - p_f) = sum_f c_wf rho0_f (v*_f - v_w) . (x_w - x_f) / dt,
+/// Wall particles are unknowns too; their row is the projection's Neumann condition: along the
+/// wall normal the pressure gradient must bring the predicted velocity back to the wall's,
+/// (grad p / rho) . n = (v*_f - v_w) . n / dt; along the wall it balances the predictor's
+/// acceleration. Written as a pressure extrapolation from the fluid (the form of Adami et al.
+/// 2012, whose hydrostatic p_w = p_f + rho g . (x_w - x_f) it is at rest):
+///   sum_f c_wf (p_w - p_f) = sum_f c_wf (grad p)_wall . (x_w - x_f),
 /// weighted by the same coefficients c_ij as the fluid rows, which makes the whole matrix
-/// symmetric positive definite: CG and CHOLMOD apply. Pressures of particles outside the system
-/// are set to 0. The previous pressure is the initial guess of the iterative solvers.
+/// symmetric positive definite: CG and CHOLMOD apply. Walls above the water line are held at
+/// p = 0 (an active set, `surface` = 1 on such walls) rather than sucking the fluid. Pressures of
+/// particles outside the system are set to 0. The previous pressure is the initial guess of the iterative solvers.
 template <int D>
 class PressurePoisson {
 public:
@@ -36,6 +38,11 @@ public:
   PressureStats solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt);
 
 private:
+  void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                const std::vector<Vec<D>>& v_ext, const std::vector<std::uint8_t>& faces_fluid,
+                double dt, PressureStats& st);
+  /// Solves the assembled system and scatters the pressures (0 off the system) to the particles.
+  void solve_system(PressureStats& st);
   struct Impl;
   PressureSettings settings_;
   std::unique_ptr<Impl> impl_;

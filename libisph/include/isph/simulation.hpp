@@ -40,7 +40,7 @@ public:
   const Domain<D>& domain() const { return domain_; }
   const Kernel& kernel() const { return kernel_; }
   const SimulationConfig& config() const { return cfg_; }
-  SphContext<D> context() { return {particles_, neighbours_, kernel_, domain_}; }
+  SphContext<D> context() { return {particles_, neighbours_, kernel_, domain_, lattice_sum_}; }
   /// Brings the neighbour lists up to date with the current positions; when `may_reorder`, also
   /// renumbers the particles along the Morton curve if due (never between predictor and corrector).
   void update_neighbours(bool may_reorder = true);
@@ -61,6 +61,7 @@ private:
   long rebuilds_ = 0;
   long rebuilds_since_reorder_ = 1L << 30;
   double last_dt_ = 0.0;
+  double lattice_sum_ = 1.0;
 };
 
 } // namespace isph

@@ -28,6 +28,11 @@ struct SphContext {
   const NeighbourList<D>& neighbours;
   const Kernel& kernel;
   const Domain<D>& domain;
+  /// sum_j V_j W_ij of a particle inside a perfect lattice of the initial spacing: 1 up to the
+  /// lattice's quadrature error (about 1e-3 for the quintic at h = dx). Densities and kernel sums
+  /// are divided by it, so that the undisturbed lattice has exactly the rest density and the
+  /// density-invariance term of the PPE does not push against the lattice itself.
+  double full_support_sum = 1.0;
 
   /// Calls f(pair) for every neighbour j of i within the kernel support.
   template <class F>
@@ -42,6 +47,18 @@ struct SphContext {
       const double r = std::sqrt(r2);
       f(Pair<D>{j, rij, r, kernel.W(r), kernel.dW_over_r(r)});
     }
+  }
+
+  /// A wall particle above the water line (held at p = 0 by the pressure solver): absent for the
+  /// pressure (PPE, pressure gradient, density and free-surface tests), present for viscosity.
+  bool dry_wall(std::size_t j) const { return !is_fluid(particles.phase[j]) && particles.surface[j]; }
+
+  /// Calls f(pair) for every neighbour j of i within the support that takes part in the pressure.
+  template <class F>
+  void for_each_wet_pair(std::size_t i, F&& f) const {
+    for_each_pair(i, [&](const Pair<D>& q) {
+      if (!dry_wall(q.j)) f(q);
+    });
   }
 
   /// Rest volume m / rho0 of particle j: the operators use rest volumes, so that wall particles

@@ -2,6 +2,7 @@
 /// \file types.hpp
 /// Basic types shared by every part of the solver: fixed-size vectors for 2D and 3D, phases.
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <cstdint>
 #include <stdexcept>
 #include <string>

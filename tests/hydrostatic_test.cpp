@@ -1,0 +1,76 @@
+// Still water in a tank: after settling, the pressure is hydrostatic p = rho g (H - y) (bottom
+// pressure within 2 % of rho g H), no particle moves faster than 1 % of sqrt(g H), and no
+// particle is inside or through a wall. 2D here; the coarse 3D case carries the label validation.
+#include "support.hpp"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Hydrostatic {
+  double bottom_pressure_error;  ///< |p(0) - rho g H| / (rho g H), p(0) from a fit of p(y)
+  double slope_error;            ///< |dp/dy + rho g| / (rho g)
+  double max_speed_ratio;        ///< max |v| / sqrt(g H)
+  double lowest_fluid_y;         ///< lowest fluid particle / dx (>= 0: none in the floor)
+  int outside;                   ///< fluid particles outside the tank
+};
+
+template <int D>
+Hydrostatic run_tank(double H, double width, double dx, double end, const std::string& solver) {
+  const double g = 9.81;
+  const std::string lo = D == 2 ? "[0, 0]" : "[0, 0, 0]";
+  const std::string inner_hi = D == 2 ? fmt::format("[{}, {}]", width, 1.5 * H) : fmt::format("[{}, {}, {}]", width, width, 1.5 * H);
+  const std::string water_hi = D == 2 ? fmt::format("[{}, {}]", width, H) : fmt::format("[{}, {}, {}]", width, width, H);
+  const auto yaml = fmt::format(R"(
+dimension: {}
+dx: {}
+bodies:
+  - {{kind: container, inner: {{lo: {}, hi: {}}}}}
+  - {{kind: water, box: {{lo: {}, hi: {}}}}}
+time: {{end: {}, output_interval: 1}}
+pressure: {{solver: {}}}
+)", D, dx, lo, inner_hi, lo, water_hi, end, solver);
+  auto sim = testing_support::make_simulation<D>(yaml);
+  testing_support::run_until(*sim, end);
+  const auto& P = sim->particles();
+  // Least-squares fit p = a + b y over fluid particles off the free surface.
+  double n = 0, sy = 0, sp = 0, syy = 0, syp = 0, vmax = 0, ymin = 1e9;
+  int outside = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != isph::Phase::Water) continue;
+    const double y = P.x[i][D - 1];
+    vmax = std::max(vmax, P.v[i].norm());
+    ymin = std::min(ymin, y);
+    for (int a = 0; a < D; ++a)
+      outside += P.x[i][a] < 0.0 || (a < D - 1 && P.x[i][a] > width);
+    if (P.surface[i]) continue;
+    n += 1;
+    sy += y;
+    sp += P.p[i];
+    syy += y * y;
+    syp += y * P.p[i];
+  }
+  const double b = (n * syp - sy * sp) / (n * syy - sy * sy);
+  const double a = (sp - b * sy) / n;
+  const double rho = 1000.0;
+  return {std::abs(a - rho * g * H) / (rho * g * H), std::abs(b + rho * g) / (rho * g),
+          vmax / std::sqrt(g * H), ymin / dx, outside};
+}
+
+void report(const char* name, const Hydrostatic& r) {
+  fmt::print("{}: bottom pressure error {:.3f} %, slope error {:.3f} %, max |v| / sqrt(gH) = {:.2e}, "
+             "lowest particle at {:.3f} dx, outside {}\n",
+             name, 100 * r.bottom_pressure_error, 100 * r.slope_error, r.max_speed_ratio, r.lowest_fluid_y,
+             r.outside);
+  EXPECT_LT(r.bottom_pressure_error, 0.02);
+  EXPECT_LT(r.slope_error, 0.02);
+  EXPECT_LT(r.max_speed_ratio, 0.01);
+  EXPECT_GT(r.lowest_fluid_y, 0.0);
+  EXPECT_EQ(r.outside, 0);
+}
+
+TEST(Hydrostatic, Tank2D) { report("2D tank", run_tank<2>(0.5, 0.5, 0.01, 2.0, "cg")); }
+TEST(Hydrostatic, Tank2DCholmod) { report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod")); }
+TEST(HydrostaticValidation, Tank3DCoarse) { report("3D tank", run_tank<3>(0.3, 0.3, 0.02, 1.0, "cg")); }
+
+} // namespace

@@ -1,0 +1,66 @@
+#pragma once
+/// \file support.hpp
+/// Helpers shared by the tests: build a simulation from scene text, run it, write measured curves.
+#include "isph/simulation.hpp"
+#include "scene.hpp"
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace testing_support {
+
+template <int D>
+std::unique_ptr<isph::Simulation<D>> make_simulation(const std::string& yaml,
+                                                     const std::vector<std::string>& overrides = {}) {
+  auto sc = scene::parse_scene(yaml, "test-scene", overrides);
+  auto p = scene::seed_particles<D>(sc);
+  return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
+}
+
+/// Steps to time `end`, calling `each` after every step.
+template <int D>
+void run_until(isph::Simulation<D>& sim, double end,
+               const std::function<void(const isph::StepStats&)>& each = {}) {
+  while (sim.time() < end * (1 - 1e-12)) {
+    const auto s = sim.step(end - sim.time());
+    if (each) each(s);
+  }
+}
+
+/// Where tests write their measured curves (next to the reference), for the validation report.
+inline std::filesystem::path results_dir() {
+  const char* env = std::getenv("ISPH_RESULTS_DIR");
+  std::filesystem::path d = env ? env : "validation-results";
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+/// Reads a reference CSV of shared/validation (lines starting with '#' and the header skipped).
+inline std::vector<std::vector<double>> read_reference(const std::string& name) {
+  std::ifstream in(std::string(ISPH_VALIDATION_DIR) + "/" + name);
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      header = false;
+      continue;
+    }
+    std::vector<double> row;
+    std::size_t pos = 0;
+    while (pos <= line.size()) {
+      const auto next = line.find(',', pos);
+      row.push_back(std::stod(line.substr(pos, next - pos)));
+      if (next == std::string::npos) break;
+      pos = next + 1;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+} // namespace testing_support
