@@ -18,6 +18,8 @@ struct PressurePoisson<D>::Impl {
   std::vector<int> index; ///< unknown number of each particle, -1 when not in the system
   Particles<D>* particles = nullptr;
   std::vector<Vec<D>> normal; ///< unit normal of each wall particle that faces fluid
+  bool closed = false;        ///< no Dirichlet condition anywhere: p up to a constant
+  double b_scale = 0.0;       ///< |b| before the projection: the residual's reference
 };
 
 template <int D>
@@ -33,10 +35,17 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// Iterates to |b - A p| <= tolerance * b_scale (b_scale = |b| but in a closed domain, where the
+/// projected b may be far smaller than the equation's scale).
 template <class Solver, class Matrix>
 void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p,
-             const PressureSettings& s, PressureStats& st) {
-  solver.setTolerance(s.tolerance);
+             const PressureSettings& s, double b_scale, PressureStats& st) {
+  const double bn = b.norm();
+  if (bn <= 1e-14 * b_scale || bn == 0.0) {
+    p.setZero();
+    return;
+  }
+  solver.setTolerance(std::min(0.5, s.tolerance * b_scale / bn));
   solver.setMaxIterations(s.max_iterations);
   solver.compute(A);
   p = solver.solveWithGuess(b, p);
@@ -101,6 +110,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   for (int pass = 0; pass < 4; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
     solve_system(st);
+    if (I.closed) break; // p is relative there: no water line
     bool changed = false;
 #pragma omp parallel for schedule(static) reduction(|| : changed)
     for (std::size_t w = 0; w < n; ++w) {
@@ -210,6 +220,15 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
     I.b[r] = rhs;
     I.p[r] = P.p[i];
   }
+  // A closed domain (no free surface, no dry wall) leaves p defined up to a constant: the matrix
+  // has the constant vector as its null space, so the right-hand side is projected onto the range
+  // (zero mean), which CG then keeps; the direct solvers get the pressure at its mean fixed by a
+  // tiny diagonal shift. A constant in p changes no pressure gradient.
+  std::size_t fixed = 0;
+  for (std::size_t i = 0; i < n; ++i) fixed += P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]);
+  I.closed = fixed == 0 && unknowns > 0;
+  I.b_scale = I.b.norm();
+  if (I.closed) I.b.array() -= I.b.mean();
   st.assemble_seconds += seconds_since(t0);
 }
 
@@ -226,19 +245,19 @@ void PressurePoisson<D>::solve_system(PressureStats& st) {
                                  Eigen::IncompleteCholesky<double>>
             cg;
         ColMatrix Ac = I.A;
-        iterate(cg, Ac, I.b, I.p, settings_, st);
+        iterate(cg, Ac, I.b, I.p, settings_, I.b_scale, st);
       } else {
         Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper> cg;
-        iterate(cg, I.A, I.b, I.p, settings_, st);
+        iterate(cg, I.A, I.b, I.p, settings_, I.b_scale, st);
       }
       break;
     case LinearSolver::BiCGSTAB:
       if (settings_.preconditioner == Preconditioner::IncompleteLU) {
         Eigen::BiCGSTAB<RowMatrix, Eigen::IncompleteLUT<double>> bi;
-        iterate(bi, I.A, I.b, I.p, settings_, st);
+        iterate(bi, I.A, I.b, I.p, settings_, I.b_scale, st);
       } else {
         Eigen::BiCGSTAB<RowMatrix> bi;
-        iterate(bi, I.A, I.b, I.p, settings_, st);
+        iterate(bi, I.A, I.b, I.p, settings_, I.b_scale, st);
       }
       break;
     case LinearSolver::Cholmod: {
@@ -246,6 +265,7 @@ void PressurePoisson<D>::solve_system(PressureStats& st) {
       Eigen::Map<const ColMatrix> Ac(unknowns, unknowns, I.A.nonZeros(), I.A.outerIndexPtr(),
                                      I.A.innerIndexPtr(), I.A.valuePtr());
       Eigen::CholmodSupernodalLLT<ColMatrix, Eigen::Lower> llt;
+      if (I.closed) llt.setShift(1e-10 * I.A.diagonal().maxCoeff());
       llt.compute(Ac);
       if (llt.info() != Eigen::Success) throw BlowUp("CHOLMOD could not factorise the PPE matrix");
       I.p = llt.solve(I.b);
@@ -254,6 +274,7 @@ void PressurePoisson<D>::solve_system(PressureStats& st) {
     }
     case LinearSolver::Umfpack: {
       ColMatrix Ac = I.A;
+      if (I.closed) Ac.diagonal().array() += 1e-10 * Ac.diagonal().maxCoeff();
       Eigen::UmfPackLU<ColMatrix> lu;
       lu.compute(Ac);
       if (lu.info() != Eigen::Success) throw BlowUp("UMFPACK could not factorise the PPE matrix");
@@ -262,8 +283,8 @@ void PressurePoisson<D>::solve_system(PressureStats& st) {
       break;
     }
     }
-    const double bn = I.b.norm();
-    st.residual = bn > 0.0 ? (I.b - I.A * I.p).norm() / bn : (I.A * I.p).norm();
+    const double r = (I.b - I.A * I.p).norm();
+    st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
   }
   st.solve_seconds += seconds_since(t1);
   auto& P = *I.particles;

@@ -11,7 +11,7 @@ namespace isph {
 struct PressureStats {
   int unknowns = 0;
   int iterations = 0;
-  double residual = 0.0;        ///< relative residual |b - A p| / |b|
+  double residual = 0.0;        ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
   double assemble_seconds = 0.0;
   double solve_seconds = 0.0;
 };
