@@ -2,13 +2,18 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Unit tests: fast, in the default suite.
-add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp)
-target_link_libraries(unit_tests PRIVATE isph_core GTest::gtest_main)
+add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp scene_test.cpp)
+target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
 
 # Physics tests: whole simulations against exact or published answers.
-add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp)
+add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp dam_break_test.cpp)
 target_link_libraries(physics_tests PRIVATE isph_scene isph_core fmt::fmt GTest::gtest_main)
 target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 gtest_discover_tests(physics_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(physics_tests TEST_FILTER "*Validation*" TEST_PREFIX "validation." PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
+
+# The command line: exit codes and outputs of `isph run` on a short scene.
+add_test(NAME cli.run_writes_outputs
+  COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)

@@ -235,7 +235,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   }
   if (const auto t = root["pressure"]) {
     const std::string p = "pressure";
-    r.keys(t, p, {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold", "gradient"});
+    r.keys(t, p, {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold", "gradient", "clamp_negative"});
+    r.boolean(t, p, "clamp_negative", c.pressure.clamp_negative);
     if (t["gradient"])
       c.pressure.gradient = r.word(t["gradient"], "pressure.gradient", {"corrected", "symmetric"}) == "corrected"
                                 ? isph::PressureGradient::Corrected

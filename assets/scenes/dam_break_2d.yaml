@@ -6,6 +6,7 @@ dx: 0.0014288        # a / 40
 h_over_dx: 1.0
 kernel: quintic
 gravity: [0, -9.81]
+domain: {lo: [-0.01, -0.01], hi: [0.4672, 1.0]}   # room for splashes above the tank
 materials:
   water: {density: 1000, viscosity: 1.0e-3}
 bodies:

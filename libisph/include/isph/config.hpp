@@ -22,6 +22,9 @@ struct PressureSettings {
   double gamma = 0.02;          ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
   double surface_threshold = 0.9; ///< beta: free surface where sum_j V_j W_ij < beta
   PressureGradient gradient = PressureGradient::Corrected;
+  /// Free-surface flows: negative pressures (which pull particles together at a surge front,
+  /// the tensile instability) are set to 0 after the solve. Not applied in closed domains.
+  bool clamp_negative = true;
 };
 
 struct TurbulenceSettings {

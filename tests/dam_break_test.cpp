@@ -1,0 +1,94 @@
+// Dry dam break against Martin & Moyce (1952), Phil. Trans. R. Soc. A 244:312-324, Tables 2 and 6
+// (tests/reference/martin_moyce_1952_*.csv, copied verbatim from shared/validation):
+// surge front Z = x/a within 5 % for 1.5 <= T <= 3.3 (T = t sqrt(2 g / a); earlier the
+// experiment's gate lags), residual column height H = h / 2a within 0.05 (5 % of the initial
+// height) over the tabulated range (tau = t sqrt(g / a)). The error at every tabulated point is
+// printed and written to validation-results/ with the measured curves.
+#include "support.hpp"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+namespace {
+
+constexpr double a = 0.05715, g = 9.81;
+
+struct Sample {
+  double t, front, height;
+};
+
+std::vector<Sample> run_dam_break(int per_a) {
+  const double dx = a / per_a;
+  const auto yaml = fmt::format(R"(
+dimension: 2
+dx: {}
+domain: {{lo: [-0.01, -0.01], hi: [{}, 1.0]}}
+bodies:
+  - {{kind: container, inner: {{lo: [0, 0], hi: [{}, {}]}}}}
+  - {{kind: water, box: {{lo: [0, 0], hi: [{}, {}]}}}}
+time: {{end: 0.6, output_interval: 1}}
+)", dx, 8 * a + 0.01, 8 * a, 4 * a, a, 2 * a);
+  auto sim = testing_support::make_simulation<2>(yaml);
+  std::vector<Sample> out;
+  auto measure = [&] {
+    const auto& P = sim->particles();
+    double front = 0.0, height = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.phase[i] != isph::Phase::Water) continue;
+      front = std::max(front, P.x[i][0]);
+      if (P.x[i][0] < dx) height = std::max(height, P.x[i][1]);
+    }
+    // Particles are centred dx/2 inside the fluid they stand for.
+    out.push_back({sim->time(), front + 0.5 * dx, height + 0.5 * dx});
+  };
+  measure();
+  testing_support::run_until(*sim, 0.6, [&](const isph::StepStats&) { measure(); });
+  return out;
+}
+
+double interpolate(const std::vector<Sample>& s, double t, double Sample::*field) {
+  for (std::size_t k = 1; k < s.size(); ++k)
+    if (s[k].t >= t) {
+      const double w = (t - s[k - 1].t) / (s[k].t - s[k - 1].t);
+      return (1 - w) * s[k - 1].*field + w * s[k].*field;
+    }
+  return s.back().*field;
+}
+
+TEST(DamBreakValidation, MartinMoyceFrontAndHeight) {
+  const int per_a = 40;
+  const auto s = run_dam_break(per_a);
+  const auto dir = testing_support::results_dir();
+  {
+    std::ofstream f(dir / "dam_break_measured.csv");
+    f << "# 2D ISPH dry dam break, a = 0.05715 m, dx = a/" << per_a << "\nT,Z,tau,H\n";
+    for (const auto& x : s)
+      f << x.t * std::sqrt(2 * g / a) << "," << x.front / a << "," << x.t * std::sqrt(g / a) << ","
+        << x.height / (2 * a) << "\n";
+  }
+  std::ofstream cmp(dir / "dam_break_vs_martin_moyce.csv");
+  cmp << "quantity,T_or_tau,experiment,simulation,error\n";
+  double worst_front = 0.0, worst_height = 0.0;
+  for (const auto& row : testing_support::read_reference("martin_moyce_1952_front.csv")) {
+    const double T = row[0], Z = row[1];
+    const double sim = interpolate(s, T / std::sqrt(2 * g / a), &Sample::front) / a;
+    const double err = (sim - Z) / Z;
+    fmt::print("front  T = {:.2f}: experiment Z = {:.2f}, ISPH {:.3f}, error {:+.1f} %{}\n", T, Z, sim,
+               100 * err, T >= 1.5 ? "" : " (gate, not tested)");
+    cmp << "front," << T << "," << Z << "," << sim << "," << err << "\n";
+    if (T >= 1.5 && T <= 3.3) worst_front = std::max(worst_front, std::abs(err));
+  }
+  for (const auto& row : testing_support::read_reference("martin_moyce_1952_height.csv")) {
+    const double tau = row[0], H = row[1];
+    const double sim = interpolate(s, tau / std::sqrt(g / a), &Sample::height) / (2 * a);
+    fmt::print("height tau = {:.2f}: experiment H = {:.2f}, ISPH {:.3f}, error {:+.3f} ({:+.1f} %)\n", tau, H,
+               sim, sim - H, 100 * (sim - H) / H);
+    cmp << "height," << tau << "," << H << "," << sim << "," << sim - H << "\n";
+    worst_height = std::max(worst_height, std::abs(sim - H));
+  }
+  fmt::print("worst front error {:.1f} % (1.5 <= T <= 3.3), worst height error {:.3f} of the initial height\n",
+             100 * worst_front, worst_height);
+  EXPECT_LT(worst_front, 0.05);
+  EXPECT_LT(worst_height, 0.05);
+}
+
+} // namespace

@@ -1,0 +1,80 @@
+// Scene input: every fault names the file, the line and the key; overrides apply before
+// validation; the lattice seeding tiles regions without overlap.
+#include "scene.hpp"
+#include <gtest/gtest.h>
+
+namespace {
+
+const char* good = R"(dimension: 2
+dx: 0.01
+bodies:
+  - {kind: container, inner: {lo: [0, 0], hi: [0.5, 0.3]}}
+  - {kind: water, box: {lo: [0, 0], hi: [0.2, 0.2]}}
+time: {end: 0.5}
+)";
+
+std::string error_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    scene::parse_scene(yaml, "s.yaml", sets);
+  } catch (const scene::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scene, GoodSceneParses) {
+  auto s = scene::parse_scene(good, "s.yaml");
+  EXPECT_EQ(s.config.dim, 2);
+  EXPECT_DOUBLE_EQ(s.config.time.end, 0.5);
+  ASSERT_EQ(s.bodies.size(), 2u);
+}
+
+TEST(Scene, UnknownKeyNamesLineAndKey) {
+  const auto e = error_of(std::string(good) + "pressure: {solvr: cg}\n");
+  EXPECT_NE(e.find("s.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("pressure.solvr"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
+}
+
+TEST(Scene, WrongTypeNamesKey) {
+  const auto e = error_of(std::string(good) + "h_over_dx: lots\n");
+  EXPECT_NE(e.find("s.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("h_over_dx"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a number"), std::string::npos) << e;
+}
+
+TEST(Scene, ImpossibleValuesRejected) {
+  EXPECT_NE(error_of(good, {"dx=-1"}).find("dx"), std::string::npos);
+  EXPECT_NE(error_of(good, {"pressure.gamma=2"}).find("pressure.gamma"), std::string::npos);
+  EXPECT_NE(error_of(good, {"materials.water.density=-5"}).find("density"), std::string::npos);
+  EXPECT_NE(error_of(good, {"dimension=4"}).find("dimension"), std::string::npos);
+  EXPECT_NE(error_of(good, {"pressure.solver=magic"}).find("not one of"), std::string::npos);
+  EXPECT_NE(error_of("dimension: 2\ndx: 0.1\n").find("bodies"), std::string::npos);
+  EXPECT_NE(error_of("").find("empty"), std::string::npos);
+  EXPECT_NE(error_of("dimension: [2\n").find("not valid YAML"), std::string::npos);
+}
+
+TEST(Scene, OverridesApplyAndAreNamed) {
+  auto s = scene::parse_scene(good, "s.yaml", {"time.end=2", "bodies.1.velocity=[1, 0]", "pressure.solver=cholmod"});
+  EXPECT_DOUBLE_EQ(s.config.time.end, 2.0);
+  EXPECT_DOUBLE_EQ(s.bodies[1].velocity[0], 1.0);
+  EXPECT_EQ(s.config.pressure.solver, isph::LinearSolver::Cholmod);
+  EXPECT_NE(error_of(good, {"time.end=soon"}).find("--set time.end"), std::string::npos);
+  EXPECT_NE(error_of(good, {"novalue"}).find("key.path=value"), std::string::npos);
+}
+
+TEST(Scene, SeedingTilesWithoutOverlap) {
+  auto s = scene::parse_scene(good, "s.yaml");
+  auto P = scene::seed_particles<2>(s);
+  std::size_t water = 0, wall = 0;
+  for (auto ph : P.phase) (ph == isph::Phase::Water ? water : wall)++;
+  EXPECT_EQ(water, 20u * 20u); // 0.2 x 0.2 at dx = 0.01
+  // Three wall layers cover the quintic's support 3h = 3 dx: (50 + 6) x 3 floor + 2 x 3 x 30 sides.
+  EXPECT_EQ(wall, 56u * 3u + 2u * 3u * 30u);
+  double closest = 1e9;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (std::size_t j = i + 1; j < P.size(); ++j) closest = std::min(closest, (P.x[i] - P.x[j]).norm());
+  EXPECT_NEAR(closest, 0.01, 1e-12);
+}
+
+} // namespace
