@@ -26,7 +26,8 @@ bodies:
   - {{kind: container, inner: {{lo: [0, 0], hi: [{}, {}]}}}}
   - {{kind: water, box: {{lo: [0, 0], hi: [{}, {}]}}}}
 time: {{end: 0.6, output_interval: 1}}
-)", dx, 8 * a + 0.01, 8 * a, 4 * a, a, 2 * a);
+)",
+                                dx, 8 * a + 0.01, 8 * a, 4 * a, a, 2 * a);
   auto sim = testing_support::make_simulation<2>(yaml);
   std::vector<Sample> out;
   auto measure = [&] {
@@ -72,20 +73,22 @@ TEST(DamBreakValidation, MartinMoyceFrontAndHeight) {
     const double T = row[0], Z = row[1];
     const double sim = interpolate(s, T / std::sqrt(2 * g / a), &Sample::front) / a;
     const double err = (sim - Z) / Z;
-    fmt::print("front  T = {:.2f}: experiment Z = {:.2f}, ISPH {:.3f}, error {:+.1f} %{}\n", T, Z, sim,
-               100 * err, T >= 1.5 ? "" : " (gate, not tested)");
+    fmt::print("front  T = {:.2f}: experiment Z = {:.2f}, ISPH {:.3f}, error {:+.1f} %{}\n", T, Z,
+               sim, 100 * err, T >= 1.5 ? "" : " (gate, not tested)");
     cmp << "front," << T << "," << Z << "," << sim << "," << err << "\n";
     if (T >= 1.5 && T <= 3.3) worst_front = std::max(worst_front, std::abs(err));
   }
   for (const auto& row : testing_support::read_reference("martin_moyce_1952_height.csv")) {
     const double tau = row[0], H = row[1];
     const double sim = interpolate(s, tau / std::sqrt(g / a), &Sample::height) / (2 * a);
-    fmt::print("height tau = {:.2f}: experiment H = {:.2f}, ISPH {:.3f}, error {:+.3f} ({:+.1f} %)\n", tau, H,
-               sim, sim - H, 100 * (sim - H) / H);
+    fmt::print(
+        "height tau = {:.2f}: experiment H = {:.2f}, ISPH {:.3f}, error {:+.3f} ({:+.1f} %)\n", tau,
+        H, sim, sim - H, 100 * (sim - H) / H);
     cmp << "height," << tau << "," << H << "," << sim << "," << sim - H << "\n";
     worst_height = std::max(worst_height, std::abs(sim - H));
   }
-  fmt::print("worst front error {:.1f} % (1.5 <= T <= 3.3), worst height error {:.3f} of the initial height\n",
+  fmt::print("worst front error {:.1f} % (1.5 <= T <= 3.3), worst height error {:.3f} of the "
+             "initial height\n",
              100 * worst_front, worst_height);
   EXPECT_LT(worst_front, 0.05);
   EXPECT_LT(worst_height, 0.05);

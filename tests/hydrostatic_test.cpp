@@ -8,19 +8,21 @@
 namespace {
 
 struct Hydrostatic {
-  double bottom_pressure_error;  ///< |p(0) - rho g H| / (rho g H), p(0) from a fit of p(y)
-  double slope_error;            ///< |dp/dy + rho g| / (rho g)
-  double max_speed_ratio;        ///< max |v| / sqrt(g H)
-  double lowest_fluid_y;         ///< lowest fluid particle / dx (>= 0: none in the floor)
-  int outside;                   ///< fluid particles outside the tank
+  double bottom_pressure_error; ///< |p(0) - rho g H| / (rho g H), p(0) from a fit of p(y)
+  double slope_error;           ///< |dp/dy + rho g| / (rho g)
+  double max_speed_ratio;       ///< max |v| / sqrt(g H)
+  double lowest_fluid_y;        ///< lowest fluid particle / dx (>= 0: none in the floor)
+  int outside;                  ///< fluid particles outside the tank
 };
 
 template <int D>
 Hydrostatic run_tank(double H, double width, double dx, double end, const std::string& solver) {
   const double g = 9.81;
   const std::string lo = D == 2 ? "[0, 0]" : "[0, 0, 0]";
-  const std::string inner_hi = D == 2 ? fmt::format("[{}, {}]", width, 1.5 * H) : fmt::format("[{}, {}, {}]", width, width, 1.5 * H);
-  const std::string water_hi = D == 2 ? fmt::format("[{}, {}]", width, H) : fmt::format("[{}, {}, {}]", width, width, H);
+  const std::string inner_hi = D == 2 ? fmt::format("[{}, {}]", width, 1.5 * H)
+                                      : fmt::format("[{}, {}, {}]", width, width, 1.5 * H);
+  const std::string water_hi =
+      D == 2 ? fmt::format("[{}, {}]", width, H) : fmt::format("[{}, {}, {}]", width, width, H);
   const auto yaml = fmt::format(R"(
 dimension: {}
 dx: {}
@@ -29,7 +31,8 @@ bodies:
   - {{kind: water, box: {{lo: {}, hi: {}}}}}
 time: {{end: {}, output_interval: 1}}
 pressure: {{solver: {}}}
-)", D, dx, lo, inner_hi, lo, water_hi, end, solver);
+)",
+                                D, dx, lo, inner_hi, lo, water_hi, end, solver);
   auto sim = testing_support::make_simulation<D>(yaml);
   testing_support::run_until(*sim, end);
   const auto& P = sim->particles();
@@ -58,10 +61,11 @@ pressure: {{solver: {}}}
 }
 
 void report(const char* name, const Hydrostatic& r) {
-  fmt::print("{}: bottom pressure error {:.3f} %, slope error {:.3f} %, max |v| / sqrt(gH) = {:.2e}, "
-             "lowest particle at {:.3f} dx, outside {}\n",
-             name, 100 * r.bottom_pressure_error, 100 * r.slope_error, r.max_speed_ratio, r.lowest_fluid_y,
-             r.outside);
+  fmt::print(
+      "{}: bottom pressure error {:.3f} %, slope error {:.3f} %, max |v| / sqrt(gH) = {:.2e}, "
+      "lowest particle at {:.3f} dx, outside {}\n",
+      name, 100 * r.bottom_pressure_error, 100 * r.slope_error, r.max_speed_ratio, r.lowest_fluid_y,
+      r.outside);
   EXPECT_LT(r.bottom_pressure_error, 0.02);
   EXPECT_LT(r.slope_error, 0.02);
   EXPECT_LT(r.max_speed_ratio, 0.01);
@@ -69,8 +73,14 @@ void report(const char* name, const Hydrostatic& r) {
   EXPECT_EQ(r.outside, 0);
 }
 
-TEST(Hydrostatic, Tank2D) { report("2D tank", run_tank<2>(0.5, 0.5, 0.01, 2.0, "cg")); }
-TEST(Hydrostatic, Tank2DCholmod) { report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod")); }
-TEST(HydrostaticValidation, Tank3DCoarse) { report("3D tank", run_tank<3>(0.3, 0.3, 0.02, 1.0, "cg")); }
+TEST(Hydrostatic, Tank2D) {
+  report("2D tank", run_tank<2>(0.5, 0.5, 0.01, 2.0, "cg"));
+}
+TEST(Hydrostatic, Tank2DCholmod) {
+  report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod"));
+}
+TEST(HydrostaticValidation, Tank3DCoarse) {
+  report("3D tank", run_tank<3>(0.3, 0.3, 0.02, 1.0, "cg"));
+}
 
 } // namespace

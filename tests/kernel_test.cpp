@@ -26,7 +26,8 @@ class KernelCase : public ::testing::TestWithParam<std::tuple<KernelType, int>> 
 
 TEST_P(KernelCase, IntegratesToOne) {
   const auto [type, dim] = GetParam();
-  for (double h : {0.01, 1.0, 3.7}) EXPECT_NEAR(integral(Kernel(type, dim, h)), 1.0, 1e-7) << "h = " << h;
+  for (double h : {0.01, 1.0, 3.7})
+    EXPECT_NEAR(integral(Kernel(type, dim, h)), 1.0, 1e-7) << "h = " << h;
 }
 
 TEST_P(KernelCase, DerivativeMatchesFiniteDifference) {
@@ -46,7 +47,8 @@ TEST_P(KernelCase, DerivativeMatchesFiniteDifference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, KernelCase,
-                         ::testing::Combine(::testing::Values(KernelType::Quintic, KernelType::WendlandC2),
+                         ::testing::Combine(::testing::Values(KernelType::Quintic,
+                                                              KernelType::WendlandC2),
                                             ::testing::Values(2, 3)));
 
 TEST(Kernel, Quintic3DConstantIsOneOver120Pi) {

@@ -19,7 +19,8 @@ void compare_with_brute_force(std::array<bool, D> periodic, double radius, int n
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<isph::Vec<D>> x(n);
   for (auto& p : x)
-    for (int a = 0; a < D; ++a) p[a] = dom.lo[a] + u(rng) * (dom.hi[a] - dom.lo[a]);
+    for (int a = 0; a < D; ++a)
+      p[a] = dom.lo[a] + u(rng) * (dom.hi[a] - dom.lo[a]);
   isph::NeighbourList<D> nl;
   nl.build(x, dom, radius);
   std::size_t pairs = 0;
@@ -34,24 +35,38 @@ void compare_with_brute_force(std::array<bool, D> periodic, double radius, int n
   EXPECT_GT(pairs, static_cast<std::size_t>(n)); // the test exercised real neighbourhoods
 }
 
-TEST(Neighbours, MatchesBruteForce2D) { compare_with_brute_force<2>({false, false}, 0.08, 2000, 1); }
-TEST(Neighbours, MatchesBruteForce2DPeriodicX) { compare_with_brute_force<2>({true, false}, 0.08, 2000, 2); }
-TEST(Neighbours, MatchesBruteForce2DPeriodicBoth) { compare_with_brute_force<2>({true, true}, 0.11, 1500, 3); }
-TEST(Neighbours, MatchesBruteForce3D) { compare_with_brute_force<3>({false, false, false}, 0.15, 1500, 4); }
-TEST(Neighbours, MatchesBruteForce3DPeriodicXZ) { compare_with_brute_force<3>({true, false, true}, 0.15, 1500, 5); }
+TEST(Neighbours, MatchesBruteForce2D) {
+  compare_with_brute_force<2>({false, false}, 0.08, 2000, 1);
+}
+TEST(Neighbours, MatchesBruteForce2DPeriodicX) {
+  compare_with_brute_force<2>({true, false}, 0.08, 2000, 2);
+}
+TEST(Neighbours, MatchesBruteForce2DPeriodicBoth) {
+  compare_with_brute_force<2>({true, true}, 0.11, 1500, 3);
+}
+TEST(Neighbours, MatchesBruteForce3D) {
+  compare_with_brute_force<3>({false, false, false}, 0.15, 1500, 4);
+}
+TEST(Neighbours, MatchesBruteForce3DPeriodicXZ) {
+  compare_with_brute_force<3>({true, false, true}, 0.15, 1500, 5);
+}
 // A radius larger than a third of a periodic axis: fewer than three cells along it.
-TEST(Neighbours, MatchesBruteForceCoarsePeriodicGrid) { compare_with_brute_force<2>({true, true}, 0.4, 400, 6); }
+TEST(Neighbours, MatchesBruteForceCoarsePeriodicGrid) {
+  compare_with_brute_force<2>({true, true}, 0.4, 400, 6);
+}
 
 TEST(Neighbours, MortonOrderIsAPermutationAndGroupsCells) {
   std::mt19937 rng(9);
   isph::Domain<2> dom;
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<isph::Vec<2>> x(5000);
-  for (auto& p : x) p = isph::Vec<2>(u(rng), u(rng));
+  for (auto& p : x)
+    p = isph::Vec<2>(u(rng), u(rng));
   const auto order = isph::NeighbourList<2>::morton_order(x, dom, 0.05);
   std::vector<std::uint32_t> sorted(order);
   std::sort(sorted.begin(), sorted.end());
-  for (std::uint32_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], k);
+  for (std::uint32_t k = 0; k < sorted.size(); ++k)
+    ASSERT_EQ(sorted[k], k);
   // Consecutive particles along the curve are close on average (locality), unlike random order.
   double along = 0.0, random = 0.0;
   for (std::size_t k = 1; k < x.size(); ++k) {

@@ -36,18 +36,21 @@ struct Lattice {
   isph::SphContext<D> ctx() { return {P, nl, kernel, domain}; }
   bool interior(std::size_t i) const {
     for (int a = 0; a < D; ++a)
-      if (P.x[i][a] < kernel.support() + dx || P.x[i][a] > 1.0 - kernel.support() - dx) return false;
+      if (P.x[i][a] < kernel.support() + dx || P.x[i][a] > 1.0 - kernel.support() - dx)
+        return false;
     return true;
   }
 };
 
 template <int D>
-void check_operators(isph::KernelType type, double h_over_dx, double dx, double tol_grad, double tol_lap) {
+void check_operators(isph::KernelType type, double h_over_dx, double dx, double tol_grad,
+                     double tol_lap) {
   Lattice<D> L(dx, h_over_dx, type);
   auto c = L.ctx();
   std::vector<double> lin(L.P.size()), quad(L.P.size());
   isph::Vec<D> g;
-  for (int a = 0; a < D; ++a) g[a] = 1.0 + a;
+  for (int a = 0; a < D; ++a)
+    g[a] = 1.0 + a;
   for (std::size_t i = 0; i < L.P.size(); ++i) {
     lin[i] = 3.0 + g.dot(L.P.x[i]);
     quad[i] = L.P.x[i].squaredNorm(); // Laplacian 2 D
@@ -68,12 +71,20 @@ void check_operators(isph::KernelType type, double h_over_dx, double dx, double 
   EXPECT_GT(checked, 10);
 }
 
-TEST(Operators, Quintic2D) { check_operators<2>(isph::KernelType::Quintic, 1.0, 0.02, 1e-3, 1e-2); }
-TEST(Operators, Quintic2DLargerH) { check_operators<2>(isph::KernelType::Quintic, 1.3, 0.02, 1e-3, 1e-2); }
+TEST(Operators, Quintic2D) {
+  check_operators<2>(isph::KernelType::Quintic, 1.0, 0.02, 1e-3, 1e-2);
+}
+TEST(Operators, Quintic2DLargerH) {
+  check_operators<2>(isph::KernelType::Quintic, 1.3, 0.02, 1e-3, 1e-2);
+}
 // Wendland C2 needs a wider support than the quintic for the same lattice accuracy (h = 2 dx).
-TEST(Operators, Wendland2D) { check_operators<2>(isph::KernelType::WendlandC2, 2.0, 0.02, 1e-2, 3e-2); }
+TEST(Operators, Wendland2D) {
+  check_operators<2>(isph::KernelType::WendlandC2, 2.0, 0.02, 1e-2, 3e-2);
+}
 // In 3D at h = dx the lattice sum of r (x) grad W is 1 within 1.0e-3 (measured), hence 2e-3.
-TEST(Operators, Quintic3D) { check_operators<3>(isph::KernelType::Quintic, 1.0, 0.0625, 2e-3, 1e-2); }
+TEST(Operators, Quintic3D) {
+  check_operators<3>(isph::KernelType::Quintic, 1.0, 0.0625, 2e-3, 1e-2);
+}
 
 // Divergence of a linear velocity field and the symmetric pressure acceleration of a linear
 // pressure (which equals grad p / rho in a full support).
@@ -84,7 +95,7 @@ TEST(Operators, DivergenceAndPressureAcceleration2D) {
   std::vector<double> p(L.P.size());
   for (std::size_t i = 0; i < L.P.size(); ++i) {
     v[i] = isph::Vec<2>(2.0 * L.P.x[i][0] + L.P.x[i][1], -0.5 * L.P.x[i][1]); // div = 1.5
-    p[i] = 1000.0 * 9.81 * (1.0 - L.P.x[i][1]);                              // hydrostatic
+    p[i] = 1000.0 * 9.81 * (1.0 - L.P.x[i][1]);                               // hydrostatic
   }
   for (std::size_t i = 0; i < L.P.size(); ++i) {
     if (!L.interior(i)) continue;
@@ -101,11 +112,13 @@ TEST(Operators, JitteredLatticeGradient) {
   Lattice<2> L(0.02, 1.3, isph::KernelType::Quintic, 0.1);
   auto c = L.ctx();
   std::vector<double> lin(L.P.size());
-  for (std::size_t i = 0; i < L.P.size(); ++i) lin[i] = L.P.x[i][0] - 2.0 * L.P.x[i][1];
+  for (std::size_t i = 0; i < L.P.size(); ++i)
+    lin[i] = L.P.x[i][0] - 2.0 * L.P.x[i][1];
   double worst = 0.0;
   for (std::size_t i = 0; i < L.P.size(); ++i)
     if (L.interior(i))
-      worst = std::max(worst, (isph::gradient(c, lin, i) - isph::Vec<2>(1.0, -2.0)).norm() / std::sqrt(5.0));
+      worst = std::max(worst, (isph::gradient(c, lin, i) - isph::Vec<2>(1.0, -2.0)).norm() /
+                                  std::sqrt(5.0));
   EXPECT_LT(worst, 0.1);
 }
 

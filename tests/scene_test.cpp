@@ -55,7 +55,8 @@ TEST(Scene, ImpossibleValuesRejected) {
 }
 
 TEST(Scene, OverridesApplyAndAreNamed) {
-  auto s = scene::parse_scene(good, "s.yaml", {"time.end=2", "bodies.1.velocity=[1, 0]", "pressure.solver=cholmod"});
+  auto s = scene::parse_scene(
+      good, "s.yaml", {"time.end=2", "bodies.1.velocity=[1, 0]", "pressure.solver=cholmod"});
   EXPECT_DOUBLE_EQ(s.config.time.end, 2.0);
   EXPECT_DOUBLE_EQ(s.bodies[1].velocity[0], 1.0);
   EXPECT_EQ(s.config.pressure.solver, isph::LinearSolver::Cholmod);
@@ -67,13 +68,15 @@ TEST(Scene, SeedingTilesWithoutOverlap) {
   auto s = scene::parse_scene(good, "s.yaml");
   auto P = scene::seed_particles<2>(s);
   std::size_t water = 0, wall = 0;
-  for (auto ph : P.phase) (ph == isph::Phase::Water ? water : wall)++;
+  for (auto ph : P.phase)
+    (ph == isph::Phase::Water ? water : wall)++;
   EXPECT_EQ(water, 20u * 20u); // 0.2 x 0.2 at dx = 0.01
   // Three wall layers cover the quintic's support 3h = 3 dx: (50 + 6) x 3 floor + 2 x 3 x 30 sides.
   EXPECT_EQ(wall, 56u * 3u + 2u * 3u * 30u);
   double closest = 1e9;
   for (std::size_t i = 0; i < P.size(); ++i)
-    for (std::size_t j = i + 1; j < P.size(); ++j) closest = std::min(closest, (P.x[i] - P.x[j]).norm());
+    for (std::size_t j = i + 1; j < P.size(); ++j)
+      closest = std::min(closest, (P.x[i] - P.x[j]).norm());
   EXPECT_NEAR(closest, 0.01, 1e-12);
 }
 

@@ -13,8 +13,8 @@
 namespace testing_support {
 
 template <int D>
-std::unique_ptr<isph::Simulation<D>> make_simulation(const std::string& yaml,
-                                                     const std::vector<std::string>& overrides = {}) {
+std::unique_ptr<isph::Simulation<D>>
+make_simulation(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
   auto sc = scene::parse_scene(yaml, "test-scene", overrides);
   auto p = scene::seed_particles<D>(sc);
   return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));

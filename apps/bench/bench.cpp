@@ -47,7 +47,8 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   auto P = scene::seed_particles<D>(sc);
   isph::Simulation<D> sim(sc.config, std::move(P));
   std::size_t water = 0;
-  for (auto ph : sim.particles().phase) water += ph == isph::Phase::Water;
+  for (auto ph : sim.particles().phase)
+    water += ph == isph::Phase::Water;
   double nb = 0, as = 0, so = 0, rest = 0, wall = 0;
   long iters = 0, count = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -65,10 +66,11 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   const double n = static_cast<double>(sim.particles().size());
-  fmt::print("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3g} | {:.0f} | {} | {:.3g} s | {:.0f} |\n", name,
-             omp_get_max_threads(), water, sim.particles().size(), 1e3 * wall / count, 1e3 * nb / count,
-             1e3 * as / count, 1e3 * so / count, 1e3 * rest / count, n * count / total,
-             double(iters) / count, count, sim.time(), ru.ru_maxrss / 1024.0);
+  fmt::print("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3g} | {:.0f} | "
+             "{} | {:.3g} s | {:.0f} |\n",
+             name, omp_get_max_threads(), water, sim.particles().size(), 1e3 * wall / count,
+             1e3 * nb / count, 1e3 * as / count, 1e3 * so / count, 1e3 * rest / count,
+             n * count / total, double(iters) / count, count, sim.time(), ru.ru_maxrss / 1024.0);
   std::fflush(stdout);
 }
 
@@ -84,18 +86,24 @@ int main(int argc, char** argv) {
   cli.add_option("--steps", steps, "Steps per case")->capture_default_str();
   cli.add_option("--time", sim_time, "Simulated time per case instead of --steps [s]");
   cli.add_option("--threads", threads, "OpenMP threads");
-  cli.add_option("--solver", solver, "PPE solver: cg, bicgstab, cholmod, umfpack")->capture_default_str();
+  cli.add_option("--solver", solver, "PPE solver: cg, bicgstab, cholmod, umfpack")
+      ->capture_default_str();
   CLI11_PARSE(cli, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
-  fmt::print("| case | threads | water | particles | ms/step | neighbours | PPE assembly | PPE solve | rest | "
+  fmt::print("| case | threads | water | particles | ms/step | neighbours | PPE assembly | PPE "
+             "solve | rest | "
              "particle-steps/s | PPE it/step | steps | simulated | peak MB |\n"
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   try {
     for (const auto& c : cases) {
-      if (c == "2d-20k") bench<2>(c, dam_break_scene(2, 20000, solver), steps, sim_time);
-      else if (c == "2d-50k") bench<2>(c, dam_break_scene(2, 50000, solver), steps, sim_time);
-      else if (c == "2d-400k") bench<2>(c, dam_break_scene(2, 400000, solver), steps, sim_time);
-      else if (c == "3d-200k") bench<3>(c, dam_break_scene(3, 200000, solver), steps, sim_time);
+      if (c == "2d-20k")
+        bench<2>(c, dam_break_scene(2, 20000, solver), steps, sim_time);
+      else if (c == "2d-50k")
+        bench<2>(c, dam_break_scene(2, 50000, solver), steps, sim_time);
+      else if (c == "2d-400k")
+        bench<2>(c, dam_break_scene(2, 400000, solver), steps, sim_time);
+      else if (c == "3d-200k")
+        bench<3>(c, dam_break_scene(3, 200000, solver), steps, sim_time);
       else {
         fmt::print(stderr, "isph-bench: unknown case '{}'\n", c);
         return 2;

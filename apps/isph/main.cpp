@@ -8,12 +8,15 @@ int main(int argc, char** argv) {
   cli.require_subcommand(1);
 
   app::RunOptions run;
-  auto* r = cli.add_subcommand("run", "Run a scene and write particles.h5, particles.xmf, diagnostics.csv");
+  auto* r = cli.add_subcommand(
+      "run", "Run a scene and write particles.h5, particles.xmf, diagnostics.csv");
   r->add_option("scene", run.scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   r->add_option("--out", run.out, "Output directory (default runs/<scene name>)");
-  r->add_option("--end-time", run.end_time, "Simulated end time [s], overrides time.end")->check(CLI::PositiveNumber);
+  r->add_option("--end-time", run.end_time, "Simulated end time [s], overrides time.end")
+      ->check(CLI::PositiveNumber);
   r->add_option("--set", run.overrides, "Override a scene value: key.path=value (repeatable)");
-  r->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  r->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
   r->add_flag("--quiet", run.quiet, "No progress output");
 
   try {

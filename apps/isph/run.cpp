@@ -35,11 +35,14 @@ public:
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = (s.step - last_step_) / std::max(since, 1e-9);
     const double eta = s.time > 0 ? elapsed * (end_ - s.time) / s.time : -1;
-    const auto line = fmt::format("t = {:.4f} / {:.4g} s  step {}  dt {:.2e} s  {:.1f} steps/s  "
-                                  "PPE {} it  ETA {}",
-                                  s.time, end_, s.step, s.dt, rate, s.ppe.iterations, clock_text(eta));
-    if (tty_) fmt::print(stderr, "\r{:<100}", line);
-    else fmt::print(stderr, "{}\n", line);
+    const auto line =
+        fmt::format("t = {:.4f} / {:.4g} s  step {}  dt {:.2e} s  {:.1f} steps/s  "
+                    "PPE {} it  ETA {}",
+                    s.time, end_, s.step, s.dt, rate, s.ppe.iterations, clock_text(eta));
+    if (tty_)
+      fmt::print(stderr, "\r{:<100}", line);
+    else
+      fmt::print(stderr, "{}\n", line);
     last_ = now;
     last_step_ = s.step;
   }
@@ -62,14 +65,16 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
   fs::create_directories(out);
   {
     std::ofstream f(out / "scene.yaml");
-    f << "# scene as run (overrides applied), from " << sc.file.string() << "\n" << sc.resolved_yaml;
+    f << "# scene as run (overrides applied), from " << sc.file.string() << "\n"
+      << sc.resolved_yaml;
   }
   isph::FrameWriter frames(out);
   isph::DiagnosticsLog diag(out / "diagnostics.csv");
   frames.write(sim.particles(), 0.0);
   if (!quiet)
-    fmt::print(stderr, "isph: {}D, {} particles, dx = {} m, h = {} m, end {} s, {} threads -> {}\n", D,
-               sim.particles().size(), cfg.dx, cfg.h(), cfg.time.end, omp_get_max_threads(), out.string());
+    fmt::print(stderr, "isph: {}D, {} particles, dx = {} m, h = {} m, end {} s, {} threads -> {}\n",
+               D, sim.particles().size(), cfg.dx, cfg.h(), cfg.time.end, omp_get_max_threads(),
+               out.string());
   Progress progress(cfg.time.end, quiet);
   const double end = cfg.time.end, interval = cfg.time.output_interval;
   long frame = 1;
@@ -91,14 +96,16 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
     progress.done();
     diag.flush();
     std::ofstream(out / "blowup.txt") << e.what() << "\n";
-    fmt::print(stderr, "isph: run stopped: {}\nisph: the last good frame (t = {:.6g} s) is kept in {}\n",
+    fmt::print(stderr,
+               "isph: run stopped: {}\nisph: the last good frame (t = {:.6g} s) is kept in {}\n",
                e.what(), (frames.frames() - 1) * interval, out.string());
     return BlowUpCode;
   }
   progress.update(s, true);
   progress.done();
   if (!quiet)
-    fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall\n", sim.steps(), frames.frames(),
+    fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall\n", sim.steps(),
+               frames.frames(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return Ok;
 }

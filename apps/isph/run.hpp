@@ -12,10 +12,10 @@ enum ExitCode : int { Ok = 0, RuntimeFailure = 1, InputError = 2, BlowUpCode = 3
 
 struct RunOptions {
   std::filesystem::path scene;
-  std::filesystem::path out;            ///< empty: runs/<scene name>
-  std::vector<std::string> overrides;   ///< --set key.path=value
-  double end_time = -1.0;               ///< --end-time, < 0: the scene's
-  int threads = 0;                      ///< 0: OpenMP default
+  std::filesystem::path out;          ///< empty: runs/<scene name>
+  std::vector<std::string> overrides; ///< --set key.path=value
+  double end_time = -1.0;             ///< --end-time, < 0: the scene's
+  int threads = 0;                    ///< 0: OpenMP default
   bool quiet = false;
 };
 

@@ -18,22 +18,26 @@ public:
   Reader(std::string file, std::set<std::string> overridden)
       : file_(std::move(file)), overridden_(std::move(overridden)) {}
 
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                         const std::string& why) const {
     std::string where = file_;
-    if (overridden_.count(key)) where = fmt::format("--set {}", key);
+    if (overridden_.count(key))
+      where = fmt::format("--set {}", key);
     else if (n.IsDefined() && n.Mark().line >= 0)
       where = fmt::format("{}:{}:{}", file_, n.Mark().line + 1, n.Mark().column + 1);
     throw SceneError(fmt::format("{}: key '{}': {}", where, key, why));
   }
 
   /// Fails on any key of map `n` (at path `path`) not in `allowed`.
-  void keys(const YAML::Node& n, const std::string& path, std::initializer_list<const char*> allowed) const {
+  void keys(const YAML::Node& n, const std::string& path,
+            std::initializer_list<const char*> allowed) const {
     if (!n.IsMap()) fail(n, path, "expected a mapping of keys to values");
     for (const auto& kv : n) {
       const auto k = kv.first.as<std::string>();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
         std::string list;
-        for (const char* a : allowed) list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
+        for (const char* a : allowed)
+          list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
         fail(kv.first, join(path, k), fmt::format("unknown key (allowed here: {})", list));
       }
     }
@@ -93,7 +97,8 @@ public:
     if (!n.IsSequence() || static_cast<int>(n.size()) != dim)
       fail(n, key, fmt::format("expected a list of {} numbers", dim));
     std::array<double, 3> v{0, 0, 0};
-    for (int a = 0; a < dim; ++a) v[a] = number(n[a], fmt::format("{}.{}", key, a));
+    for (int a = 0; a < dim; ++a)
+      v[a] = number(n[a], fmt::format("{}.{}", key, a));
     return v;
   }
 
@@ -102,7 +107,8 @@ public:
     if (!n["lo"] || !n["hi"]) fail(n, key, "a box needs both lo and hi");
     geom::Box b{vec(n["lo"], key + ".lo", dim), vec(n["hi"], key + ".hi", dim)};
     for (int a = 0; a < dim; ++a)
-      if (!(b.hi[a] > b.lo[a])) fail(n["hi"], key + ".hi", fmt::format("hi must exceed lo along axis {}", a));
+      if (!(b.hi[a] > b.lo[a]))
+        fail(n["hi"], key + ".hi", fmt::format("hi must exceed lo along axis {}", a));
     return b;
   }
 
@@ -125,7 +131,8 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
   }
   std::vector<std::string> parts;
   std::stringstream ss(path);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  for (std::string p; std::getline(ss, p, '.');)
+    parts.push_back(p);
   // yaml-cpp nodes are handles: descend by reassigning a handle from a fresh lookup each time.
   std::vector<YAML::Node> chain{root};
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
@@ -133,7 +140,8 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
     const auto& p = parts[k];
     if (cur.IsSequence()) {
       const auto idx = std::stoul(p);
-      if (idx >= cur.size()) throw SceneError(fmt::format("--set {}: no item {} in '{}'", path, p, p));
+      if (idx >= cur.size())
+        throw SceneError(fmt::format("--set {}: no item {} in '{}'", path, p, p));
       chain.push_back(cur[idx]);
     } else {
       if (!cur[p]) cur[p] = YAML::Node(YAML::NodeType::Map);
@@ -164,14 +172,16 @@ isph::Preconditioner preconditioner_of(const std::string& s) {
   return isph::Preconditioner::IncompleteLU;
 }
 
-Scene read(const YAML::Node& root, const std::string& name, const std::set<std::string>& overridden) {
+Scene read(const YAML::Node& root, const std::string& name,
+           const std::set<std::string>& overridden) {
   const Reader r(name, overridden);
   Scene s;
   s.file = name;
   auto& c = s.config;
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
-  r.keys(root, "", {"dimension", "dx", "h_over_dx", "kernel", "gravity", "domain", "materials",
-                    "bodies", "time", "pressure", "turbulence", "neighbours"});
+  r.keys(root, "",
+         {"dimension", "dx", "h_over_dx", "kernel", "gravity", "domain", "materials", "bodies",
+          "time", "pressure", "turbulence", "neighbours"});
   if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
   r.integer(root, "", "dimension", c.dim);
   if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
@@ -180,10 +190,14 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (!(c.dx > 0)) r.fail(root["dx"], "dx", "must be positive");
   r.number(root, "", "h_over_dx", c.h_over_dx);
   if (const auto k = root["kernel"])
-    c.kernel = r.word(k, "kernel", {"quintic", "wendland"}) == "quintic" ? isph::KernelType::Quintic
-                                                                        : isph::KernelType::WendlandC2;
-  if (const auto g = root["gravity"]) c.gravity = r.vec(g, "gravity", c.dim);
-  else c.gravity = c.dim == 2 ? std::array<double, 3>{0, -9.81, 0} : std::array<double, 3>{0, 0, -9.81};
+    c.kernel = r.word(k, "kernel", {"quintic", "wendland"}) == "quintic"
+                   ? isph::KernelType::Quintic
+                   : isph::KernelType::WendlandC2;
+  if (const auto g = root["gravity"])
+    c.gravity = r.vec(g, "gravity", c.dim);
+  else
+    c.gravity =
+        c.dim == 2 ? std::array<double, 3>{0, -9.81, 0} : std::array<double, 3>{0, 0, -9.81};
 
   if (const auto d = root["domain"]) {
     r.keys(d, "domain", {"lo", "hi", "periodic"});
@@ -206,7 +220,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
           r.fail(p[a], "domain.periodic", "expected true or false");
         }
       }
-      if (!s.domain_given && std::any_of(c.periodic.begin(), c.periodic.end(), [](bool b) { return b; }))
+      if (!s.domain_given &&
+          std::any_of(c.periodic.begin(), c.periodic.end(), [](bool b) { return b; }))
         r.fail(d, "domain", "a periodic domain needs lo and hi");
     }
   }
@@ -217,8 +232,10 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       r.keys(w, "materials.water", {"density", "viscosity"});
       r.number(w, "materials.water", "density", c.water.density);
       r.number(w, "materials.water", "viscosity", c.water.viscosity);
-      if (!(c.water.density > 0)) r.fail(w["density"], "materials.water.density", "must be positive");
-      if (!(c.water.viscosity >= 0)) r.fail(w["viscosity"], "materials.water.viscosity", "must not be negative");
+      if (!(c.water.density > 0))
+        r.fail(w["density"], "materials.water.density", "must be positive");
+      if (!(c.water.viscosity >= 0))
+        r.fail(w["viscosity"], "materials.water.viscosity", "must not be negative");
     }
   }
 
@@ -235,15 +252,21 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   }
   if (const auto t = root["pressure"]) {
     const std::string p = "pressure";
-    r.keys(t, p, {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold", "gradient", "clamp_negative"});
+    r.keys(t, p,
+           {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold",
+            "gradient", "clamp_negative"});
     r.boolean(t, p, "clamp_negative", c.pressure.clamp_negative);
     if (t["gradient"])
-      c.pressure.gradient = r.word(t["gradient"], "pressure.gradient", {"corrected", "symmetric"}) == "corrected"
-                                ? isph::PressureGradient::Corrected
-                                : isph::PressureGradient::Symmetric;
-    if (t["solver"]) c.pressure.solver = solver_of(r.word(t["solver"], "pressure.solver", {"cg", "bicgstab", "cholmod", "umfpack"}));
+      c.pressure.gradient =
+          r.word(t["gradient"], "pressure.gradient", {"corrected", "symmetric"}) == "corrected"
+              ? isph::PressureGradient::Corrected
+              : isph::PressureGradient::Symmetric;
+    if (t["solver"])
+      c.pressure.solver = solver_of(
+          r.word(t["solver"], "pressure.solver", {"cg", "bicgstab", "cholmod", "umfpack"}));
     if (t["preconditioner"])
-      c.pressure.preconditioner = preconditioner_of(r.word(t["preconditioner"], "pressure.preconditioner", {"jacobi", "ic", "ilu"}));
+      c.pressure.preconditioner = preconditioner_of(
+          r.word(t["preconditioner"], "pressure.preconditioner", {"jacobi", "ic", "ilu"}));
     r.number(t, p, "tolerance", c.pressure.tolerance);
     r.integer(t, p, "max_iterations", c.pressure.max_iterations);
     r.number(t, p, "gamma", c.pressure.gamma);
@@ -274,21 +297,27 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     body.name = b["name"] ? b["name"].as<std::string>() : fmt::format("body{}", k);
     if (!b["kind"]) r.fail(b, path + ".kind", "missing (water, wall or container)");
     const auto kind = r.word(b["kind"], path + ".kind", {"water", "wall", "container"});
-    body.kind = kind == "water" ? Body::Kind::Water : kind == "wall" ? Body::Kind::Wall : Body::Kind::Container;
+    body.kind = kind == "water"  ? Body::Kind::Water
+                : kind == "wall" ? Body::Kind::Wall
+                                 : Body::Kind::Container;
     const char* box_key = body.kind == Body::Kind::Container ? "inner" : "box";
-    if (!b[box_key]) r.fail(b, path + "." + box_key, fmt::format("missing: a {} needs '{}'", kind, box_key));
+    if (!b[box_key])
+      r.fail(b, path + "." + box_key, fmt::format("missing: a {} needs '{}'", kind, box_key));
     body.box = r.box(b[box_key], path + "." + box_key, c.dim);
     if (b["velocity"]) {
-      if (body.kind != Body::Kind::Water) r.fail(b["velocity"], path + ".velocity", "only water bodies move");
+      if (body.kind != Body::Kind::Water)
+        r.fail(b["velocity"], path + ".velocity", "only water bodies move");
       body.velocity = r.vec(b["velocity"], path + ".velocity", c.dim);
     }
     if (b["open_top"]) {
-      if (body.kind != Body::Kind::Container) r.fail(b["open_top"], path + ".open_top", "only containers have a top");
+      if (body.kind != Body::Kind::Container)
+        r.fail(b["open_top"], path + ".open_top", "only containers have a top");
       r.boolean(b, path, "open_top", body.open_top);
     }
     s.bodies.push_back(body);
   }
-  if (std::none_of(s.bodies.begin(), s.bodies.end(), [](const Body& b) { return b.kind == Body::Kind::Water; }))
+  if (std::none_of(s.bodies.begin(), s.bodies.end(),
+                   [](const Body& b) { return b.kind == Body::Kind::Water; }))
     r.fail(bodies, "bodies", "no body of kind water");
   try {
     isph::validate(c);
@@ -303,22 +332,27 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
 
 } // namespace
 
-Scene parse_scene(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+Scene parse_scene(const std::string& text, const std::string& name,
+                  const std::vector<std::string>& overrides) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw SceneError(fmt::format("{}:{}:{}: not valid YAML: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+    throw SceneError(fmt::format("{}:{}:{}: not valid YAML: {}", name, e.mark.line + 1,
+                                 e.mark.column + 1, e.msg));
   }
-  if (!root.IsDefined() || root.IsNull()) throw SceneError(fmt::format("{}: the scene is empty", name));
+  if (!root.IsDefined() || root.IsNull())
+    throw SceneError(fmt::format("{}: the scene is empty", name));
   std::set<std::string> overridden;
-  for (const auto& o : overrides) overridden.insert(apply_override(root, o));
+  for (const auto& o : overrides)
+    overridden.insert(apply_override(root, o));
   return read(root, name, overridden);
 }
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
-  if (!in) throw SceneError(fmt::format("{}: cannot open the scene file (does it exist?)", file.string()));
+  if (!in)
+    throw SceneError(fmt::format("{}: cannot open the scene file (does it exist?)", file.string()));
   std::stringstream ss;
   ss << in.rdbuf();
   auto s = parse_scene(ss.str(), file.string(), overrides);
@@ -336,7 +370,8 @@ isph::Particles<D> seed_particles(Scene& s) {
   geom::LatticeOccupancy taken(dx, D);
   isph::Particles<D> P;
   const double wall_density = c.water.density;
-  auto add = [&](const std::vector<geom::Point>& pts, isph::Phase ph, const std::array<double, 3>& vel, double rho) {
+  auto add = [&](const std::vector<geom::Point>& pts, isph::Phase ph,
+                 const std::array<double, 3>& vel, double rho) {
     for (const auto& q : pts) {
       if (!taken.claim(q)) continue;
       isph::Vec<D> x, v;
@@ -349,12 +384,18 @@ isph::Particles<D> seed_particles(Scene& s) {
   };
   const std::array<double, 3> still{0, 0, 0};
   for (const auto& b : s.bodies) {
-    if (b.kind == Body::Kind::Container) add(geom::container_walls(b.box, dx, layers, D, b.open_top), isph::Phase::Wall, still, wall_density);
-    if (b.kind == Body::Kind::Wall) add(geom::lattice_fill(b.box, dx, D), isph::Phase::Wall, still, wall_density);
+    if (b.kind == Body::Kind::Container)
+      add(geom::container_walls(b.box, dx, layers, D, b.open_top), isph::Phase::Wall, still,
+          wall_density);
+    if (b.kind == Body::Kind::Wall)
+      add(geom::lattice_fill(b.box, dx, D), isph::Phase::Wall, still, wall_density);
   }
   for (const auto& b : s.bodies)
-    if (b.kind == Body::Kind::Water) add(geom::lattice_fill(b.box, dx, D), isph::Phase::Water, b.velocity, c.water.density);
-  if (P.size() == 0) throw SceneError(fmt::format("{}: the bodies hold no particles at dx = {} m", s.file.string(), dx));
+    if (b.kind == Body::Kind::Water)
+      add(geom::lattice_fill(b.box, dx, D), isph::Phase::Water, b.velocity, c.water.density);
+  if (P.size() == 0)
+    throw SceneError(
+        fmt::format("{}: the bodies hold no particles at dx = {} m", s.file.string(), dx));
 
   if (!s.domain_given) {
     // Bounding box of the particles, with a kernel support of margin, and as much room again
@@ -371,8 +412,11 @@ isph::Particles<D> seed_particles(Scene& s) {
   }
   for (std::size_t i = 0; i < P.size(); ++i) {
     bool inside = true;
-    for (int a = 0; a < D; ++a) inside = inside && P.x[i][a] >= c.domain_lo[a] && P.x[i][a] <= c.domain_hi[a];
-    if (!inside) throw SceneError(fmt::format("{}: domain: bodies reach outside the domain; enlarge domain.lo/hi", s.file.string()));
+    for (int a = 0; a < D; ++a)
+      inside = inside && P.x[i][a] >= c.domain_lo[a] && P.x[i][a] <= c.domain_hi[a];
+    if (!inside)
+      throw SceneError(fmt::format(
+          "{}: domain: bodies reach outside the domain; enlarge domain.lo/hi", s.file.string()));
   }
   return P;
 }

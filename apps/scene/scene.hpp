@@ -22,9 +22,9 @@ struct Body {
   enum class Kind { Water, Wall, Container };
   std::string name;
   Kind kind = Kind::Water;
-  geom::Box box;               ///< the filled box, or the inside of a container
+  geom::Box box; ///< the filled box, or the inside of a container
   std::array<double, 3> velocity{0, 0, 0};
-  bool open_top = true;        ///< containers only
+  bool open_top = true; ///< containers only
 };
 
 struct Scene {
@@ -32,7 +32,7 @@ struct Scene {
   isph::SimulationConfig config;
   std::vector<Body> bodies;
   bool domain_given = false;
-  std::string resolved_yaml;   ///< the scene as run, overrides applied
+  std::string resolved_yaml; ///< the scene as run, overrides applied
 };
 
 /// Reads and validates a scene. `overrides` are "key.path=value" strings (YAML values), applied

@@ -5,7 +5,9 @@ namespace geom {
 
 namespace {
 /// Index k of the lattice node (k + 1/2) dx nearest to coordinate x.
-long node_index(double x, double dx) { return std::lround(x / dx - 0.5); }
+long node_index(double x, double dx) {
+  return std::lround(x / dx - 0.5);
+}
 } // namespace
 
 std::vector<Point> lattice_fill(const Box& box, double dx, int dim) {
@@ -23,7 +25,8 @@ std::vector<Point> lattice_fill(const Box& box, double dx, int dim) {
   return out;
 }
 
-std::vector<Point> container_walls(const Box& inner, double dx, int layers, int dim, bool open_top) {
+std::vector<Point> container_walls(const Box& inner, double dx, int layers, int dim,
+                                   bool open_top) {
   const int up = dim - 1;
   const double t = layers * dx;
   Box outer = inner;
@@ -34,7 +37,8 @@ std::vector<Point> container_walls(const Box& inner, double dx, int layers, int 
   std::vector<Point> out;
   for (const Point& p : lattice_fill(outer, dx, dim)) {
     bool inside = true;
-    for (int a = 0; a < dim; ++a) inside = inside && p[a] >= inner.lo[a] && p[a] < inner.hi[a];
+    for (int a = 0; a < dim; ++a)
+      inside = inside && p[a] >= inner.lo[a] && p[a] < inner.hi[a];
     if (!inside) out.push_back(p);
   }
   return out;

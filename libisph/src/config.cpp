@@ -14,9 +14,12 @@ void validate(const SimulationConfig& c) {
   for (int a = 0; a < c.dim; ++a) {
     const double L = c.domain_hi[a] - c.domain_lo[a];
     if (!(L > 0)) fail("domain", fmt::format("hi must exceed lo along axis {}", a));
-    if (c.dx > L) fail("dx", fmt::format("{} m is larger than the domain ({} m along axis {})", c.dx, L, a));
+    if (c.dx > L)
+      fail("dx", fmt::format("{} m is larger than the domain ({} m along axis {})", c.dx, L, a));
     if (c.periodic[a] && L < 2.0 * 3.0 * c.h())
-      fail("domain.periodic", fmt::format("a periodic axis must be at least two kernel supports long ({} m)", 6.0 * c.h()));
+      fail("domain.periodic",
+           fmt::format("a periodic axis must be at least two kernel supports long ({} m)",
+                       6.0 * c.h()));
   }
   if (!(c.water.density > 0)) fail("materials.water.density", "must be positive");
   if (!(c.water.viscosity >= 0)) fail("materials.water.viscosity", "must not be negative");

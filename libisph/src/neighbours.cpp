@@ -32,13 +32,15 @@ struct CellGrid {
 
   std::size_t flat(const std::array<long, D>& c) const {
     std::size_t k = 0;
-    for (int a = D - 1; a >= 0; --a) k = k * static_cast<std::size_t>(n[a]) + c[a];
+    for (int a = D - 1; a >= 0; --a)
+      k = k * static_cast<std::size_t>(n[a]) + c[a];
     return k;
   }
 
   std::size_t cells() const {
     std::size_t k = 1;
-    for (int a = 0; a < D; ++a) k *= static_cast<std::size_t>(n[a]);
+    for (int a = 0; a < D; ++a)
+      k *= static_cast<std::size_t>(n[a]);
     return k;
   }
 };
@@ -47,15 +49,15 @@ struct CellGrid {
 std::uint64_t spread_bits(std::uint64_t v, int dims) {
   std::uint64_t r = 0;
   const int bits = dims == 2 ? 32 : 21;
-  for (int b = 0; b < bits; ++b) r |= ((v >> b) & 1ULL) << (b * dims);
+  for (int b = 0; b < bits; ++b)
+    r |= ((v >> b) & 1ULL) << (b * dims);
   return r;
 }
 
 } // namespace
 
 template <int D>
-void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain,
-                             double radius) {
+void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius) {
   const std::size_t n = x.size();
   const CellGrid<D> grid(domain, radius);
   const std::size_t ncells = grid.cells();
@@ -67,11 +69,13 @@ void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& doma
     cell_of[i] = grid.flat(grid.coords(x[i]));
     ++start[cell_of[i] + 1];
   }
-  for (std::size_t c = 0; c < ncells; ++c) start[c + 1] += start[c];
+  for (std::size_t c = 0; c < ncells; ++c)
+    start[c + 1] += start[c];
   std::vector<std::uint32_t> sorted(n);
   {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t i = 0; i < n; ++i)
+      sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
 
   const double r2 = radius * radius;
@@ -96,7 +100,8 @@ void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& doma
       const std::size_t first = local.size();
       std::array<long, D> s{};
       int total = 1;
-      for (int a = 0; a < D; ++a) total *= static_cast<int>(stencil_n[a]);
+      for (int a = 0; a < D; ++a)
+        total *= static_cast<int>(stencil_n[a]);
       for (int k = 0; k < total; ++k) {
         int rest = k;
         bool inside = true;
@@ -125,7 +130,8 @@ void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& doma
       offset_[i + 1] = local.size() - first;
     }
   }
-  for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+  for (std::size_t i = 0; i < n; ++i)
+    offset_[i + 1] += offset_[i];
   j_.resize(offset_[n]);
   std::size_t pos = 0;
   for (auto& c : chunk) {
@@ -156,12 +162,14 @@ std::vector<std::uint32_t> NeighbourList<D>::morton_order(const std::vector<Vec<
   for (std::size_t i = 0; i < x.size(); ++i) {
     const auto c = grid.coords(x[i]);
     std::uint64_t code = 0;
-    for (int a = 0; a < D; ++a) code |= spread_bits(static_cast<std::uint64_t>(c[a]), D) << a;
+    for (int a = 0; a < D; ++a)
+      code |= spread_bits(static_cast<std::uint64_t>(c[a]), D) << a;
     key[i] = {code, static_cast<std::uint32_t>(i)};
   }
   std::sort(key.begin(), key.end());
   std::vector<std::uint32_t> order(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) order[k] = key[k].second;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    order[k] = key[k].second;
   return order;
 }
 

@@ -26,7 +26,9 @@ void write_dataset(hid_t group, const char* name, hid_t type, const void* data, 
   H5Sclose(space);
 }
 
-std::string frame_name(std::size_t k) { return fmt::format("frame_{:05d}", k); }
+std::string frame_name(std::size_t k) {
+  return fmt::format("frame_{:05d}", k);
+}
 
 } // namespace
 
@@ -46,8 +48,8 @@ FrameWriter::~FrameWriter() {
 template <int D>
 void FrameWriter::write(const Particles<D>& p, double time) {
   const std::size_t n = p.size();
-  const hid_t g = H5Gcreate2(file_, frame_name(frames_.size()).c_str(), H5P_DEFAULT, H5P_DEFAULT,
-                             H5P_DEFAULT);
+  const hid_t g =
+      H5Gcreate2(file_, frame_name(frames_.size()).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) throw std::runtime_error("HDF5: cannot create frame group");
   std::vector<double> xyz(3 * n, 0.0), uvw(3 * n, 0.0);
   std::vector<int> phase(n);
@@ -76,8 +78,9 @@ void FrameWriter::write(const Particles<D>& p, double time) {
 }
 
 void FrameWriter::write_xdmf() const {
-  std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-                  "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  std::string x =
+      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (std::size_t k = 0; k < frames_.size(); ++k) {
     const auto name = frame_name(k);
     const auto n = frames_[k].count;
@@ -87,8 +90,8 @@ void FrameWriter::write_xdmf() const {
                          "Format=\"HDF\">particles.h5:/{}/{}</DataItem>",
                          dims, type, precision, name, set);
     };
-    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n", name,
-                     frames_[k].time);
+    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n",
+                     name, frames_[k].time);
     x += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" "
                      "NodesPerElement=\"1\"/>\n",
                      n);
@@ -97,8 +100,10 @@ void FrameWriter::write_xdmf() const {
     x += fmt::format("    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">{}"
                      "</Attribute>\n",
                      item("velocity", "Float", 8, 3));
-    for (auto [set, type, prec] : {std::tuple{"pressure", "Float", 8}, {"density", "Float", 8},
-                                   {"phase", "Int", 4}, {"id", "UInt", 4}})
+    for (auto [set, type, prec] : {std::tuple{"pressure", "Float", 8},
+                                   {"density", "Float", 8},
+                                   {"phase", "Int", 4},
+                                   {"id", "UInt", 4}})
       x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}"
                        "</Attribute>\n",
                        set, item(set, type, prec, 1));
@@ -131,12 +136,16 @@ DiagnosticsLog::~DiagnosticsLog() {
 }
 
 void DiagnosticsLog::row(const StepStats& s) {
-  fmt::print(f_, "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.9g},{:.4g},{:.4g},{:.4g},{:.4g},{:.4g}\n",
-             s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
-             s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
-             s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds);
+  fmt::print(
+      f_,
+      "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.9g},{:.4g},{:.4g},{:.4g},{:.4g},{:.4g}\n",
+      s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
+      s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
+      s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds);
 }
 
-void DiagnosticsLog::flush() { std::fflush(f_); }
+void DiagnosticsLog::flush() {
+  std::fflush(f_);
+}
 
 } // namespace isph

@@ -7,7 +7,8 @@ template <class T>
 void apply(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
   std::vector<T> out(field.size());
 #pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = field[order[k]];
+  for (std::size_t k = 0; k < order.size(); ++k)
+    out[k] = field[order[k]];
   field.swap(out);
 }
 } // namespace

@@ -57,8 +57,8 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
 /// The wall-row target of fluid neighbour f: the pressure rise grad p . (x_w - x_f) from f to wall
 /// particle w, with the pressure gradient the projection needs at the wall: along the normal n_w,
 /// the one that stops the flow through the wall, rho ((v*_f - v_w) . n_w) / dt; along the wall,
-/// where the flow is free, the one that balances the predictor's acceleration a*_f = (v*_f - v_f) / dt
-/// (gravity and viscosity; at rest this is the hydrostatic extrapolation of Adami et al. 2012).
+/// where the flow is free, the one that balances the predictor's acceleration a*_f = (v*_f - v_f) /
+/// dt (gravity and viscosity; at rest this is the hydrostatic extrapolation of Adami et al. 2012).
 template <int D>
 double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, const Vec<D>& n_w,
                    std::size_t w, const Pair<D>& q, double dt) {
@@ -66,7 +66,8 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, co
   const std::uint32_t f = q.j;
   const double rn = n_w.dot(q.rij);
   const Vec<D> r_tangential = q.rij - rn * n_w;
-  return P.rho0[f] * ((v_star[f] - v_star[w]).dot(n_w) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
+  return P.rho0[f] *
+         ((v_star[f] - v_star[w]).dot(n_w) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
 }
 
 template <int D>
@@ -174,7 +175,8 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
     c.for_each_wet_pair(i, [&](const Pair<D>& q) { k += couples(i, q.j); });
     row_nnz[r + 1] = k;
   }
-  for (int r = 0; r < unknowns; ++r) row_nnz[r + 1] += row_nnz[r];
+  for (int r = 0; r < unknowns; ++r)
+    row_nnz[r + 1] += row_nnz[r];
 
   I.A.resize(unknowns, unknowns);
   I.A.resizeNonZeros(row_nnz[unknowns]);
@@ -225,7 +227,8 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
   // (zero mean), which CG then keeps; the direct solvers get the pressure at its mean fixed by a
   // tiny diagonal shift. A constant in p changes no pressure gradient.
   std::size_t fixed = 0;
-  for (std::size_t i = 0; i < n; ++i) fixed += P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]);
+  for (std::size_t i = 0; i < n; ++i)
+    fixed += P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]);
   I.closed = fixed == 0 && unknowns > 0;
   I.b_scale = I.b.norm();
   if (I.closed) I.b.array() -= I.b.mean();
@@ -289,7 +292,8 @@ void PressurePoisson<D>::solve_system(PressureStats& st) {
   st.solve_seconds += seconds_since(t1);
   auto& P = *I.particles;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = I.index[i] >= 0 ? I.p[I.index[i]] : 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    P.p[i] = I.index[i] >= 0 ? I.p[I.index[i]] : 0.0;
   if (!I.closed && settings_.clamp_negative)
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.size(); ++i)

@@ -19,14 +19,16 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
     : cfg_(cfg), kernel_(cfg.kernel, D, cfg.h()), particles_(std::move(particles)),
       ppe_(cfg.pressure), lattice_sum_(lattice_kernel_sum(kernel_, cfg.dx)) {
   validate(cfg_);
-  if (cfg_.dim != D) throw ConfigError(fmt::format("simulation built for {}D, scene is {}D", D, cfg_.dim));
+  if (cfg_.dim != D)
+    throw ConfigError(fmt::format("simulation built for {}D, scene is {}D", D, cfg_.dim));
   for (int a = 0; a < D; ++a) {
     domain_.lo[a] = cfg_.domain_lo[a];
     domain_.hi[a] = cfg_.domain_hi[a];
     domain_.periodic[a] = cfg_.periodic[a];
     gravity_[a] = cfg_.gravity[a];
   }
-  for (auto& x : particles_.x) domain_.wrap(x);
+  for (auto& x : particles_.x)
+    domain_.wrap(x);
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (particles_.phase[i] == Phase::Water) particles_.mu[i] = cfg_.water.viscosity;
   update_neighbours();
@@ -137,7 +139,8 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.kinetic_energy = ke;
   s.total_mass = mass;
   s.wall_seconds = seconds_since(t0);
-  s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds - s.ppe.solve_seconds;
+  s.other_seconds =
+      s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds - s.ppe.solve_seconds;
   check_health(s);
   return s;
 }
@@ -147,30 +150,35 @@ void Simulation<D>::check_health(const StepStats& s) const {
   const auto& P = particles_;
   const auto where = [&](std::size_t i) {
     std::string pos;
-    for (int a = 0; a < D; ++a) pos += fmt::format("{}{:.4g}", a ? ", " : "", P.x[i][a]);
+    for (int a = 0; a < D; ++a)
+      pos += fmt::format("{}{:.4g}", a ? ", " : "", P.x[i][a]);
     return fmt::format("particle id {} at ({}) with |v| = {:.3g} m/s", P.id[i], pos, P.v[i].norm());
   };
   const auto context = fmt::format("step {}, t = {:.6g} s, dt = {:.3g} s", s.step, s.time, s.dt);
   if (s.dt < cfg_.time.dt_min)
-    throw BlowUp(fmt::format("{}: time step fell below time.dt_min = {:.3g} s (max |v| = {:.3g} m/s); "
-                             "the flow is becoming singular: refine dx or lower time.cfl",
-                             context, cfg_.time.dt_min, s.max_speed));
-  const bool iterative = cfg_.pressure.solver == LinearSolver::CG ||
-                         cfg_.pressure.solver == LinearSolver::BiCGSTAB;
+    throw BlowUp(
+        fmt::format("{}: time step fell below time.dt_min = {:.3g} s (max |v| = {:.3g} m/s); "
+                    "the flow is becoming singular: refine dx or lower time.cfl",
+                    context, cfg_.time.dt_min, s.max_speed));
+  const bool iterative =
+      cfg_.pressure.solver == LinearSolver::CG || cfg_.pressure.solver == LinearSolver::BiCGSTAB;
   if (!std::isfinite(s.ppe.residual) ||
       (iterative && s.ppe.residual > 10.0 * cfg_.pressure.tolerance))
-    throw BlowUp(fmt::format("{}: pressure Poisson equation not converging (relative residual {:.3g} "
-                             "after {} iterations, tolerance {:.3g}); try pressure.solver: cholmod, a "
-                             "larger pressure.max_iterations, or a smaller time.cfl",
-                             context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
+    throw BlowUp(
+        fmt::format("{}: pressure Poisson equation not converging (relative residual {:.3g} "
+                    "after {} iterations, tolerance {:.3g}); try pressure.solver: cholmod, a "
+                    "larger pressure.max_iterations, or a smaller time.cfl",
+                    context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!is_fluid(P.phase[i])) continue;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i]))
-      throw BlowUp(fmt::format("{}: NaN or Inf at {}; lower time.cfl or check the scene", context, where(i)));
+      throw BlowUp(fmt::format("{}: NaN or Inf at {}; lower time.cfl or check the scene", context,
+                               where(i)));
     if (!domain_.contains(P.x[i]))
-      throw BlowUp(fmt::format("{}: {} left the domain; enlarge `domain` or check that walls enclose "
-                               "the fluid (wall layers must cover the kernel support)",
-                               context, where(i)));
+      throw BlowUp(
+          fmt::format("{}: {} left the domain; enlarge `domain` or check that walls enclose "
+                      "the fluid (wall layers must cover the kernel support)",
+                      context, where(i)));
   }
 }
 

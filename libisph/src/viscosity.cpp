@@ -12,7 +12,8 @@ void water_viscosity(const SphContext<D>& c, const std::vector<Vec<D>>& v, const
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.phase[i] != Phase::Water) continue;
     double mu = water.viscosity;
-    if (t.enabled) mu += P.rho0[i] * delta * delta * strain_rate_magnitude<D>(velocity_gradient(c, v, i));
+    if (t.enabled)
+      mu += P.rho0[i] * delta * delta * strain_rate_magnitude<D>(velocity_gradient(c, v, i));
     P.mu[i] = mu;
   }
 }

@@ -17,9 +17,9 @@ enum class PressureGradient { Corrected, Symmetric };
 struct PressureSettings {
   LinearSolver solver = LinearSolver::CG;
   Preconditioner preconditioner = Preconditioner::Jacobi;
-  double tolerance = 1e-6;      ///< relative residual |b - A p| / |b| of the iterative solvers
-  int max_iterations = 2000;    ///< an iterative solve that reaches it without converging is a blow-up
-  double gamma = 0.02;          ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
+  double tolerance = 1e-6;   ///< relative residual |b - A p| / |b| of the iterative solvers
+  int max_iterations = 2000; ///< an iterative solve that reaches it without converging is a blow-up
+  double gamma = 0.02;       ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
   double surface_threshold = 0.9; ///< beta: free surface where sum_j V_j W_ij < beta
   PressureGradient gradient = PressureGradient::Corrected;
   /// Free-surface flows: negative pressures (which pull particles together at a surge front,
@@ -29,36 +29,37 @@ struct PressureSettings {
 
 struct TurbulenceSettings {
   bool enabled = true;
-  double cs = 0.2;              ///< Smagorinsky constant (Eq. 6)
-  double length_over_h = 3.0;   ///< filter width Delta / h; 3 = the kernel support, as in the paper
+  double cs = 0.2;            ///< Smagorinsky constant (Eq. 6)
+  double length_over_h = 3.0; ///< filter width Delta / h; 3 = the kernel support, as in the paper
 };
 
 struct TimeSettings {
-  double end = 1.0;             ///< simulated end time [s]
-  double output_interval = 0.05;///< time between output frames [s]
-  double cfl = 0.2;             ///< dt <= cfl h / max|v|
-  double viscous = 0.125;       ///< dt <= viscous rho h^2 / mu (explicit viscosity)
-  double force = 0.05;          ///< dt <= force sqrt(h / max|a|): per-step displacement by body force dt^2 a <= force^2 h (0.25, the WCSPH value, lets still water in a tank drift)
-  double dt_max = 1e-2;         ///< upper bound [s]
-  double dt_min = 1e-8;         ///< a step below it is a blow-up [s]
+  double end = 1.0;              ///< simulated end time [s]
+  double output_interval = 0.05; ///< time between output frames [s]
+  double cfl = 0.2;              ///< dt <= cfl h / max|v|
+  double viscous = 0.125;        ///< dt <= viscous rho h^2 / mu (explicit viscosity)
+  double force = 0.05; ///< dt <= force sqrt(h / max|a|): per-step displacement by body force dt^2 a
+                       ///< <= force^2 h (0.25, the WCSPH value, lets still water in a tank drift)
+  double dt_max = 1e-2; ///< upper bound [s]
+  double dt_min = 1e-8; ///< a step below it is a blow-up [s]
 };
 
 struct NeighbourSettings {
-  double skin_over_h = 0.3;     ///< Verlet skin: lists rebuilt when a particle moved skin/2
-  int reorder_every = 20;       ///< Morton reordering every this many list rebuilds (0: never)
+  double skin_over_h = 0.3; ///< Verlet skin: lists rebuilt when a particle moved skin/2
+  int reorder_every = 20;   ///< Morton reordering every this many list rebuilds (0: never)
 };
 
 /// One material (rest density, molecular viscosity).
 struct Material {
   std::string name = "water";
-  double density = 1000.0;      ///< [kg/m^3]
-  double viscosity = 1.0e-3;    ///< dynamic viscosity [Pa s]
+  double density = 1000.0;   ///< [kg/m^3]
+  double viscosity = 1.0e-3; ///< dynamic viscosity [Pa s]
 };
 
 struct SimulationConfig {
   int dim = 2;
-  double dx = 0.01;             ///< initial particle spacing [m]
-  double h_over_dx = 1.0;       ///< smoothing length h = h_over_dx * dx
+  double dx = 0.01;       ///< initial particle spacing [m]
+  double h_over_dx = 1.0; ///< smoothing length h = h_over_dx * dx
   KernelType kernel = KernelType::Quintic;
   std::array<double, 3> gravity{0.0, -9.81, 0.0}; ///< body acceleration [m/s^2]
   std::array<double, 3> domain_lo{0, 0, 0};

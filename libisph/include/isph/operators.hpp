@@ -13,7 +13,8 @@ inline double lattice_kernel_sum(const Kernel& k, double dx) {
   double s = 0.0;
   for (int a = -n; a <= n; ++a)
     for (int b = -n; b <= n; ++b)
-      for (int c = -nz; c <= nz; ++c) s += k.W(dx * std::sqrt(double(a * a + b * b + c * c)));
+      for (int c = -nz; c <= nz; ++c)
+        s += k.W(dx * std::sqrt(double(a * a + b * b + c * c)));
   return s * std::pow(dx, k.dim());
 }
 
@@ -38,7 +39,8 @@ double kernel_sum(const SphContext<D>& c, std::size_t i) {
 template <int D>
 double divergence(const SphContext<D>& c, const std::vector<Vec<D>>& f, std::size_t i) {
   double d = 0.0;
-  c.for_each_pair(i, [&](const Pair<D>& q) { d += c.volume(q.j) * (f[q.j] - f[i]).dot(q.gradW()); });
+  c.for_each_pair(i,
+                  [&](const Pair<D>& q) { d += c.volume(q.j) * (f[q.j] - f[i]).dot(q.gradW()); });
   return d;
 }
 
@@ -80,7 +82,8 @@ Vec<D> pressure_acceleration(const SphContext<D>& c, const std::vector<double>& 
 /// still; where M_i is near-singular (a particle with few neighbours) the uncorrected difference is
 /// used. Not momentum-conserving pairwise, unlike pressure_acceleration().
 template <int D>
-Vec<D> corrected_pressure_acceleration(const SphContext<D>& c, const std::vector<double>& p, std::size_t i) {
+Vec<D> corrected_pressure_acceleration(const SphContext<D>& c, const std::vector<double>& p,
+                                       std::size_t i) {
   Vec<D> g = Vec<D>::Zero();
   Mat<D> M = Mat<D>::Zero();
   c.for_each_wet_pair(i, [&](const Pair<D>& q) {
@@ -95,7 +98,9 @@ Vec<D> corrected_pressure_acceleration(const SphContext<D>& c, const std::vector
 }
 
 /// eta^2 = 1e-4 h^2 keeps the Morris-type Laplacians finite as r -> 0 (Eq. 33-34).
-inline double laplacian_eta2(const Kernel& k) { return 1e-4 * k.h() * k.h(); }
+inline double laplacian_eta2(const Kernel& k) {
+  return 1e-4 * k.h() * k.h();
+}
 
 /// Coupling c_ij >= 0 of the Laplacian div((1/rho) grad f)_i = -sum_j c_ij (f_i - f_j)
 /// (Eq. 34 with the denominator r^2 + eta^2, the paper's r + eta^2 being a misprint, and the
@@ -113,7 +118,8 @@ double laplacian_coefficient(const SphContext<D>& c, std::size_t i, const Pair<D
 template <int D>
 double laplacian(const SphContext<D>& c, const std::vector<double>& f, std::size_t i) {
   double l = 0.0;
-  c.for_each_pair(i, [&](const Pair<D>& q) { l -= laplacian_coefficient(c, i, q) * (f[i] - f[q.j]); });
+  c.for_each_pair(i,
+                  [&](const Pair<D>& q) { l -= laplacian_coefficient(c, i, q) * (f[i] - f[q.j]); });
   return l;
 }
 

@@ -2,7 +2,8 @@
 /// \file output.hpp
 /// Run output: particles.h5 (one group per frame), particles.xmf (XDMF time series for
 /// ParaView) and diagnostics.csv (one row per step). Every file stays readable if the process is
-/// killed: HDF5 is flushed after each frame, the XDMF index is written aside and renamed into place.
+/// killed: HDF5 is flushed after each frame, the XDMF index is written aside and renamed into
+/// place.
 #include "isph/particles.hpp"
 #include "isph/simulation.hpp"
 #include <cstdio>

@@ -12,16 +12,16 @@ namespace isph {
 /// through the space-filling-curve reordering so that output can be matched across frames.
 template <int D>
 struct Particles {
-  std::vector<Vec<D>> x;               ///< position [m]
-  std::vector<Vec<D>> v;               ///< velocity [m/s]
-  std::vector<double> p;               ///< pressure [Pa]
-  std::vector<double> rho;             ///< SPH density sum_j m_j W_ij [kg/m^3]
-  std::vector<double> rho0;            ///< rest density of the particle's material [kg/m^3]
-  std::vector<double> m;               ///< mass [kg]
-  std::vector<double> mu;              ///< effective dynamic viscosity this step [Pa s]
-  std::vector<Phase> phase;            ///< what the particle is
-  std::vector<std::uint8_t> surface;   ///< 1 where the particle is on the free surface (p = 0)
-  std::vector<std::uint32_t> id;       ///< permanent particle number
+  std::vector<Vec<D>> x;             ///< position [m]
+  std::vector<Vec<D>> v;             ///< velocity [m/s]
+  std::vector<double> p;             ///< pressure [Pa]
+  std::vector<double> rho;           ///< SPH density sum_j m_j W_ij [kg/m^3]
+  std::vector<double> rho0;          ///< rest density of the particle's material [kg/m^3]
+  std::vector<double> m;             ///< mass [kg]
+  std::vector<double> mu;            ///< effective dynamic viscosity this step [Pa s]
+  std::vector<Phase> phase;          ///< what the particle is
+  std::vector<std::uint8_t> surface; ///< 1 where the particle is on the free surface (p = 0)
+  std::vector<std::uint32_t> id;     ///< permanent particle number
 
   std::size_t size() const { return x.size(); }
 

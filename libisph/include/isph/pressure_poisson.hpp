@@ -11,7 +11,8 @@ namespace isph {
 struct PressureStats {
   int unknowns = 0;
   int iterations = 0;
-  double residual = 0.0;        ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
+  double residual =
+      0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
   double assemble_seconds = 0.0;
   double solve_seconds = 0.0;
 };
@@ -28,7 +29,8 @@ struct PressureStats {
 /// weighted by the same coefficients c_ij as the fluid rows, which makes the whole matrix
 /// symmetric positive definite: CG and CHOLMOD apply. Walls above the water line are held at
 /// p = 0 (an active set, `surface` = 1 on such walls) rather than sucking the fluid. Pressures of
-/// particles outside the system are set to 0. The previous pressure is the initial guess of the iterative solvers.
+/// particles outside the system are set to 0. The previous pressure is the initial guess of the
+/// iterative solvers.
 template <int D>
 class PressurePoisson {
 public:

@@ -11,16 +11,16 @@ namespace isph {
 /// What one step did and measured (one row of diagnostics.csv).
 struct StepStats {
   long step = 0;
-  double time = 0.0;            ///< simulated time after the step [s]
-  double dt = 0.0;              ///< [s]
+  double time = 0.0; ///< simulated time after the step [s]
+  double dt = 0.0;   ///< [s]
   std::size_t particles = 0;
   PressureStats ppe;
-  double max_speed = 0.0;       ///< max |v| over fluid particles [m/s]
-  double kinetic_energy = 0.0;  ///< sum m |v|^2 / 2 over fluid particles [J, or J/m in 2D]
-  double total_mass = 0.0;      ///< fluid mass [kg, or kg/m in 2D]
+  double max_speed = 0.0;      ///< max |v| over fluid particles [m/s]
+  double kinetic_energy = 0.0; ///< sum m |v|^2 / 2 over fluid particles [J, or J/m in 2D]
+  double total_mass = 0.0;     ///< fluid mass [kg, or kg/m in 2D]
   double neighbour_seconds = 0.0;
-  double other_seconds = 0.0;   ///< everything but neighbour search and the PPE
-  double wall_seconds = 0.0;    ///< whole step
+  double other_seconds = 0.0; ///< everything but neighbour search and the PPE
+  double wall_seconds = 0.0;  ///< whole step
 };
 
 /// A water run: owns the particles, the neighbour lists and the PPE solver.

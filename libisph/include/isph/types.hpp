@@ -21,7 +21,9 @@ using Mat = Eigen::Matrix<double, D, D>;
 enum class Phase : std::uint8_t { Water = 0, Wall = 1, Soil = 2, Structure = 3 };
 
 /// True for the phases whose velocity is solved for (not fixed boundaries).
-inline bool is_fluid(Phase p) { return p == Phase::Water || p == Phase::Soil; }
+inline bool is_fluid(Phase p) {
+  return p == Phase::Water || p == Phase::Soil;
+}
 
 /// Raised when a run cannot go on (NaN, particles escaping, PPE not converging). The run stops,
 /// keeps its last good frame and reports `what()` as the diagnosis.
