@@ -121,7 +121,6 @@ StepStats Simulation<D>::step(double dt_cap) {
 
   time_ += dt;
   ++steps_;
-  last_dt_ = dt;
   s.step = steps_;
   s.time = time_;
   s.dt = dt;

@@ -60,7 +60,6 @@ private:
   long steps_ = 0;
   long rebuilds_ = 0;
   long rebuilds_since_reorder_ = 1L << 30;
-  double last_dt_ = 0.0;
   double lattice_sum_ = 1.0;
 };
 
