@@ -15,8 +15,7 @@ template <int D>
 struct PressurePoisson<D>::Impl {
   RowMatrix A;
   Eigen::VectorXd b, p;
-  std::vector<int> index; ///< unknown number of each particle, -1 when not in the system
-  Particles<D>* particles = nullptr;
+  std::vector<int> index;     ///< unknown number of each particle, -1 when not in the system
   std::vector<Vec<D>> normal; ///< unit normal of each wall particle that faces fluid
   bool closed = false;        ///< no Dirichlet condition anywhere: p up to a constant
   double b_scale = 0.0;       ///< |b| before the projection: the residual's reference
@@ -75,7 +74,6 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
                                         double dt) {
   auto& P = c.particles;
   auto& I = *impl_;
-  I.particles = &P;
   const std::size_t n = P.size();
   PressureStats st;
 
@@ -110,7 +108,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // turns positive. The set carries over between steps in `surface` (so usually one pass).
   for (int pass = 0; pass < 4; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
-    solve_system(st);
+    solve_system(P, st);
     if (I.closed) break; // p is relative there: no water line
     bool changed = false;
 #pragma omp parallel for schedule(static) reduction(|| : changed)
@@ -236,7 +234,7 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
 }
 
 template <int D>
-void PressurePoisson<D>::solve_system(PressureStats& st) {
+void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
   auto& I = *impl_;
   const int unknowns = static_cast<int>(I.b.size());
   const auto t1 = std::chrono::steady_clock::now();
@@ -290,7 +288,6 @@ void PressurePoisson<D>::solve_system(PressureStats& st) {
     st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
   }
   st.solve_seconds += seconds_since(t1);
-  auto& P = *I.particles;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i)
     P.p[i] = I.index[i] >= 0 ? I.p[I.index[i]] : 0.0;

@@ -35,11 +35,11 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
 }
 
 template <int D>
-void Simulation<D>::update_neighbours(bool may_reorder) {
+void Simulation<D>::update_neighbours() {
   const double skin = cfg_.neighbours.skin_over_h * kernel_.h();
   if (rebuilds_ > 0 && !neighbours_.stale(particles_.x, domain_, skin)) return;
   const int every = cfg_.neighbours.reorder_every;
-  if (may_reorder && every > 0 && rebuilds_since_reorder_ >= every) {
+  if (every > 0 && rebuilds_since_reorder_ >= every) {
     particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
     rebuilds_since_reorder_ = 0;
   }
@@ -97,8 +97,9 @@ StepStats Simulation<D>::step(double dt_cap) {
   for (std::size_t i = 0; i < n; ++i)
     if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
 
-  // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. Projection at x_n (see
-  // pressure_poisson.hpp for why not at x*).
+  // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. The projection is done
+  // at x_n, not at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g,
+  // which puts spurious sources along them (README, "Choices that differ").
   const double beta = cfg_.pressure.surface_threshold;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)

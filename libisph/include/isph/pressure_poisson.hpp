@@ -44,7 +44,7 @@ private:
                 const std::vector<Vec<D>>& v_ext, const std::vector<std::uint8_t>& faces_fluid,
                 double dt, PressureStats& st);
   /// Solves the assembled system and scatters the pressures (0 off the system) to the particles.
-  void solve_system(PressureStats& st);
+  void solve_system(Particles<D>& P, PressureStats& st);
   struct Impl;
   PressureSettings settings_;
   std::unique_ptr<Impl> impl_;

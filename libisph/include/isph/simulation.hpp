@@ -41,9 +41,9 @@ public:
   const Kernel& kernel() const { return kernel_; }
   const SimulationConfig& config() const { return cfg_; }
   SphContext<D> context() { return {particles_, neighbours_, kernel_, domain_, lattice_sum_}; }
-  /// Brings the neighbour lists up to date with the current positions; when `may_reorder`, also
-  /// renumbers the particles along the Morton curve if due (never between predictor and corrector).
-  void update_neighbours(bool may_reorder = true);
+  /// Brings the neighbour lists up to date with the current positions, renumbering the particles
+  /// along the Morton curve every `neighbours.reorder_every` rebuilds.
+  void update_neighbours();
 
 private:
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
