@@ -2,6 +2,7 @@ add_library(isph_core
   src/config.cpp
   src/frame_reader.cpp
   src/hypre_amg.cpp
+  src/material_interface.cpp
   src/neighbours.cpp
   src/output.cpp
   src/particle_shifting.cpp

@@ -99,14 +99,13 @@ double pressure_slope(const isph::Particles<D>& P, isph::Phase phase, double lo,
   return (n * syp - sy * sp) / (n * syy - sy * sy);
 }
 
-TEST(HydrostaticValidation, TwoLayerColumn2D) {
-  // Work in progress for the soil issue, labelled validation because it FAILS: at t = 1 s both
-  // slopes are right (water 0.4 %, soil 0.02 %) but the surface sloshes at 0.12 sqrt(gH), and by
-  // t = 2 s the motion has grown (slopes off by 40-65 %); without particle shifting it grows too.
+TEST(Hydrostatic, TwoLayerColumn2D) {
   // Water (1000 kg/m^3) 0.3 m deep over soil as a heavy Newtonian fluid (1540 kg/m^3, the seed
-  // paper's ratio) 0.2 m deep: dp/dy = -rho g in each layer, the PPE with varying density
-  // (Cummins-Rudman coefficients, Eq. 27 as rho0_i sum_j V_j W_ij). Slopes are fitted away from the
-  // interface, the floor and the surface (3h).
+  // paper's ratio) 0.2 m deep: dp/dy = -rho g in each layer, and the column stays at rest. With the
+  // arithmetic pair density (rho_i + rho_j) / 2 the slopes were right at 1 s but the column sloshed
+  // (0.12 sqrt(gH) by 1 s, slopes 40-65 % off by 2 s); the segment density of pair_density() makes
+  // hydrostatic pressure an equilibrium. Slopes are fitted away from the interface, the floor and
+  // the surface (3h).
   const double dx = 0.01, g = 9.81, interface = 0.2, top = 0.5, margin = 3 * dx;
   const auto yaml = fmt::format(R"(
 dimension: 2
@@ -138,7 +137,7 @@ time: {{end: 2.0, output_interval: 2}}
       water, 1000 * g, soil, 1540 * g, vmax / std::sqrt(g * top), soil_top, water_bottom);
   EXPECT_NEAR(water / (1000 * g), 1.0, 0.02);
   EXPECT_NEAR(soil / (1540 * g), 1.0, 0.02);
-  EXPECT_LT(vmax, 0.01 * std::sqrt(g * top));
+  EXPECT_LT(vmax, 2e-3 * std::sqrt(g * top)); // 1.9e-4 measured; 0.12 with the arithmetic mean
   // The layers stay layered: no soil rises into the water, no water sinks into the soil.
   EXPECT_LT(soil_top, interface + dx);
   EXPECT_GT(water_bottom, interface - dx);

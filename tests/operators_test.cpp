@@ -1,7 +1,9 @@
 // SPH operators on a regular lattice, at particles whose support lies inside the lattice:
 // the gradient of a linear field and the Laplacian of a quadratic field against their exact values.
 #include "isph/operators.hpp"
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <random>
 
 namespace {
@@ -120,6 +122,88 @@ TEST(Operators, JitteredLatticeGradient) {
       worst = std::max(worst, (isph::gradient(c, lin, i) - isph::Vec<2>(1.0, -2.0)).norm() /
                                   std::sqrt(5.0));
   EXPECT_LT(worst, 0.1);
+}
+
+TEST(Operators, HalfSpaceFraction) {
+  // The lattice's own kernel sums: 1/2 on the interface, symmetric, monotone, inverted exactly.
+  for (double h_over_dx : {1.0, 1.3}) {
+    const double dx = 0.01;
+    const isph::Kernel k(isph::KernelType::Quintic, 2, h_over_dx * dx);
+    const isph::HalfSpaceFraction H(k, dx);
+    EXPECT_NEAR(H(0.0), 0.5, 1e-12);
+    double previous = 0.0;
+    for (double s = -k.support(); s <= k.support(); s += 0.1 * dx) {
+      EXPECT_NEAR(H(s) + H(-s), 1.0, 1e-12);
+      EXPECT_GE(H(s), previous);
+      previous = H(s);
+      if (H(s) > 1e-9 && H(s) < 1 - 1e-9) {
+        EXPECT_NEAR(H.inverse(H(s)), s, 1e-9 * dx);
+      }
+    }
+  }
+}
+
+/// A unit lattice of water over soil below the plane n . x = d (n the unit normal pointing up, out
+/// of the soil, at `degrees` from the y axis), with the two-layer hydrostatic pressure of a body
+/// force -G n: the worst error of the corrected pressure acceleration grad p / rho against G n
+/// over the interior particles within the kernel support of the interface, relative to G.
+double two_layer_gradient_error(double degrees, bool walls_beside, bool segment_density = true) {
+  Lattice<2> L(0.02, 1.0, isph::KernelType::Quintic);
+  const double a = degrees * std::numbers::pi / 180.0, G = 9.81, d = 0.5, top = 1.0;
+  const isph::Vec<2> n(std::sin(a), std::cos(a));
+  const double rho_w = 1000.0, rho_s = 1540.0;
+  auto& P = L.P;
+  std::vector<double> p(P.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double z = n.dot(P.x[i]) - d; // height above the interface
+    if (z < 0.0) {
+      P.phase[i] = isph::Phase::Soil;
+      P.rho0[i] = P.rho[i] = rho_s;
+      P.m[i] *= rho_s / rho_w;
+    }
+    p[i] = z > 0.0 ? rho_w * G * (top - z) : rho_w * G * top - rho_s * G * z;
+    // The outer columns as walls: their supports cut, the interface continued into them.
+    if (walls_beside && (P.x[i][0] < 0.1 || P.x[i][0] > 0.9)) P.phase[i] = isph::Phase::Wall;
+  }
+  const isph::HalfSpaceFraction H(L.kernel, L.dx);
+  isph::MaterialInterface<2> I;
+  I.present = true;
+  I.water_density = rho_w;
+  I.soil_density = rho_s;
+  isph::SphContext<2> c{P, L.nl, L.kernel, L.domain, 1.0, &I};
+  isph::locate_interface(c, H, I);
+  if (!segment_density) c.interface = nullptr;
+  double worst = 0.0;
+  int near = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool inside = P.x[i][1] > 0.1 && P.x[i][1] < 0.9 && P.x[i][0] > 0.1 && P.x[i][0] < 0.9;
+    if (!isph::is_fluid(P.phase[i]) || !inside) continue;
+    if (std::abs(n.dot(P.x[i]) - d) > L.kernel.support()) continue;
+    ++near;
+    worst = std::max(worst, (isph::corrected_pressure_acceleration(c, p, i) + G * n).norm() / G);
+  }
+  EXPECT_GT(near, 50);
+  return worst;
+}
+
+// The corrector keeps a two-layer hydrostatic column at rest: with the segment density of
+// pair_density() it sees g exactly where the interface lies between lattice rows, also next to a
+// wall. An interface at 30 degrees to the lattice is located less well (the fraction table is the
+// lattice's rows): 6.1 % of g worst. The arithmetic pair density (rho_i + rho_j) / 2 is off by
+// 14.5 % (flat) and 27 % (30 degrees); the test requires the segment density to beat it fourfold.
+TEST(Operators, TwoLayerHydrostaticGradient) {
+  const double flat = two_layer_gradient_error(0.0, false);
+  const double flat_walls = two_layer_gradient_error(0.0, true);
+  const double tilted = two_layer_gradient_error(30.0, false);
+  const double mean_flat = two_layer_gradient_error(0.0, false, false);
+  const double mean_tilted = two_layer_gradient_error(30.0, false, false);
+  fmt::print("two-layer grad p / rho error: flat {:.2e}, flat with walls {:.2e}, 30 deg {:.2e}; "
+             "arithmetic pair density: flat {:.2e}, 30 deg {:.2e}\n",
+             flat, flat_walls, tilted, mean_flat, mean_tilted);
+  EXPECT_LT(flat, 1e-9);
+  EXPECT_LT(flat_walls, 1e-9);
+  EXPECT_LT(tilted, 0.25 * mean_tilted);
+  EXPECT_GT(mean_flat, 0.1); // the reason for the segment density
 }
 
 } // namespace

@@ -55,7 +55,8 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
 } // namespace
 
 /// The wall-row target of fluid neighbour f: the pressure rise grad p . (x_w - x_f) from f to wall
-/// particle w, with the pressure gradient the projection needs at the wall: along the normal n_w,
+/// particle w, with the pressure gradient the projection needs at the wall (the pair's density
+/// times an acceleration, pair_density()): along the normal n_w,
 /// the one that stops the flow through the wall, rho ((v*_f - v_w) . n_w) / dt; along the wall,
 /// where the flow is free, the one that balances the predictor's acceleration a*_f = (v*_f - v_f) /
 /// dt (gravity and viscosity; at rest this is the hydrostatic extrapolation of Adami et al. 2012).
@@ -66,7 +67,7 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, co
   const std::uint32_t f = q.j;
   const double rn = n_w.dot(q.rij);
   const Vec<D> r_tangential = q.rij - rn * n_w;
-  return P.rho0[f] *
+  return pair_density(c, w, q) *
          ((v_star[f] - v_star[w]).dot(n_w) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
 }
 

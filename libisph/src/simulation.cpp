@@ -2,6 +2,7 @@
 #include "isph/operators.hpp"
 #include "isph/particle_shifting.hpp"
 #include "isph/viscosity.hpp"
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -18,7 +19,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 template <int D>
 Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
     : cfg_(cfg), kernel_(cfg.kernel, D, cfg.h()), particles_(std::move(particles)),
-      ppe_(cfg.pressure), lattice_sum_(lattice_kernel_sum(kernel_, cfg.dx)) {
+      ppe_(cfg.pressure), lattice_sum_(lattice_kernel_sum(kernel_, cfg.dx)),
+      half_space_(kernel_, cfg.dx) {
   validate(cfg_);
   if (cfg_.dim != D)
     throw ConfigError(fmt::format("simulation built for {}D, scene is {}D", D, cfg_.dim));
@@ -35,6 +37,13 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
       particles_.mu[i] = cfg_.water.viscosity;
     else if (particles_.phase[i] == Phase::Soil)
       particles_.mu[i] = cfg_.soil.viscosity;
+  const auto has = [&](Phase ph) {
+    return std::find(particles_.phase.begin(), particles_.phase.end(), ph) !=
+           particles_.phase.end();
+  };
+  interface_.present = has(Phase::Water) && has(Phase::Soil);
+  interface_.water_density = cfg_.water.density;
+  interface_.soil_density = cfg_.soil.density;
   update_neighbours();
 }
 
@@ -85,6 +94,7 @@ StepStats Simulation<D>::step(double dt_cap) {
 
   update_neighbours();
   s.neighbour_seconds = seconds_since(t0);
+  if (interface_.present) locate_interface(context(), half_space_, interface_);
   const SphContext<D> c = context();
 
   // Viscosity and predictor velocity (Eq. 12-13).

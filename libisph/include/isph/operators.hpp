@@ -1,7 +1,7 @@
 #pragma once
 /// \file operators.hpp
 /// The SPH operators of Eqs. 27-34, each evaluated at one particle i.
-#include "isph/sph.hpp"
+#include "isph/material_interface.hpp"
 
 namespace isph {
 
@@ -78,16 +78,41 @@ Vec<D> pressure_acceleration(const SphContext<D>& c, const std::vector<double>& 
   return g;
 }
 
-/// The density (rho_i + rho_j) / 2 by which a pair divides a pressure difference. A wall or
-/// structure particle stands for the fluid next to it and takes its partner's rest density:
-/// counting the walls' own (water) density would push soil off the walls by the density ratio.
+/// The density by which pair (i, j) divides its pressure difference: the mean density along the
+/// segment from i to j. Only then is hydrostatic pressure an equilibrium across a density jump:
+/// along a straight segment p_j - p_i = g . (x_j - x_i) times that mean, for any interface shape,
+/// so the corrector sees a linear field and the Laplacian the single-density one. The arithmetic
+/// mean (rho_i + rho_j) / 2 is that only when the interface halves the segment; otherwise it leaves
+/// g (rho_s - rho_w) (b - a) / (2 rho_pair) per pair (a, b the two materials' shares), a forcing
+/// the projection cannot remove (it set a two-layer column sloshing). The crossing is read off the
+/// interface plane seen by whichever of i, j lies nearer to it (material_interface.hpp). A wall or
+/// structure particle stands for the fluid continued into it: it takes the density of the material
+/// on its side of its fluid partner's interface plane (its partner's where the partner sees no
+/// interface); its own water density would push soil off the walls by the density ratio.
 template <int D>
-double pair_density(const SphContext<D>& c, std::size_t i, std::size_t j) {
+double pair_density(const SphContext<D>& c, std::size_t i, const Pair<D>& q) {
   const auto& P = c.particles;
+  const std::size_t j = q.j;
   const bool fi = is_fluid(P.phase[i]), fj = is_fluid(P.phase[j]);
-  const double ri = fi || !fj ? P.rho0[i] : P.rho0[j];
-  const double rj = fj || !fi ? P.rho0[j] : P.rho0[i];
-  return 0.5 * (ri + rj);
+  if (fi && fj && P.rho0[i] == P.rho0[j]) return P.rho0[i];
+  if (!c.interface) return fi ? P.rho0[i] : P.rho0[j];
+  const auto& I = *c.interface;
+  bool from_i = fi; // whose view of the interface plane: the fluid one's, or the nearer fluid one
+  if (fi && fj) {
+    const double di = std::abs(I.distance[i]), dj = std::abs(I.distance[j]);
+    from_i = di < dj || (di == dj && i < j); // the same choice for (i, j) and (j, i)
+  }
+  const Vec<D>& n = I.normal[from_i ? i : j];
+  if (n.isZero()) return fi && fj ? 0.5 * (P.rho0[i] + P.rho0[j]) : P.rho0[from_i ? i : j];
+  // Signed distances (> 0 in the soil) of both ends from that plane; a wall end takes the
+  // material on its side of it.
+  const double phi_i = from_i ? I.distance[i] : I.distance[j] + n.dot(q.rij);
+  const double phi_j = phi_i - n.dot(q.rij);
+  const double rho_i = fi ? P.rho0[i] : I.density_at(phi_i);
+  const double rho_j = fj ? P.rho0[j] : I.density_at(phi_j);
+  if (rho_i == rho_j) return rho_i;
+  const double share_i = phi_i * phi_j < 0.0 ? phi_i / (phi_i - phi_j) : 0.5;
+  return share_i * rho_i + (1.0 - share_i) * rho_j;
 }
 
 /// First-order-consistent pressure gradient divided by density (kernel-gradient correction,
@@ -104,9 +129,9 @@ Vec<D> corrected_pressure_acceleration(const SphContext<D>& c, const std::vector
   c.for_each_wet_pair(i, [&](const Pair<D>& q) {
     const double V = c.volume(q.j);
     const Vec<D> gw = q.gradW();
-    // 1/rho of the pair as 2 / (rho_i + rho_j), the PPE's Cummins-Rudman average: across a density
-    // jump the corrector then removes the divergence the PPE solved for.
-    g += V * (p[q.j] - p[i]) / pair_density(c, i, q.j) * gw;
+    // 1/rho of the pair as in the PPE's coefficients: across a density jump the corrector then
+    // removes the divergence the PPE solved for.
+    g += V * (p[q.j] - p[i]) / pair_density(c, i, q) * gw;
     M.noalias() -= V * gw * q.rij.transpose();
   });
   // M is near the identity in a full support; |det M| well below it means too few neighbours.
@@ -120,13 +145,14 @@ inline double laplacian_eta2(const Kernel& k) {
 }
 
 /// Coupling c_ij >= 0 of the Laplacian div((1/rho) grad f)_i = -sum_j c_ij (f_i - f_j)
-/// (Eq. 34 with the denominator r^2 + eta^2, the paper's r + eta^2 being a misprint, and the
-/// Cummins-Rudman density average 8 m / (rho_i + rho_j)^2 written with rest volumes as
-/// 2 (V_i + V_j) / (rho_i + rho_j), which equals it for m = rho V and makes c_ij = c_ji; a wall
-/// takes the density of its fluid partner, see pair_density()).
+/// (Eq. 34 with the denominator r^2 + eta^2, the paper's r + eta^2 being a misprint). The density
+/// enters as (V_i + V_j) / rho_ij with rest volumes and the segment density of pair_density():
+/// Cummins and Rudman's 8 m / (rho_i + rho_j)^2 where the interface halves the pair, symmetric
+/// (c_ij = c_ji) always, and equal to the corrector's 1 / rho_ij, so that the Laplacian stays the
+/// divergence of the gradient the corrector applies.
 template <int D>
 double laplacian_coefficient(const SphContext<D>& c, std::size_t i, const Pair<D>& q) {
-  return -(c.volume(i) + c.volume(q.j)) / pair_density(c, i, q.j) * q.r * q.r * q.F /
+  return -(c.volume(i) + c.volume(q.j)) / pair_density(c, i, q) * q.r * q.r * q.F /
          (q.r * q.r + laplacian_eta2(c.kernel));
 }
 

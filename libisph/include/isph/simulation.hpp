@@ -2,6 +2,7 @@
 /// \file simulation.hpp
 /// The ISPH time step (Section 2.1.1, Fig. 1) over the shared particle store.
 #include "isph/config.hpp"
+#include "isph/material_interface.hpp"
 #include "isph/pressure_poisson.hpp"
 #include "isph/sph.hpp"
 #include <memory>
@@ -40,7 +41,10 @@ public:
   const Domain<D>& domain() const { return domain_; }
   const Kernel& kernel() const { return kernel_; }
   const SimulationConfig& config() const { return cfg_; }
-  SphContext<D> context() { return {particles_, neighbours_, kernel_, domain_, lattice_sum_}; }
+  SphContext<D> context() {
+    return {particles_, neighbours_,  kernel_,
+            domain_,    lattice_sum_, interface_.present ? &interface_ : nullptr};
+  }
   /// Brings the neighbour lists up to date with the current positions, renumbering the particles
   /// along the Morton curve every `neighbours.reorder_every` rebuilds.
   void update_neighbours();
@@ -61,6 +65,8 @@ private:
   long rebuilds_ = 0;
   long rebuilds_since_reorder_ = 1L << 30;
   double lattice_sum_ = 1.0;
+  HalfSpaceFraction half_space_;
+  MaterialInterface<D> interface_;
 };
 
 } // namespace isph

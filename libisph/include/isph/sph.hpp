@@ -23,6 +23,9 @@ struct Pair {
 };
 
 template <int D>
+struct MaterialInterface;
+
+template <int D>
 struct SphContext {
   Particles<D>& particles;
   const NeighbourList<D>& neighbours;
@@ -33,6 +36,8 @@ struct SphContext {
   /// are divided by it, so that the undisturbed lattice has exactly the rest density and the
   /// density-invariance term of the PPE does not push against the lattice itself.
   double full_support_sum = 1.0;
+  /// Where the water-soil interface lies (material_interface.hpp); null for one fluid material.
+  const MaterialInterface<D>* interface = nullptr;
 
   /// Calls f(pair) for every neighbour j of i within the kernel support.
   template <class F>
