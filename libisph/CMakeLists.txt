@@ -1,7 +1,9 @@
 add_library(isph_core
+  src/bingham.cpp
   src/config.cpp
   src/frame_reader.cpp
   src/hypre_amg.cpp
+  src/implicit_viscosity.cpp
   src/material_interface.cpp
   src/neighbours.cpp
   src/output.cpp

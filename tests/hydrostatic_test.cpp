@@ -111,7 +111,7 @@ TEST(Hydrostatic, TwoLayerColumn2D) {
 dimension: 2
 dx: {}
 materials:
-  soil: {{density: 1540, viscosity: 1.0e-2}}
+  soil: {{model: newtonian, density: 1540, viscosity: 1.0e-2}}
 bodies:
   - {{kind: container, inner: {{lo: [0, 0], hi: [0.3, 0.75]}}}}
   - {{kind: soil, box: {{lo: [0, 0], hi: [0.3, {}]}}}}

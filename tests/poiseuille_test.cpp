@@ -7,7 +7,8 @@
 
 namespace {
 
-double poiseuille_error(double h_over_dx, const std::string& kernel) {
+double poiseuille_error(double h_over_dx, const std::string& kernel,
+                        const std::string& solve = "explicit") {
   const double L = 1e-3, nu = 1e-6, F = 1e-4, dx = L / 20;
   const double umax = F * L * L / (8 * nu);
   const auto yaml =
@@ -25,16 +26,17 @@ bodies:
   - {{kind: water, box: {{lo: [0, 0], hi: [{L}, {L}]}}}}
 time: {{end: 1.0, output_interval: 1.0}}
 turbulence: {{enabled: false}}
+viscosity: {{solve: {solve}}}
 )",
                   fmt::arg("dx", dx), fmt::arg("hdx", h_over_dx), fmt::arg("kernel", kernel),
                   fmt::arg("F", F), fmt::arg("L", L), fmt::arg("ylo", -4 * dx),
-                  fmt::arg("yhi", L + 4 * dx), fmt::arg("mu", 1000 * nu));
+                  fmt::arg("yhi", L + 4 * dx), fmt::arg("mu", 1000 * nu), fmt::arg("solve", solve));
   auto sim = testing_support::make_simulation<2>(yaml);
   testing_support::run_until(*sim, 1.0);
   const auto& P = sim->particles();
   double worst = 0.0;
   std::ofstream csv(testing_support::results_dir() /
-                    fmt::format("poiseuille_{}_h{}.csv", kernel, h_over_dx));
+                    fmt::format("poiseuille_{}_h{}_{}.csv", kernel, h_over_dx, solve));
   csv << "# plane Poiseuille, t = 1 s; u_exact = F y (L - y) / (2 nu)\ny,u_sim,u_exact\n";
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.phase[i] != isph::Phase::Water) continue;
@@ -44,13 +46,17 @@ turbulence: {{enabled: false}}
     worst = std::max(worst, std::abs(P.v[i][1]) / umax);
     csv << y << "," << P.v[i][0] << "," << exact << "\n";
   }
-  fmt::print("Poiseuille ({}, h = {} dx): worst error {:.3f} % of u_max\n", kernel, h_over_dx,
-             100 * worst);
+  fmt::print("Poiseuille ({}, h = {} dx, {} viscosity): worst error {:.3f} % of u_max\n", kernel,
+             h_over_dx, solve, 100 * worst);
   return worst;
 }
 
 TEST(Poiseuille, QuinticSteadyProfile) {
   EXPECT_LT(poiseuille_error(1.0, "quintic"), 0.02);
+}
+// The backward-Euler predictor (implicit_viscosity.hpp, used with soil) on the same flow.
+TEST(Poiseuille, QuinticImplicitViscosity) {
+  EXPECT_LT(poiseuille_error(1.0, "quintic", "implicit"), 0.02);
 }
 TEST(Poiseuille, WendlandSteadyProfile) {
   EXPECT_LT(poiseuille_error(2.0, "wendland"), 0.02);

@@ -113,12 +113,6 @@ private:
 template <int D>
 int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
   auto particles = scene::seed_particles<D>(sc);
-  if (std::find(particles.phase.begin(), particles.phase.end(), isph::Phase::Soil) !=
-      particles.phase.end())
-    throw scene::SceneError(fmt::format(
-        "{}: soil bodies can be seeded (isph seed) but not yet run: the soil models are not in "
-        "this version",
-        sc.file.string()));
   for (const auto& w : sc.warnings)
     if (!quiet) fmt::print(stderr, "isph: warning: {}\n", w);
   isph::Simulation<D> sim(sc.config, std::move(particles));

@@ -253,7 +253,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
   r.keys(root, "",
          {"dimension", "dx", "h_over_dx", "kernel", "gravity", "domain", "materials", "bodies",
-          "time", "pressure", "turbulence", "shifting", "neighbours", "render"});
+          "time", "pressure", "turbulence", "viscosity", "shifting", "neighbours", "render"});
   if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
   r.integer(root, "", "dimension", c.dim);
   if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
@@ -309,22 +309,36 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       if (!(c.water.viscosity >= 0))
         r.fail(w["viscosity"], "materials.water.viscosity", "must not be negative");
     }
-    for (auto* mat : {&c.soil, &c.structure})
-      if (const auto w = m[mat->name]) {
-        const auto p = "materials." + mat->name;
-        const bool soil = mat == &c.soil;
-        if (soil)
-          r.keys(w, p, {"density", "viscosity"});
-        else
-          r.keys(w, p, {"density"});
-        r.number(w, p, "density", mat->density);
-        if (!(mat->density > 0)) r.fail(w["density"], p + ".density", "must be positive");
-        if (soil) {
-          r.number(w, p, "viscosity", mat->viscosity);
-          if (!(mat->viscosity >= 0))
-            r.fail(w["viscosity"], p + ".viscosity", "must not be negative");
-        }
-      }
+    if (const auto w = m["soil"]) {
+      const std::string p = "materials.soil";
+      auto& so = c.soil;
+      r.keys(w, p,
+             {"model", "density", "viscosity", "viscosity_max", "cohesion", "friction_angle"});
+      if (w["model"])
+        so.model = r.word(w["model"], p + ".model", {"bingham", "newtonian"}) == "bingham"
+                       ? isph::SoilModel::Bingham
+                       : isph::SoilModel::Newtonian;
+      r.number(w, p, "density", so.density);
+      r.number(w, p, "viscosity", so.viscosity);
+      r.number(w, p, "viscosity_max", so.viscosity_max);
+      r.number(w, p, "cohesion", so.cohesion);
+      r.number(w, p, "friction_angle", so.friction_angle);
+      if (!(so.density > 0)) r.fail(w["density"], p + ".density", "must be positive");
+      if (!(so.viscosity >= 0)) r.fail(w["viscosity"], p + ".viscosity", "must not be negative");
+      if (!(so.viscosity_max >= so.viscosity))
+        r.fail(w["viscosity_max"].IsDefined() ? w["viscosity_max"] : w, p + ".viscosity_max",
+               fmt::format("must be at least the post-yield viscosity ({} Pa s)", so.viscosity));
+      if (!(so.cohesion >= 0)) r.fail(w["cohesion"], p + ".cohesion", "must not be negative");
+      if (!(so.friction_angle >= 0 && so.friction_angle < 90))
+        r.fail(w["friction_angle"], p + ".friction_angle",
+               "must lie in [0, 90) degrees (tan(phi) is the yield stress per unit pressure)");
+    }
+    if (const auto w = m["structure"]) {
+      const std::string p = "materials.structure";
+      r.keys(w, p, {"density"});
+      r.number(w, p, "density", c.structure.density);
+      if (!(c.structure.density > 0)) r.fail(w["density"], p + ".density", "must be positive");
+    }
   }
 
   if (const auto t = root["time"]) {
@@ -368,6 +382,18 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     r.number(t, p, "cs", c.turbulence.cs);
     r.number(t, p, "length_over_h", c.turbulence.length_over_h);
   }
+  if (const auto t = root["viscosity"]) {
+    const std::string p = "viscosity";
+    r.keys(t, p, {"solve", "tolerance", "max_iterations"});
+    if (t["solve"]) {
+      const auto w = r.word(t["solve"], "viscosity.solve", {"auto", "explicit", "implicit"});
+      c.viscosity.solve = w == "auto"       ? isph::ViscousSolve::Auto
+                          : w == "explicit" ? isph::ViscousSolve::Explicit
+                                            : isph::ViscousSolve::Implicit;
+    }
+    r.number(t, p, "tolerance", c.viscosity.tolerance);
+    r.integer(t, p, "max_iterations", c.viscosity.max_iterations);
+  }
   if (const auto t = root["shifting"]) {
     const std::string p = "shifting";
     r.keys(t, p, {"enabled", "coefficient", "tensile", "max_over_dx"});
@@ -410,7 +436,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   }
 
   const auto bodies = root["bodies"];
-  if (!bodies) r.fail(root, "bodies", "missing: a scene needs at least one body of water");
+  if (!bodies) r.fail(root, "bodies", "missing: a scene needs at least one body of water or soil");
   if (!bodies.IsSequence()) r.fail(bodies, "bodies", "expected a list of bodies");
   if (bodies.size() > 65535) r.fail(bodies, "bodies", "at most 65535 bodies");
   for (std::size_t k = 0; k < bodies.size(); ++k) {
@@ -455,9 +481,10 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     }
     s.bodies.push_back(body);
   }
-  if (std::none_of(s.bodies.begin(), s.bodies.end(),
-                   [](const Body& b) { return b.kind == Body::Kind::Water; }))
-    r.fail(bodies, "bodies", "no body of kind water");
+  if (std::none_of(s.bodies.begin(), s.bodies.end(), [](const Body& b) {
+        return b.kind == Body::Kind::Water || b.kind == Body::Kind::Soil;
+      }))
+    r.fail(bodies, "bodies", "no body of kind water or soil: nothing would move");
   try {
     isph::validate(c);
   } catch (const isph::ConfigError& e) {

@@ -23,7 +23,17 @@ void validate(const SimulationConfig& c) {
   }
   if (!(c.water.density > 0)) fail("materials.water.density", "must be positive");
   if (!(c.water.viscosity >= 0)) fail("materials.water.viscosity", "must not be negative");
-  if (!(c.soil.density > 0)) fail("materials.soil.density", "must be positive");
+  const auto& so = c.soil;
+  if (!(so.density > 0)) fail("materials.soil.density", "must be positive");
+  if (!(so.viscosity >= 0)) fail("materials.soil.viscosity", "must not be negative");
+  if (!(so.viscosity_max >= so.viscosity))
+    fail("materials.soil.viscosity_max", "must be at least materials.soil.viscosity");
+  if (!(so.cohesion >= 0)) fail("materials.soil.cohesion", "must not be negative");
+  if (!(so.friction_angle >= 0 && so.friction_angle < 90))
+    fail("materials.soil.friction_angle", "must lie in [0, 90) degrees");
+  if (!(c.viscosity.tolerance > 0 && c.viscosity.tolerance < 1))
+    fail("viscosity.tolerance", "must lie in (0, 1)");
+  if (c.viscosity.max_iterations < 1) fail("viscosity.max_iterations", "must be at least 1");
   if (!(c.structure.density > 0)) fail("materials.structure.density", "must be positive");
   const auto& p = c.pressure;
   if (!(p.tolerance > 0 && p.tolerance < 1)) fail("pressure.tolerance", "must lie in (0, 1)");

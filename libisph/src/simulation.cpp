@@ -1,4 +1,6 @@
 #include "isph/simulation.hpp"
+#include "isph/bingham.hpp"
+#include "isph/implicit_viscosity.hpp"
 #include "isph/operators.hpp"
 #include "isph/particle_shifting.hpp"
 #include "isph/viscosity.hpp"
@@ -41,7 +43,10 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
     return std::find(particles_.phase.begin(), particles_.phase.end(), ph) !=
            particles_.phase.end();
   };
-  interface_.present = has(Phase::Water) && has(Phase::Soil);
+  has_soil_ = has(Phase::Soil);
+  interface_.present = has(Phase::Water) && has_soil_;
+  implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
+                        (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
   interface_.water_density = cfg_.water.density;
   interface_.soil_density = cfg_.soil.density;
   update_neighbours();
@@ -70,7 +75,7 @@ double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) c
     if (!is_fluid(P.phase[i])) continue;
     vmax = std::max(vmax, P.v[i].norm());
     amax = std::max(amax, acc[i].norm());
-    numax = std::max(numax, (P.mu[i] + P.mu_t[i]) / P.rho0[i]);
+    if (!implicit_viscosity_) numax = std::max(numax, (P.mu[i] + P.mu_t[i]) / P.rho0[i]);
   }
   const double h = kernel_.h();
   const auto& t = cfg_.time;
@@ -100,18 +105,28 @@ StepStats Simulation<D>::step(double dt_cap) {
   // Viscosity and predictor velocity (Eq. 12-13).
   const WallVelocities<D> wall_v = wall_velocities(c);
   water_viscosity(c, wall_v.slip, cfg_.water, cfg_.turbulence);
-  std::vector<Vec<D>> acc(n, Vec<D>::Zero());
+  if (has_soil_) soil_viscosity(c, wall_v.no_slip, cfg_.soil);
   const bool log_law = cfg_.turbulence.enabled && cfg_.turbulence.wall_function;
+  std::vector<Vec<D>> acc(n, Vec<D>::Zero());
+  double dt = 0.0;
+  std::vector<Vec<D>> v_star;
+  if (implicit_viscosity_) {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (is_fluid(P.phase[i]))
-      acc[i] = viscous_acceleration(c, wall_v.no_slip, i, log_law, cfg_.dx) + gravity_;
-  const double dt = choose_dt(acc, dt_cap);
-
-  std::vector<Vec<D>> v_star = P.v;
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_fluid(P.phase[i])) acc[i] = gravity_;
+    dt = choose_dt(acc, dt_cap);
+    s.viscous = implicit_predictor(c, gravity_, dt, log_law, cfg_.dx, cfg_.viscosity, v_star);
+  } else {
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_fluid(P.phase[i]))
+        acc[i] = viscous_acceleration(c, wall_v.no_slip, i, log_law, cfg_.dx) + gravity_;
+    dt = choose_dt(acc, dt_cap);
+    v_star = P.v;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
+  }
 
   // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. The projection is done
   // at x_n, not at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g,
@@ -146,21 +161,29 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.time = time_;
   s.dt = dt;
   s.particles = n;
-  double vmax = 0.0, ke = 0.0, mass = 0.0;
-#pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass) schedule(static)
+  double vmax = 0.0, ke = 0.0, mass = 0.0, soil_mass = 0.0;
+  std::size_t soil_count = 0;
+#pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass, soil_mass, soil_count)      \
+    schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid(P.phase[i])) continue;
     const double v2 = P.v[i].squaredNorm();
     vmax = std::max(vmax, std::sqrt(v2));
     ke += 0.5 * P.m[i] * v2;
     mass += P.m[i];
+    if (P.phase[i] == Phase::Soil) {
+      soil_mass += P.m[i];
+      ++soil_count;
+    }
   }
   s.max_speed = vmax;
   s.kinetic_energy = ke;
   s.total_mass = mass;
+  s.soil_mass = soil_mass;
+  s.soil_particles = soil_count;
   s.wall_seconds = seconds_since(t0);
-  s.other_seconds =
-      s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds - s.ppe.solve_seconds;
+  s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds -
+                    s.ppe.solve_seconds - s.viscous.seconds;
   check_health(s);
   return s;
 }

@@ -75,15 +75,11 @@ template <int D>
 Vec<D> viscous_acceleration(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip,
                             std::size_t i, bool log_law, double dx) {
   const auto& P = c.particles;
-  const double eta2 = laplacian_eta2(c.kernel);
   const double mu_i = P.mu[i] + P.mu_t[i];
   const double mu_w = wall_viscosity(c, i, log_law, dx);
   Vec<D> a = Vec<D>::Zero();
   c.for_each_pair(i, [&](const Pair<D>& q) {
-    const double mu_sum = is_fluid(P.phase[q.j]) ? mu_i + P.mu[q.j] + P.mu_t[q.j] : 2.0 * mu_w;
-    const double k =
-        P.m[q.j] * mu_sum / (P.rho0[i] * P.rho0[q.j]) * q.r * q.r * q.F / (q.r * q.r + eta2);
-    a += k * (v_no_slip[i] - v_no_slip[q.j]);
+    a += viscous_coefficient(c, i, q, mu_i, mu_w) * (v_no_slip[i] - v_no_slip[q.j]);
   });
   return a;
 }

@@ -69,6 +69,32 @@ struct Material {
   double viscosity = 1.0e-3; ///< dynamic viscosity [Pa s]
 };
 
+/// How the soil deforms (Section 2.2): a Bingham fluid with a Mohr-Coulomb yield stress
+/// (Eq. 19-21), or a Newtonian fluid of the post-yield viscosity (a reference for tests).
+enum class SoilModel { Bingham, Newtonian };
+
+/// The soil's material. The paper gives the density ratio (1.54) only; the rest are the
+/// user's (defaults documented in README.md, "Soil").
+struct Soil {
+  SoilModel model = SoilModel::Bingham;
+  double density = 1540.0;       ///< saturated bulk density [kg/m^3]
+  double viscosity = 0.1;        ///< post-yield (plastic) viscosity mu_so [Pa s] (Eq. 19)
+  double viscosity_max = 1000.0; ///< cap mu_smax of the Bingham viscosity [Pa s] (Eq. 21)
+  double cohesion = 0.0;         ///< c [Pa] (Eq. 20)
+  double friction_angle = 30.0;  ///< phi [degrees] (Eq. 20)
+};
+
+/// The viscous part of the predictor (Eq. 12-13): explicit (dt limited by viscous h^2 rho / mu), or
+/// implicit (backward Euler, a sparse solve per component; no viscous dt limit, needed at the
+/// Bingham cap). auto: implicit where there is soil.
+enum class ViscousSolve { Auto, Explicit, Implicit };
+
+struct ViscositySettings {
+  ViscousSolve solve = ViscousSolve::Auto;
+  double tolerance = 1e-8; ///< relative residual of the implicit solve
+  int max_iterations = 500;
+};
+
 struct SimulationConfig {
   int dim = 2;
   double dx = 0.01;       ///< initial particle spacing [m]
@@ -79,12 +105,12 @@ struct SimulationConfig {
   std::array<double, 3> domain_hi{1, 1, 1};
   std::array<bool, 3> periodic{false, false, false};
   Material water;
-  /// Soil and structure densities (the paper's 1540 and 2800 kg/m^3); their other properties
-  /// come with the soil and rigid-body models.
-  Material soil{"soil", 1540.0, 0.0};
+  Soil soil;
+  /// Structure density (the paper's 2800 kg/m^3); its other properties come with the rigid bodies.
   Material structure{"structure", 2800.0, 0.0};
   PressureSettings pressure;
   TurbulenceSettings turbulence;
+  ViscositySettings viscosity;
   ShiftingSettings shifting;
   TimeSettings time;
   NeighbourSettings neighbours;

@@ -2,6 +2,7 @@
 /// \file simulation.hpp
 /// The ISPH time step (Section 2.1.1, Fig. 1) over the shared particle store.
 #include "isph/config.hpp"
+#include "isph/implicit_viscosity.hpp"
 #include "isph/material_interface.hpp"
 #include "isph/pressure_poisson.hpp"
 #include "isph/sph.hpp"
@@ -16,11 +17,14 @@ struct StepStats {
   double dt = 0.0;   ///< [s]
   std::size_t particles = 0;
   PressureStats ppe;
+  ViscousStats viscous;        ///< the implicit viscous solve (zero when explicit)
   double max_speed = 0.0;      ///< max |v| over fluid particles [m/s]
   double kinetic_energy = 0.0; ///< sum m |v|^2 / 2 over fluid particles [J, or J/m in 2D]
   double total_mass = 0.0;     ///< fluid mass [kg, or kg/m in 2D]
+  double soil_mass = 0.0;      ///< of the soil particles alone [kg, or kg/m in 2D]
+  std::size_t soil_particles = 0;
   double neighbour_seconds = 0.0;
-  double other_seconds = 0.0; ///< everything but neighbour search and the PPE
+  double other_seconds = 0.0; ///< everything but neighbour search, the PPE and the viscous solve
   double wall_seconds = 0.0;  ///< whole step
 };
 
@@ -65,6 +69,8 @@ private:
   long rebuilds_ = 0;
   long rebuilds_since_reorder_ = 1L << 30;
   double lattice_sum_ = 1.0;
+  bool has_soil_ = false;
+  bool implicit_viscosity_ = false; ///< the viscous predictor is solved (ViscousSolve)
   HalfSpaceFraction half_space_;
   MaterialInterface<D> interface_;
 };

@@ -2,7 +2,7 @@
 /// \file viscosity.hpp
 /// Water viscosity: Smagorinsky eddy viscosity (Eq. 5-6) and the Morris viscous term (Eq. 33).
 #include "isph/config.hpp"
-#include "isph/sph.hpp"
+#include "isph/operators.hpp"
 
 namespace isph {
 
@@ -47,6 +47,19 @@ double log_law_friction_velocity(double u_t, double y, double nu);
 /// Without it mu_i.
 template <int D>
 double wall_viscosity(const SphContext<D>& c, std::size_t i, bool log_law, double dx);
+
+/// The Morris coupling k_ij <= 0 of viscous_acceleration(), a_i = sum_j k_ij (v_i - v_j):
+/// k_ij = m_j mu_sum / (rho_i rho_j) (r_ij . grad W_ij) / (r_ij^2 + eta^2), mu_sum = mu_i + mu_j
+/// (constitutive + eddy) between fluid particles, 2 mu_w against a wall. `mu_i` is i's constitutive
+/// + eddy viscosity, `mu_w` its wall viscosity (wall_viscosity()).
+template <int D>
+double viscous_coefficient(const SphContext<D>& c, std::size_t i, const Pair<D>& q, double mu_i,
+                           double mu_w) {
+  const auto& P = c.particles;
+  const double mu_sum = is_fluid(P.phase[q.j]) ? mu_i + P.mu[q.j] + P.mu_t[q.j] : 2.0 * mu_w;
+  const double eta2 = laplacian_eta2(c.kernel);
+  return P.m[q.j] * mu_sum / (P.rho0[i] * P.rho0[q.j]) * q.r * q.r * q.F / (q.r * q.r + eta2);
+}
 
 /// Morris et al. (1997) viscous acceleration (Eq. 33, without the paper's extra m_j / rho_j):
 /// a_i = sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (r_ij . grad W_ij) / (r_ij^2 + eta^2) (v_i - v_j),

@@ -1,0 +1,139 @@
+#include "isph/implicit_viscosity.hpp"
+#include "hypre_amg.hpp"
+#include "isph/viscosity.hpp"
+#include <Eigen/IterativeLinearSolvers>
+#include <chrono>
+#include <fmt/format.h>
+
+namespace isph {
+
+template <int D>
+ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, double dt,
+                                bool log_law, double dx, const ViscositySettings& s,
+                                std::vector<Vec<D>>& v_star) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& P = c.particles;
+  const std::size_t n = P.size();
+  std::vector<int> index(n, -1), rows;
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) {
+      index[i] = static_cast<int>(rows.size());
+      rows.push_back(static_cast<int>(i));
+    }
+  const int unknowns = static_cast<int>(rows.size());
+  v_star = P.v;
+  if (unknowns == 0) return {};
+
+  // Row r (particle i), times m_i, K = -m_i k dt >= 0:
+  //   (m_i + sum_j K_ij + 2 sum_w K_iw) u_i - sum_j K_ij u_j = m_i (v_i + dt a_i) + 2 sum_w K_iw
+  //   v_w
+  // with a_i = g - grad p / rho, the last step's balance of gravity and pressure.
+  std::vector<Vec<D>> pressure_acc(unknowns);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < unknowns; ++r)
+    pressure_acc[r] = corrected_pressure_acceleration(c, P.p, rows[r]);
+  std::vector<int> offset(unknowns + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < unknowns; ++r) {
+    int k = 1;
+    c.for_each_pair(rows[r], [&](const Pair<D>& q) { k += index[q.j] >= 0; });
+    offset[r + 1] = k;
+  }
+  for (int r = 0; r < unknowns; ++r)
+    offset[r + 1] += offset[r];
+  Eigen::SparseMatrix<double, Eigen::RowMajor, int> A(unknowns, unknowns);
+  A.resizeNonZeros(offset[unknowns]);
+  std::copy(offset.begin(), offset.end(), A.outerIndexPtr());
+  int* col = A.innerIndexPtr();
+  double* val = A.valuePtr();
+  std::array<Eigen::VectorXd, D> b, x;
+  for (int a = 0; a < D; ++a) {
+    b[a].resize(unknowns);
+    x[a].resize(unknowns);
+  }
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < unknowns; ++r) {
+    const std::size_t i = rows[r];
+    const double mu_i = P.mu[i] + P.mu_t[i];
+    const double mu_w = wall_viscosity(c, i, log_law, dx);
+    int k = offset[r];
+    const int diag = k++;
+    double d = P.m[i];
+    Vec<D> rhs = P.m[i] * (P.v[i] + dt * (gravity - pressure_acc[r]));
+    c.for_each_pair(i, [&](const Pair<D>& q) {
+      const double K = -P.m[i] * viscous_coefficient(c, i, q, mu_i, mu_w) * dt;
+      if (index[q.j] >= 0) {
+        d += K;
+        col[k] = index[q.j];
+        val[k++] = -K;
+      } else {
+        d += 2.0 * K;
+        rhs += 2.0 * K * P.v[q.j];
+      }
+    });
+    col[diag] = r;
+    val[diag] = d;
+    for (int a = 0; a < D; ++a) {
+      b[a][r] = rhs[a];
+      x[a][r] = P.v[i][a];
+    }
+  }
+  // hypre wants each row's columns in any order but the diagonal present; Eigen's CSR needs them
+  // sorted for its own products (the residual below).
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < unknowns; ++r) {
+    std::vector<std::pair<int, double>> row;
+    for (int k = offset[r]; k < offset[r + 1]; ++k)
+      row.emplace_back(col[k], val[k]);
+    std::sort(row.begin(), row.end());
+    for (int k = offset[r]; k < offset[r + 1]; ++k) {
+      col[k] = row[k - offset[r]].first;
+      val[k] = row[k - offset[r]].second;
+    }
+  }
+
+  // Viscous coupling against mass: max_i (A_ii - m_i) / m_i.
+  double coupling = 0.0;
+#pragma omp parallel for reduction(max : coupling) schedule(static)
+  for (int r = 0; r < unknowns; ++r)
+    coupling = std::max(coupling, A.coeff(r, r) / P.m[rows[r]] - 1.0);
+  ViscousStats st;
+  for (int a = 0; a < D; ++a) {
+    const double bn = b[a].norm();
+    if (bn == 0.0) {
+      x[a].setZero();
+      continue;
+    }
+    int iterations = 0;
+    if (coupling >= 1.0) {
+      iterations = hypre_amg_cg(A, b[a], x[a], s.tolerance, s.max_iterations).iterations;
+    } else {
+      Eigen::ConjugateGradient<decltype(A), Eigen::Lower | Eigen::Upper> cg;
+      cg.setTolerance(s.tolerance);
+      cg.setMaxIterations(s.max_iterations);
+      cg.compute(A);
+      x[a] = cg.solveWithGuess(b[a], x[a]);
+      iterations = static_cast<int>(cg.iterations());
+    }
+    st.iterations += iterations;
+    const double rel = (b[a] - A * x[a]).norm() / bn;
+    if (!(rel <= 10.0 * s.tolerance))
+      throw BlowUp(fmt::format("implicit viscous solve not converging (component {}: relative "
+                               "residual {:.3g} after {} iterations, tolerance {:.3g}); try a "
+                               "smaller materials.soil.viscosity_max or time.cfl",
+                               a, rel, iterations, s.tolerance));
+  }
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < unknowns; ++r)
+    for (int a = 0; a < D; ++a)
+      v_star[rows[r]][a] = x[a][r] + dt * pressure_acc[r][a];
+  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return st;
+}
+
+template ViscousStats implicit_predictor<2>(const SphContext<2>&, const Vec<2>&, double, bool,
+                                            double, const ViscositySettings&, std::vector<Vec<2>>&);
+template ViscousStats implicit_predictor<3>(const SphContext<3>&, const Vec<3>&, double, bool,
+                                            double, const ViscositySettings&, std::vector<Vec<3>>&);
+
+} // namespace isph
