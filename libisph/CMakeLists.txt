@@ -1,6 +1,7 @@
 add_library(isph_core
   src/bingham.cpp
   src/config.cpp
+  src/elastic.cpp
   src/frame_reader.cpp
   src/hypre_amg.cpp
   src/implicit_viscosity.cpp
@@ -10,7 +11,9 @@ add_library(isph_core
   src/particle_shifting.cpp
   src/particles.cpp
   src/pressure_poisson.cpp
+  src/profiles.cpp
   src/simulation.cpp
+  src/suspension.cpp
   src/viscosity.cpp)
 target_include_directories(isph_core PUBLIC include)
 target_link_libraries(isph_core

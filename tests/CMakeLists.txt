@@ -2,9 +2,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Unit tests: fast, in the default suite.
-add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp scene_test.cpp)
+add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp profiles_test.cpp
+  elastic_test.cpp
+  suspension_test.cpp
+  scene_test.cpp)
 target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
-gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unit_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(unit_tests TEST_FILTER "*Validation*" TEST_PREFIX "validation." PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
 
 # libgeom: meshes, checks, seeding, mass properties.
 add_executable(geom_tests geom_test.cpp)
@@ -22,9 +26,11 @@ target_link_libraries(render_tests PRIVATE isph_render GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # Physics tests: whole simulations against exact or published answers.
-add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp bingham_test.cpp dam_break_test.cpp)
+add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp bingham_test.cpp dam_break_test.cpp
+  louvain_test.cpp)
 target_link_libraries(physics_tests PRIVATE isph_scene isph_core fmt::fmt GTest::gtest_main)
-target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  ISPH_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
 gtest_discover_tests(physics_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(physics_tests TEST_FILTER "*Validation*" TEST_PREFIX "validation." PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
 

@@ -1,5 +1,6 @@
 #include "run.hpp"
 #include "isph/output.hpp"
+#include "isph/profiles.hpp"
 #include "isph/simulation.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
@@ -110,6 +111,76 @@ private:
   std::unique_ptr<render::Renderer> renderer_;
 };
 
+/// Writes `a` to `file` through a temporary file renamed into place, so that a killed run never
+/// leaves a half-written file.
+void write_atomically(const fs::path& file, const std::string& a) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << a;
+    if (!f) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+  }
+  fs::rename(tmp, file);
+}
+
+/// The `profiles:` block's outputs in DIR/profiles: series.csv (one row per output frame: front,
+/// eroded and deposited area against the initial bed, deepest erosion, soil mass and count) and
+/// t_<time>.csv (x, free surface, bed, initial bed) at the listed times.
+class ProfileLog {
+public:
+  template <int D>
+  ProfileLog(const scene::ProfilesBlock& b, const fs::path& out, const isph::Simulation<D>& sim)
+      : block_(b), dx_(sim.config().dx), bin_(b.bin > 0 ? b.bin : sim.config().dx),
+        x_lo_(sim.domain().lo[0]), x_hi_(sim.domain().hi[0]) {
+    if (!b.enabled) return;
+    dir_ = out / "profiles";
+    fs::create_directories(dir_);
+    initial_ = isph::height_profile(sim.particles(), x_lo_, x_hi_, bin_, dx_);
+    series_.open(dir_ / "series.csv");
+    series_ << "# front: right edge of the last bin (width " << bin_
+            << " m) with water at least dx deep; areas per unit width [m^2] against the bed at "
+               "t = 0; soil mass [kg, or kg/m in 2D]\n"
+               "time,front_x,eroded_area,deposited_area,max_erosion_depth,soil_mass,"
+               "soil_particles\n";
+    frame(sim.particles(), 0.0);
+  }
+
+  template <int D>
+  void frame(const isph::Particles<D>& P, double time) {
+    if (!block_.enabled) return;
+    const auto now = isph::height_profile(P, x_lo_, x_hi_, bin_, dx_);
+    const auto change = isph::bed_change(initial_, now);
+    long double mass = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == isph::Phase::Soil) {
+        mass += P.m[i];
+        ++count;
+      }
+    series_ << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.12g},{}\n", time,
+                           isph::front_position(now, dx_), change.eroded, change.deposited,
+                           change.max_depth, static_cast<double>(mass), count);
+    series_.flush();
+    for (double t : block_.times) {
+      if (std::abs(t - time) > 1e-9 * std::max(1.0, t)) continue;
+      std::string csv = fmt::format("# t = {} s; heights [m], NaN where the bin is empty\n"
+                                    "x,surface,bed,initial_bed\n",
+                                    t);
+      for (std::size_t k = 0; k < now.surface.size(); ++k)
+        csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", now.x(k), now.surface[k], now.bed[k],
+                           initial_.bed[k]);
+      write_atomically(dir_ / fmt::format("t_{:.3f}.csv", t), csv);
+    }
+  }
+
+private:
+  scene::ProfilesBlock block_;
+  double dx_, bin_, x_lo_, x_hi_;
+  fs::path dir_;
+  isph::HeightProfile initial_;
+  std::ofstream series_;
+};
+
 template <int D>
 int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
   auto particles = scene::seed_particles<D>(sc);
@@ -128,6 +199,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
   frames.write(sim.particles(), 0.0);
   LiveRender live(sc.render, out, cfg.dx);
   live.frame(sim.particles(), 0.0, 0);
+  ProfileLog profiles(sc.profiles, out, sim);
   if (!quiet)
     fmt::print(stderr, "isph: {}D, {} particles, dx = {} m, h = {} m, end {} s, {} threads -> {}\n",
                D, sim.particles().size(), cfg.dx, cfg.h(), cfg.time.end, omp_get_max_threads(),
@@ -145,6 +217,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
       if (sim.time() >= next * (1 - 1e-12)) {
         frames.write(sim.particles(), sim.time());
         live.frame(sim.particles(), sim.time(), frames.frames() - 1);
+        profiles.frame(sim.particles(), sim.time());
         diag.flush();
         ++frame;
       }

@@ -253,7 +253,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
   r.keys(root, "",
          {"dimension", "dx", "h_over_dx", "kernel", "gravity", "domain", "materials", "bodies",
-          "time", "pressure", "turbulence", "viscosity", "shifting", "neighbours", "render"});
+          "time", "pressure", "turbulence", "viscosity", "suspension", "shifting", "neighbours",
+          "render", "profiles"});
   if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
   r.integer(root, "", "dimension", c.dim);
   if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
@@ -394,6 +395,14 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     r.number(t, p, "tolerance", c.viscosity.tolerance);
     r.integer(t, p, "max_iterations", c.viscosity.max_iterations);
   }
+  if (const auto t = root["suspension"]) {
+    const std::string p = "suspension";
+    r.keys(t, p, {"enabled", "friction"});
+    r.boolean(t, p, "enabled", c.suspension.enabled);
+    r.number(t, p, "friction", c.suspension.friction);
+    if (!(c.suspension.friction >= 0))
+      r.fail(t["friction"], "suspension.friction", "must not be negative");
+  }
   if (const auto t = root["shifting"]) {
     const std::string p = "shifting";
     r.keys(t, p, {"enabled", "coefficient", "tensile", "max_over_dx"});
@@ -426,6 +435,30 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     if (t["dir"]) {
       if (!t["dir"].IsScalar()) r.fail(t["dir"], "render.dir", "expected a directory path");
       R.dir = t["dir"].Scalar();
+    }
+  }
+  if (const auto t = root["profiles"]) {
+    const std::string p = "profiles";
+    auto& B = s.profiles;
+    r.keys(t, p, {"enabled", "times", "bin"});
+    B.enabled = true;
+    r.boolean(t, p, "enabled", B.enabled);
+    r.number(t, p, "bin", B.bin);
+    if (!(B.bin >= 0)) r.fail(t["bin"], "profiles.bin", "must not be negative (0: dx)");
+    if (const auto ts = t["times"]) {
+      if (!ts.IsSequence()) r.fail(ts, "profiles.times", "expected a list of times [s]");
+      for (std::size_t k = 0; k < ts.size(); ++k) {
+        const auto key = fmt::format("profiles.times.{}", k);
+        const double v = r.number(ts[k], key);
+        const double frames = v / c.time.output_interval;
+        if (!(v > 0 && v <= c.time.end * (1 + 1e-12)) ||
+            std::abs(frames - std::round(frames)) > 1e-6)
+          r.fail(ts[k], key,
+                 fmt::format("{} s is not an output time (a multiple of time.output_interval = "
+                             "{} s, up to time.end = {} s)",
+                             v, c.time.output_interval, c.time.end));
+        B.times.push_back(v);
+      }
     }
   }
   if (const auto t = root["neighbours"]) {
@@ -587,6 +620,12 @@ isph::Particles<D> seed_particles(Scene& s) {
       P.add(x, v, rho * std::pow(dx, D), rho, ph, static_cast<std::uint16_t>(body));
     }
   };
+  // A container's open top is the side gravity points away from: the axis of gravity's largest
+  // component (the last axis if there is none), at its high end if gravity points to its low end.
+  geom::OpenSide top{D - 1, true};
+  for (int a = 0; a < D; ++a)
+    if (std::abs(c.gravity[a]) > std::abs(c.gravity[top.axis])) top.axis = a;
+  top.high = c.gravity[top.axis] <= 0.0;
   // Region priority: structures, then walls and containers, then soil, then water; within a
   // class the scene's order. A later region never takes a node of an earlier one.
   using K = Body::Kind;
@@ -597,7 +636,7 @@ isph::Particles<D> seed_particles(Scene& s) {
       if (kind != pass) continue;
       std::vector<geom::Point> nodes;
       if (b.kind == K::Container)
-        nodes = geom::container_walls(b.box, dx, layers, D, b.open_top);
+        nodes = geom::container_walls(b.box, dx, layers, D, b.open_top ? top : geom::OpenSide{});
       else if (!b.mesh)
         nodes = geom::lattice_fill(b.box, dx, D);
       else // a wall mesh: only the layers on its solid side that cover the kernel support

@@ -55,9 +55,18 @@ struct RenderBlock {
   std::filesystem::path dir;             ///< empty: renders/<output directory name>
 };
 
+/// Free-surface and bed profiles along x (`profiles:` block): a time series of the front, the
+/// eroded area and the soil mass at every output frame, and the profiles at the listed times.
+struct ProfilesBlock {
+  bool enabled = false;
+  std::vector<double> times; ///< [s], each a multiple of time.output_interval
+  double bin = 0.0;          ///< bin width along x [m]; 0: dx
+};
+
 struct Scene {
   std::filesystem::path file;
   RenderBlock render;
+  ProfilesBlock profiles;
   isph::SimulationConfig config;
   std::vector<Body> bodies;
   bool domain_given = false;

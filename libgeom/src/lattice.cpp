@@ -29,13 +29,12 @@ std::vector<Point> lattice_fill(const Box& box, double dx, int dim) {
 }
 
 std::vector<Point> container_walls(const Box& inner, double dx, int layers, int dim,
-                                   bool open_top) {
-  const int up = dim - 1;
+                                   OpenSide open) {
   const double t = layers * dx;
   Box outer = inner;
   for (int a = 0; a < dim; ++a) {
-    outer.lo[a] -= t;
-    outer.hi[a] += (a == up && open_top) ? 0.0 : t;
+    outer.lo[a] -= (a == open.axis && !open.high) ? 0.0 : t;
+    outer.hi[a] += (a == open.axis && open.high) ? 0.0 : t;
   }
   std::vector<Point> out;
   for (const Point& p : lattice_fill(outer, dx, dim)) {

@@ -31,6 +31,7 @@ void validate(const SimulationConfig& c) {
   if (!(so.cohesion >= 0)) fail("materials.soil.cohesion", "must not be negative");
   if (!(so.friction_angle >= 0 && so.friction_angle < 90))
     fail("materials.soil.friction_angle", "must lie in [0, 90) degrees");
+  if (!(c.suspension.friction >= 0)) fail("suspension.friction", "must not be negative");
   if (!(c.viscosity.tolerance > 0 && c.viscosity.tolerance < 1))
     fail("viscosity.tolerance", "must lie in (0, 1)");
   if (c.viscosity.max_iterations < 1) fail("viscosity.max_iterations", "must be at least 1");

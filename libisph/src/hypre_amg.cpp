@@ -1,6 +1,7 @@
 #include "hypre_amg.hpp"
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#include <memory>
 #include <mpi.h>
 #include <numeric>
 #include <stdexcept>
@@ -55,6 +56,15 @@ struct Vector {
 
 AmgResult hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& A,
                        const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it) {
+  return hypre_amg_cg(A, std::vector<const Eigen::VectorXd*>{&b}, std::vector<Eigen::VectorXd*>{&p},
+                      rel_tol, max_it)
+      .front();
+}
+
+std::vector<AmgResult> hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& A,
+                                    const std::vector<const Eigen::VectorXd*>& b,
+                                    const std::vector<Eigen::VectorXd*>& p, double rel_tol,
+                                    int max_it) {
   ensure_mpi();
   const int n = static_cast<int>(A.rows());
   std::vector<int> rows(n), ncols(n);
@@ -71,7 +81,11 @@ AmgResult hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& 
   HYPRE_IJMatrixAssemble(ij);
   HYPRE_ParCSRMatrix par;
   HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&par));
-  Vector vb(n, b.data(), rows.data()), vx(n, p.data(), rows.data());
+  std::vector<std::unique_ptr<Vector>> vb, vx;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    vb.push_back(std::make_unique<Vector>(n, b[k]->data(), rows.data()));
+    vx.push_back(std::make_unique<Vector>(n, p[k]->data(), rows.data()));
+  }
 
   HYPRE_Solver pcg, amg;
   HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &pcg);
@@ -89,14 +103,17 @@ AmgResult hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& 
   HYPRE_BoomerAMGSetRelaxType(amg, 8); // symmetric l1-Gauss-Seidel: keeps CG's symmetry
   HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                       reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
-  HYPRE_ParCSRPCGSetup(pcg, par, vb.par, vx.par);
-  HYPRE_ParCSRPCGSolve(pcg, par, vb.par, vx.par);
-  AmgResult out;
-  HYPRE_PCGGetNumIterations(pcg, &out.iterations);
-  double rel = 0.0;
-  HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &rel);
-  out.converged = rel <= rel_tol;
-  HYPRE_IJVectorGetValues(vx.ij, n, rows.data(), p.data());
+  // One setup (the AMG hierarchy) for every right-hand side.
+  HYPRE_ParCSRPCGSetup(pcg, par, vb.front()->par, vx.front()->par);
+  std::vector<AmgResult> out(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    HYPRE_ParCSRPCGSolve(pcg, par, vb[k]->par, vx[k]->par);
+    HYPRE_PCGGetNumIterations(pcg, &out[k].iterations);
+    double rel = 0.0;
+    HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &rel);
+    out[k].converged = rel <= rel_tol;
+    HYPRE_IJVectorGetValues(vx[k]->ij, n, rows.data(), p[k]->data());
+  }
   HYPRE_BoomerAMGDestroy(amg);
   HYPRE_ParCSRPCGDestroy(pcg);
   HYPRE_IJMatrixDestroy(ij);

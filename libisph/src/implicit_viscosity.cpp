@@ -98,30 +98,36 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
   for (int r = 0; r < unknowns; ++r)
     coupling = std::max(coupling, A.coeff(r, r) / P.m[rows[r]] - 1.0);
   ViscousStats st;
-  for (int a = 0; a < D; ++a) {
-    const double bn = b[a].norm();
-    if (bn == 0.0) {
-      x[a].setZero();
-      continue;
+  std::array<int, D> iterations{};
+  if (coupling >= 1.0) {
+    std::vector<const Eigen::VectorXd*> rhs;
+    std::vector<Eigen::VectorXd*> sol;
+    for (int a = 0; a < D; ++a) {
+      rhs.push_back(&b[a]);
+      sol.push_back(&x[a]);
     }
-    int iterations = 0;
-    if (coupling >= 1.0) {
-      iterations = hypre_amg_cg(A, b[a], x[a], s.tolerance, s.max_iterations).iterations;
-    } else {
-      Eigen::ConjugateGradient<decltype(A), Eigen::Lower | Eigen::Upper> cg;
-      cg.setTolerance(s.tolerance);
-      cg.setMaxIterations(s.max_iterations);
-      cg.compute(A);
+    const auto res = hypre_amg_cg(A, rhs, sol, s.tolerance, s.max_iterations);
+    for (int a = 0; a < D; ++a)
+      iterations[a] = res[a].iterations;
+  } else {
+    Eigen::ConjugateGradient<decltype(A), Eigen::Lower | Eigen::Upper> cg;
+    cg.setTolerance(s.tolerance);
+    cg.setMaxIterations(s.max_iterations);
+    cg.compute(A);
+    for (int a = 0; a < D; ++a) {
       x[a] = cg.solveWithGuess(b[a], x[a]);
-      iterations = static_cast<int>(cg.iterations());
+      iterations[a] = static_cast<int>(cg.iterations());
     }
-    st.iterations += iterations;
-    const double rel = (b[a] - A * x[a]).norm() / bn;
+  }
+  for (int a = 0; a < D; ++a) {
+    st.iterations += iterations[a];
+    const double bn = b[a].norm();
+    const double rel = bn > 0.0 ? (b[a] - A * x[a]).norm() / bn : 0.0;
     if (!(rel <= 10.0 * s.tolerance))
       throw BlowUp(fmt::format("implicit viscous solve not converging (component {}: relative "
                                "residual {:.3g} after {} iterations, tolerance {:.3g}); try a "
                                "smaller materials.soil.viscosity_max or time.cfl",
-                               a, rel, iterations, s.tolerance));
+                               a, rel, iterations[a], s.tolerance));
   }
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < unknowns; ++r)

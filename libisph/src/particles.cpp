@@ -27,6 +27,7 @@ void Particles<D>::permute(const std::vector<std::uint32_t>& order) {
   apply(surface, order);
   apply(id, order);
   apply(body, order);
+  apply(stress, order);
 }
 
 template struct Particles<2>;

@@ -3,6 +3,7 @@
 #include "isph/implicit_viscosity.hpp"
 #include "isph/operators.hpp"
 #include "isph/particle_shifting.hpp"
+#include "isph/suspension.hpp"
 #include "isph/viscosity.hpp"
 #include <algorithm>
 #include <chrono>
@@ -106,6 +107,8 @@ StepStats Simulation<D>::step(double dt_cap) {
   const WallVelocities<D> wall_v = wall_velocities(c);
   water_viscosity(c, wall_v.slip, cfg_.water, cfg_.turbulence);
   if (has_soil_) soil_viscosity(c, wall_v.no_slip, cfg_.soil);
+  if (interface_.present && cfg_.suspension.enabled)
+    suspension_viscosity(c, wall_v.no_slip, interface_, cfg_);
   const bool log_law = cfg_.turbulence.enabled && cfg_.turbulence.wall_function;
   std::vector<Vec<D>> acc(n, Vec<D>::Zero());
   double dt = 0.0;

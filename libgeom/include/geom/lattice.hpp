@@ -25,9 +25,16 @@ std::pair<long, long> node_range(double lo, double hi, double dx);
 /// Lattice nodes of spacing dx inside the box (lo <= x < hi on each of the first `dim` axes).
 std::vector<Point> lattice_fill(const Box& box, double dx, int dim);
 
-/// The walls of a container whose inside is `inner`: `layers` lattice layers thick below it and
-/// on its sides (and above it unless `open_top`); "above" is the last axis (y in 2D, z in 3D).
-std::vector<Point> container_walls(const Box& inner, double dx, int layers, int dim, bool open_top);
+/// The side of a box left open: axis `axis` (-1: none) at its high end (`high`) or its low end.
+struct OpenSide {
+  int axis = -1;
+  bool high = true;
+};
+
+/// The walls of a container whose inside is `inner`: `layers` lattice layers thick on every side
+/// but the open one.
+std::vector<Point> container_walls(const Box& inner, double dx, int layers, int dim,
+                                   OpenSide open = {});
 
 /// Remembers which lattice nodes a region has taken, so that a later region never duplicates a
 /// particle of an earlier one (region priority is the order of claiming).

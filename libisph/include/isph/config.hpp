@@ -84,6 +84,14 @@ struct Soil {
   double friction_angle = 30.0;  ///< phi [degrees] (Eq. 20)
 };
 
+/// Fictitious suspension layers between water and soil (Section 2.2.2, Eq. 22-23, after Ulrich et
+/// al.): particles whose support holds both (soil fraction 0 < c < 1) take a Chezy viscosity
+/// rho_s C_f |v|^2 / |S| + mu_T, blended into the water's and the soil's viscosities at the edges.
+struct SuspensionSettings {
+  bool enabled = true;
+  double friction = 0.01; ///< Chezy friction coefficient C_f [-] (the paper gives none)
+};
+
 /// The viscous part of the predictor (Eq. 12-13): explicit (dt limited by viscous h^2 rho / mu), or
 /// implicit (backward Euler, a sparse solve per component; no viscous dt limit, needed at the
 /// Bingham cap). auto: implicit where there is soil.
@@ -111,6 +119,7 @@ struct SimulationConfig {
   PressureSettings pressure;
   TurbulenceSettings turbulence;
   ViscositySettings viscosity;
+  SuspensionSettings suspension;
   ShiftingSettings shifting;
   TimeSettings time;
   NeighbourSettings neighbours;

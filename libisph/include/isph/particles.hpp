@@ -24,6 +24,7 @@ struct Particles {
   std::vector<std::uint8_t> surface; ///< 1 where the particle is on the free surface (p = 0)
   std::vector<std::uint32_t> id;     ///< permanent particle number
   std::vector<std::uint16_t> body;   ///< the scene body (region) the particle was seeded from
+  std::vector<Mat<D>> stress;        ///< Cauchy stress of elastic solids [Pa] (zero elsewhere)
 
   std::size_t size() const { return x.size(); }
 
@@ -42,6 +43,7 @@ struct Particles {
     surface.push_back(0);
     id.push_back(static_cast<std::uint32_t>(id.size()));
     body.push_back(from_body);
+    stress.push_back(Mat<D>::Zero());
   }
 
   /// Reorders every field so that new slot k holds old slot order[k].

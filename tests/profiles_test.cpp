@@ -1,0 +1,58 @@
+// The profile measurements on particle sets whose free surface, bed and front are known.
+#include "isph/profiles.hpp"
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace {
+
+/// A lattice of spacing dx over x in [0, 1): soil up to bed(x), water up to surface(x) where
+/// x < front, plus a spray particle 5 dx above the surface at x = 0.2 and a suspended grain 4 dx
+/// above the bed at x = 0.8.
+isph::Particles<2> layered(double dx, double front, double (*bed)(double)) {
+  isph::Particles<2> P;
+  const auto surface = [](double x) { return 0.3 - 0.1 * x; };
+  for (double x = 0.5 * dx; x < 1.0; x += dx)
+    for (double y = 0.5 * dx; y < 0.5; y += dx) {
+      if (y < bed(x))
+        P.add({x, y}, {0, 0}, 1.0, 1540.0, isph::Phase::Soil);
+      else if (x < front && y < surface(x))
+        P.add({x, y}, {0, 0}, 1.0, 1000.0, isph::Phase::Water);
+    }
+  P.add({0.2 + 0.5 * dx, surface(0.2) + 5 * dx}, {0, 0}, 1.0, 1000.0, isph::Phase::Water);
+  P.add({0.8 + 0.5 * dx, bed(0.8) + 4 * dx}, {0, 0}, 1.0, 1540.0, isph::Phase::Soil);
+  P.add({0.0, 0.0}, {0, 0}, 1.0, 1000.0, isph::Phase::Wall); // walls are ignored
+  return P;
+}
+
+double flat(double) {
+  return 0.06;
+}
+double scoured(double x) {
+  return std::abs(x - 0.5) < 0.1 ? 0.04 : 0.06;
+} // 0.02 deep, 0.2 long
+
+TEST(Profiles, SurfaceBedFrontAndErosion) {
+  const double dx = 0.01;
+  const auto P0 = layered(dx, 0.6, flat);
+  const auto h0 = isph::height_profile(P0, 0.0, 1.0, dx, dx);
+  ASSERT_EQ(h0.surface.size(), 100u);
+  for (std::size_t b = 0; b < h0.surface.size(); ++b) {
+    const double x = h0.x(b);
+    // The lattice resolves heights to dx: the column top is the last row's centre + dx / 2.
+    EXPECT_NEAR(h0.bed[b], 0.06, 1e-9) << x;
+    if (x < 0.6)
+      EXPECT_NEAR(h0.surface[b], 0.3 - 0.1 * x, dx) << x; // spray not counted
+    else
+      EXPECT_NEAR(h0.surface[b], 0.06, 1e-9) << x; // dry bed; grain not counted
+  }
+  EXPECT_NEAR(isph::front_position(h0, dx), 0.6, 1e-9);
+  const auto P1 = layered(dx, 0.9, scoured);
+  const auto h1 = isph::height_profile(P1, 0.0, 1.0, dx, dx);
+  EXPECT_NEAR(isph::front_position(h1, dx), 0.9, 1e-9);
+  const auto change = isph::bed_change(h0, h1);
+  EXPECT_NEAR(change.eroded, 0.02 * 0.2, 1e-9);
+  EXPECT_NEAR(change.deposited, 0.0, 1e-12);
+  EXPECT_NEAR(change.max_depth, 0.02, 1e-9);
+}
+
+} // namespace
