@@ -49,12 +49,14 @@ template <int D>
 double wall_viscosity(const SphContext<D>& c, std::size_t i, bool log_law, double dx);
 
 /// The Morris coupling k_ij <= 0 of viscous_acceleration(), a_i = sum_j k_ij (v_i - v_j):
-/// k_ij = m_j mu_sum / (rho_i rho_j) (r_ij . grad W_ij) / (r_ij^2 + eta^2). Between fluid particles
-/// mu_sum is twice the harmonic mean 4 mu_i mu_j / (mu_i + mu_j) of their viscosities (constitutive
-/// + eddy), which is Morris's mu_i + mu_j where the viscosity varies smoothly and keeps the shear
-/// stress continuous across a jump: with the sum, water next to soil at its Bingham cap (1000 Pa s)
-/// would take half the soil's viscosity and stick to the bed. Against a wall it is 2 mu_w.
-/// `mu_i` is i's constitutive + eddy viscosity, `mu_w` its wall viscosity (wall_viscosity()).
+/// k_ij = m_j mu_sum / (rho_i rho_j) (r_ij . grad W_ij) / (r_ij^2 + eta^2). Within a material
+/// mu_sum is Morris's mu_i + mu_j (constitutive + eddy), the consistent form where the viscosity
+/// varies smoothly; between water and soil it is twice the harmonic mean, 4 mu_i mu_j /
+/// (mu_i + mu_j), which keeps the shear stress continuous across the jump: with the sum, water next
+/// to soil at its Bingham cap (1000 Pa s) took half the soil's viscosity and stuck to the bed; with
+/// the harmonic mean within water too, the dry dam break's front ran 10 % fast (its eddy viscosity
+/// varies by orders of magnitude near the surface). Against a wall it is 2 mu_w. `mu_i` is i's
+/// constitutive + eddy viscosity, `mu_w` its wall viscosity (wall_viscosity()).
 template <int D>
 double viscous_coefficient(const SphContext<D>& c, std::size_t i, const Pair<D>& q, double mu_i,
                            double mu_w) {
@@ -62,7 +64,9 @@ double viscous_coefficient(const SphContext<D>& c, std::size_t i, const Pair<D>&
   double mu_sum = 2.0 * mu_w;
   if (is_fluid(P.phase[q.j])) {
     const double mu_j = P.mu[q.j] + P.mu_t[q.j];
-    mu_sum = mu_i + mu_j > 0.0 ? 4.0 * mu_i * mu_j / (mu_i + mu_j) : 0.0;
+    mu_sum = P.phase[q.j] == P.phase[i] ? mu_i + mu_j
+             : mu_i + mu_j > 0.0        ? 4.0 * mu_i * mu_j / (mu_i + mu_j)
+                                        : 0.0;
   }
   const double eta2 = laplacian_eta2(c.kernel);
   return P.m[q.j] * mu_sum / (P.rho0[i] * P.rho0[q.j]) * q.r * q.r * q.F / (q.r * q.r + eta2);
