@@ -58,8 +58,9 @@ void check_conservation(const LouvainRun& r) {
 }
 
 // dx = 0.01 (a quarter of the scene's particles) to 0.3 s: the wave has left the gate. Measured:
-// front 1.21 m, eroded 1.0e-3 m^2, deepest 1.07 cm, dry bed at x > 1.8 m at most 8.9e-3 m/s (its
-// top row is at p = 0, so a cohesionless Bingham soil has no yield stress there).
+// front 1.17 m, eroded 3.0e-4 m^2, deepest 1.01 cm, dry bed at x > 1.8 m at most 5.1e-4 m/s (its
+// top row is at p = 0, so a cohesionless Bingham soil has no yield stress there; 8.9e-3 m/s with
+// the harmonic viscosity mean inside the soil, before this session's last change).
 TEST(Louvain, CoarseShortRunConservesSoilAndErodes) {
   const auto r = run_louvain({"dx=0.01"}, 0.3);
   check_conservation(r);

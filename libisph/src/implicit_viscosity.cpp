@@ -51,19 +51,24 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
     b[a].resize(unknowns);
     x[a].resize(unknowns);
   }
-#pragma omp parallel for schedule(static)
+  // Columns in ascending order, as Eigen's CSR products need (hypre takes any order): the
+  // neighbour lists are sorted and `index` grows with the particle slot, so the diagonal goes in
+  // before the first neighbour above it, as in the PPE's assembly.
+  double coupling = 0.0; // viscous coupling against mass, max_i (A_ii - m_i) / m_i
+#pragma omp parallel for reduction(max : coupling) schedule(static)
   for (int r = 0; r < unknowns; ++r) {
     const std::size_t i = rows[r];
     const double mu_i = P.mu[i] + P.mu_t[i];
     const double mu_w = wall_viscosity(c, i, log_law, dx);
     int k = offset[r];
-    const int diag = k++;
+    int diag = -1;
     double d = P.m[i];
     Vec<D> rhs = P.m[i] * (P.v[i] + dt * (gravity - pressure_acc[r]));
     c.for_each_pair(i, [&](const Pair<D>& q) {
       const double K = -P.m[i] * viscous_coefficient(c, i, q, mu_i, mu_w) * dt;
       if (index[q.j] >= 0) {
         d += K;
+        if (diag < 0 && index[q.j] > r) diag = k++;
         col[k] = index[q.j];
         val[k++] = -K;
       } else {
@@ -71,32 +76,16 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
         rhs += 2.0 * K * P.v[q.j];
       }
     });
+    if (diag < 0) diag = k++;
     col[diag] = r;
     val[diag] = d;
+    coupling = std::max(coupling, d / P.m[i] - 1.0);
     for (int a = 0; a < D; ++a) {
       b[a][r] = rhs[a];
       x[a][r] = P.v[i][a];
     }
   }
-  // hypre wants each row's columns in any order but the diagonal present; Eigen's CSR needs them
-  // sorted for its own products (the residual below).
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r < unknowns; ++r) {
-    std::vector<std::pair<int, double>> row;
-    for (int k = offset[r]; k < offset[r + 1]; ++k)
-      row.emplace_back(col[k], val[k]);
-    std::sort(row.begin(), row.end());
-    for (int k = offset[r]; k < offset[r + 1]; ++k) {
-      col[k] = row[k - offset[r]].first;
-      val[k] = row[k - offset[r]].second;
-    }
-  }
 
-  // Viscous coupling against mass: max_i (A_ii - m_i) / m_i.
-  double coupling = 0.0;
-#pragma omp parallel for reduction(max : coupling) schedule(static)
-  for (int r = 0; r < unknowns; ++r)
-    coupling = std::max(coupling, A.coeff(r, r) / P.m[rows[r]] - 1.0);
   ViscousStats st;
   std::array<int, D> iterations{};
   if (coupling >= 1.0) {
