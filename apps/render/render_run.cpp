@@ -106,7 +106,8 @@ int render_run(const RenderOptions& opt) {
       for (int k : selected) {
         const auto f = isph::read_frame(h5, k);
         for (std::size_t i = 0; i < f.x.size(); ++i)
-          if (f.phase[i] == 0 || f.phase[i] == 2) hi = std::max(hi, field_value(f, i, style.color));
+          if (f.phase[i] == 0 || f.phase[i] == 2 || f.phase[i] == 4)
+            hi = std::max(hi, field_value(f, i, style.color));
       }
       style.value_max = hi > 0 ? hi : 1.0;
     }

@@ -18,9 +18,11 @@ using RGB = std::array<std::uint8_t, 3>;
 
 const RGB ink{20, 20, 20};
 
-/// Colours of the phases, in isph::Phase order: water, wall, soil, structure.
-const RGB phase_colours[4] = {{40, 110, 210}, {170, 170, 170}, {150, 105, 55}, {170, 40, 40}};
-const char* phase_names[4] = {"water", "wall", "soil", "structure"};
+/// Colours of the phases, in isph::Phase order: water, wall, soil, structure, elastic soil.
+constexpr int phase_count = 5;
+const RGB phase_colours[phase_count] = {
+    {40, 110, 210}, {170, 170, 170}, {150, 105, 55}, {170, 40, 40}, {95, 120, 60}};
+const char* phase_names[phase_count] = {"water", "wall", "soil", "structure", "elastic soil"};
 
 /// Viridis, sampled at 9 points and interpolated linearly.
 RGB colormap(double s) {
@@ -216,10 +218,10 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   rgb.reserve(3 * f.x.size());
   const double range = style.value_max - style.value_min;
   for (std::size_t i = 0; i < f.x.size(); ++i) {
-    const int ph = std::clamp(f.phase[i], 0, 3);
+    const int ph = std::clamp(f.phase[i], 0, phase_count - 1);
     if (ph == 1 && !style.walls) continue;
     RGB c = phase_colours[ph];
-    if (style.color != ColorBy::Phase && (ph == 0 || ph == 2))
+    if (style.color != ColorBy::Phase && (ph == 0 || ph == 2 || ph == 4))
       c = colormap(range > 0 ? (field_value(f, i, style.color) - style.value_min) / range : 0.0);
     for (int a = 0; a < 3; ++a) {
       xyz.push_back(static_cast<float>(f.x[i][a]));
@@ -251,7 +253,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   draw_text(img, 12, 12, fmt::format("t = {:.3f} s", f.time), 3, ink.data());
   const int lx = plot_w + 16;
   if (style.color == ColorBy::Phase) {
-    for (int k = 0; k < 4; ++k) {
+    for (int k = 0; k < phase_count; ++k) {
       img.fill_rect(lx, 40 + 30 * k, 18, 18, phase_colours[k].data());
       draw_text(img, lx + 26, 42 + 30 * k, phase_names[k], 2, ink.data());
     }

@@ -314,16 +314,29 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       const std::string p = "materials.soil";
       auto& so = c.soil;
       r.keys(w, p,
-             {"model", "density", "viscosity", "viscosity_max", "cohesion", "friction_angle"});
-      if (w["model"])
-        so.model = r.word(w["model"], p + ".model", {"bingham", "newtonian"}) == "bingham"
-                       ? isph::SoilModel::Bingham
-                       : isph::SoilModel::Newtonian;
+             {"model", "density", "viscosity", "viscosity_max", "cohesion", "friction_angle",
+              "youngs_modulus", "poisson_ratio", "artificial_viscosity"});
+      if (w["model"]) {
+        const auto model = r.word(w["model"], p + ".model", {"bingham", "newtonian", "elastic"});
+        so.model = model == "bingham"     ? isph::SoilModel::Bingham
+                   : model == "newtonian" ? isph::SoilModel::Newtonian
+                                          : isph::SoilModel::Elastic;
+      }
       r.number(w, p, "density", so.density);
       r.number(w, p, "viscosity", so.viscosity);
       r.number(w, p, "viscosity_max", so.viscosity_max);
       r.number(w, p, "cohesion", so.cohesion);
       r.number(w, p, "friction_angle", so.friction_angle);
+      r.number(w, p, "youngs_modulus", so.elastic.youngs_modulus);
+      r.number(w, p, "poisson_ratio", so.elastic.poisson_ratio);
+      r.number(w, p, "artificial_viscosity", so.elastic.alpha);
+      if (!(so.elastic.youngs_modulus > 0))
+        r.fail(w["youngs_modulus"], p + ".youngs_modulus", "must be positive");
+      if (!(so.elastic.poisson_ratio >= 0 && so.elastic.poisson_ratio < 0.5))
+        r.fail(w["poisson_ratio"], p + ".poisson_ratio",
+               "must lie in [0, 0.5) (0.5 would be incompressible)");
+      if (!(so.elastic.alpha >= 0))
+        r.fail(w["artificial_viscosity"], p + ".artificial_viscosity", "must not be negative");
       if (!(so.density > 0)) r.fail(w["density"], p + ".density", "must be positive");
       if (!(so.viscosity >= 0)) r.fail(w["viscosity"], p + ".viscosity", "must not be negative");
       if (!(so.viscosity_max >= so.viscosity))
@@ -643,8 +656,9 @@ isph::Particles<D> seed_particles(Scene& s) {
         nodes = geom::mesh_nodes(*b.mesh, dx, D, b.section, kind == K::Wall ? layers * dx : 0.0);
       // Walls and (for now fixed) structures stand in for water in the kernel sums: they carry
       // the water's rest density; the structure's own density enters its mass properties.
+      const bool elastic = c.soil.model == isph::SoilModel::Elastic;
       const auto phase = kind == K::Water  ? isph::Phase::Water
-                         : kind == K::Soil ? isph::Phase::Soil
+                         : kind == K::Soil ? (elastic ? isph::Phase::Solid : isph::Phase::Soil)
                          : kind == K::Wall ? isph::Phase::Wall
                                            : isph::Phase::Structure;
       add(nodes, phase, b.velocity, kind == K::Soil ? c.soil.density : c.water.density, k);

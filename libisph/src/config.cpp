@@ -31,6 +31,11 @@ void validate(const SimulationConfig& c) {
   if (!(so.cohesion >= 0)) fail("materials.soil.cohesion", "must not be negative");
   if (!(so.friction_angle >= 0 && so.friction_angle < 90))
     fail("materials.soil.friction_angle", "must lie in [0, 90) degrees");
+  const auto& el = so.elastic;
+  if (!(el.youngs_modulus > 0)) fail("materials.soil.youngs_modulus", "must be positive");
+  if (!(el.poisson_ratio >= 0 && el.poisson_ratio < 0.5))
+    fail("materials.soil.poisson_ratio", "must lie in [0, 0.5) (0.5 is incompressible)");
+  if (!(el.alpha >= 0)) fail("materials.soil.artificial_viscosity", "must not be negative");
   if (!(c.suspension.friction >= 0)) fail("suspension.friction", "must not be negative");
   if (!(c.viscosity.tolerance > 0 && c.viscosity.tolerance < 1))
     fail("viscosity.tolerance", "must lie in (0, 1)");

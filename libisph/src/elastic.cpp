@@ -1,116 +1,232 @@
 #include "isph/elastic.hpp"
-#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
 
 namespace isph {
 
 template <int D>
-Mat<D> artificial_stress(const Mat<D>& sigma, double rho, double epsilon) {
-  const Eigen::SelfAdjointEigenSolver<Mat<D>> eig(sigma);
-  Vec<D> r = Vec<D>::Zero();
-  for (int a = 0; a < D; ++a)
-    if (eig.eigenvalues()[a] > 0.0) r[a] = -epsilon * eig.eigenvalues()[a] / (rho * rho);
-  return eig.eigenvectors() * r.asDiagonal() * eig.eigenvectors().transpose();
+Mat<D> hooke_pk2(const ElasticMaterial& mat, const Mat<D>& F) {
+  const Mat<D> E = 0.5 * (F.transpose() * F - Mat<D>::Identity());
+  const double G = mat.shear_modulus(), lambda = mat.bulk_modulus() - 2.0 * G / 3.0;
+  return lambda * E.trace() * Mat<D>::Identity() + 2.0 * G * E;
 }
 
-namespace {
 template <int D>
-bool is_solid(const Particles<D>& P, std::size_t j) {
-  return P.phase[j] == Phase::Soil || P.phase[j] == Phase::Wall;
-}
-} // namespace
-
-template <int D>
-void elastic_acceleration(const SphContext<D>& c, const ElasticMaterial& mat, double dx,
-                          const Vec<D>& gravity, std::vector<Vec<D>>& acc) {
-  const auto& P = c.particles;
+ElasticSolid<D>::ElasticSolid(const Particles<D>& P, const Kernel& kernel, const Domain<D>& domain,
+                              const ElasticMaterial& mat)
+    : mat_(mat), kernel_(kernel), domain_(domain) {
   const std::size_t n = P.size();
-  acc.assign(n, Vec<D>::Zero());
-  std::vector<Mat<D>> R(n, Mat<D>::Zero());
-#pragma omp parallel for schedule(static)
+  const double support = kernel.support();
+  // The solid first, then the walls within its support (the clamp).
   for (std::size_t i = 0; i < n; ++i)
-    if (is_solid(P, i)) R[i] = artificial_stress<D>(P.stress[i], P.rho[i], mat.artificial_stress);
-  const double c0 = mat.sound_speed(), h = c.kernel.h(), w_dx = c.kernel.W(dx);
-#pragma omp parallel for schedule(static)
+    if (P.phase[i] == Phase::Solid) ids_.push_back(P.id[i]);
+  solid_count_ = ids_.size();
+  if (ids_.empty()) return;
+  NeighbourList<D> all;
+  all.build(P.x, domain, support);
+  std::vector<char> clamp(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.phase[i] != Phase::Soil) continue;
-    const Mat<D> si = P.stress[i] / (P.rho[i] * P.rho[i]);
-    Vec<D> a = Vec<D>::Zero();
-    c.for_each_pair(i, [&](const Pair<D>& q) {
-      const std::size_t j = q.j;
-      if (!is_solid(P, j)) return;
-      // Monaghan's viscosity, only between approaching particles.
-      const double vr = (P.v[i] - P.v[j]).dot(q.rij);
-      double pi_ij = 0.0;
-      if (vr < 0.0) {
-        const double mu = h * vr / (q.r * q.r + 0.01 * h * h);
-        pi_ij = (-mat.alpha * c0 * mu + mat.beta * mu * mu) / (0.5 * (P.rho[i] + P.rho[j]));
-      }
-      const double f = std::pow(q.W / w_dx, mat.exponent);
-      const Mat<D> t =
-          si + P.stress[j] / (P.rho[j] * P.rho[j]) + f * (R[i] + R[j]) - pi_ij * Mat<D>::Identity();
-      a.noalias() += P.m[j] * t * q.gradW();
-    });
-    acc[i] = a + gravity;
+    if (P.phase[i] != Phase::Solid) continue;
+    for (auto it = all.begin(i); it != all.end(i); ++it)
+      if (P.phase[*it] == Phase::Wall) clamp[*it] = 1;
+  }
+  std::vector<std::size_t> slots;
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.phase[i] == Phase::Solid) slots.push_back(i);
+  for (std::size_t i = 0; i < n; ++i)
+    if (clamp[i]) {
+      slots.push_back(i);
+      ids_.push_back(P.id[i]);
+    }
+  const std::size_t m = slots.size();
+  x_.resize(m);
+  v_.assign(m, Vec<D>::Zero());
+  V0_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    x_[k] = P.x[slots[k]];
+    v_[k] = k < solid_count_ ? P.v[slots[k]] : Vec<D>::Zero();
+    V0_[k] = P.m[slots[k]] / P.rho0[slots[k]];
+  }
+  // Reference neighbours, kernel gradients and the correction B_k = (sum_j V0_j (x_j - x_k) (x)
+  // grad W_kj)^-1, which makes F exact for any linear deformation, also at free surfaces.
+  NeighbourList<D> ref;
+  ref.build(x_, domain, support);
+  offset_.assign(m + 1, 0);
+  B_.assign(m, Mat<D>::Identity());
+  S0_.assign(m, Mat<D>::Zero());
+  for (std::size_t k = 0; k < m; ++k) {
+    Mat<D> M = Mat<D>::Zero();
+    for (auto it = ref.begin(k); it != ref.end(k); ++it) {
+      const Vec<D> rkj = domain.separation(x_[k], x_[*it]);
+      const double r = rkj.norm();
+      if (r >= support) continue;
+      const Vec<D> g = rkj * kernel.dW_over_r(r);
+      nbr_.push_back(*it);
+      grad0_.push_back(g);
+      M.noalias() -= V0_[*it] * rkj * g.transpose();
+    }
+    offset_[k + 1] = nbr_.size();
+    // A particle with too few neighbours for a gradient keeps the plain SPH sum.
+    if (std::abs(M.determinant()) > 1e-3) B_[k] = M.inverse();
   }
 }
 
 template <int D>
-void elastic_stress_rate(const SphContext<D>& c, const ElasticMaterial& mat,
-                         std::vector<Mat<D>>& stress_rate, std::vector<double>& density_rate) {
-  const auto& P = c.particles;
-  const std::size_t n = P.size();
-  stress_rate.assign(n, Mat<D>::Zero());
-  density_rate.assign(n, 0.0);
-  const double K = mat.bulk_modulus(), G = mat.shear_modulus();
+Mat<D> ElasticSolid<D>::deformation_gradient(std::size_t k) const {
+  Mat<D> A = Mat<D>::Zero();
+  for (std::size_t e = offset_[k]; e < offset_[k + 1]; ++e)
+    A.noalias() += V0_[nbr_[e]] * domain_.separation(x_[nbr_[e]], x_[k]) * grad0_[e].transpose();
+  return A * B_[k];
+}
+
+template <int D>
+void ElasticSolid<D>::acceleration(const Vec<D>& gravity, std::vector<Vec<D>>& acc) const {
+  const std::size_t m = ids_.size();
+  // P_k B_k per particle (first Piola-Kirchhoff stress P = F S, S with the initial stress S0,
+  // times the correction).
+  std::vector<Mat<D>> PB(m);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_solid(P, i)) continue;
-    Mat<D> grad_v = Mat<D>::Zero();
-    c.for_each_pair(i, [&](const Pair<D>& q) {
-      if (!is_solid(P, q.j)) return;
-      grad_v.noalias() += (P.m[q.j] / P.rho[q.j]) * (P.v[q.j] - P.v[i]) * q.gradW().transpose();
-    });
-    const Mat<D> eps = 0.5 * (grad_v + grad_v.transpose());
-    const Mat<D> omega = 0.5 * (grad_v - grad_v.transpose());
-    const double tr = eps.trace();
-    const Mat<D> dev = eps - (tr / 3.0) * Mat<D>::Identity();
-    stress_rate[i] = 2.0 * G * dev + K * tr * Mat<D>::Identity() + P.stress[i] * omega.transpose() +
-                     omega * P.stress[i];
-    density_rate[i] = -P.rho[i] * tr;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Mat<D> F = deformation_gradient(k);
+    PB[k] = F * (hooke_pk2<D>(mat_, F) + S0_[k]) * B_[k];
+  }
+  const double rho0 = mat_.density, c0 = mat_.sound_speed(), h = kernel_.h();
+  acc.assign(solid_count_, Vec<D>::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < solid_count_; ++k) {
+    // rho0 dv/dt = div_0 P: the force -dPi/dx_k of the stored energy Pi = sum V0 psi(F), so
+    // momentum and (up to the viscosity) energy are conserved pair by pair.
+    Vec<D> f = Vec<D>::Zero();
+    for (std::size_t e = offset_[k]; e < offset_[k + 1]; ++e) {
+      const std::uint32_t j = nbr_[e];
+      f.noalias() += V0_[j] * (PB[k] + PB[j]) * grad0_[e];
+      // Monaghan's viscosity (Eq. 39-40) between approaching pairs, in the current configuration.
+      const Vec<D> rkj = domain_.separation(x_[k], x_[j]);
+      const double vr = (v_[k] - v_[j]).dot(rkj);
+      if (vr >= 0.0) continue;
+      const double r2 = rkj.squaredNorm();
+      const double mu = h * vr / (r2 + 0.01 * h * h);
+      const double pi = (-mat_.law.alpha * c0 * mu + mat_.law.beta * mu * mu) / rho0;
+      f.noalias() -= V0_[j] * rho0 * pi * rkj * kernel_.dW_over_r(std::sqrt(r2));
+    }
+    acc[k] = f / rho0 + gravity;
   }
 }
 
 template <int D>
-void elastic_substep(const SphContext<D>& c, const ElasticMaterial& mat, double dx,
-                     const Vec<D>& gravity, double dt) {
-  auto& P = c.particles;
-  const std::size_t n = P.size();
+void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& gravity, double dx) {
+  const double g = gravity.norm();
+  if (empty() || g == 0.0) return;
+  const Vec<D> down = gravity / g;
+  // Columns along gravity: the lattice cell of the position projected on the plane normal to it.
+  const auto column = [&](const Vec<D>& x) {
+    const Vec<D> lateral = x - x.dot(down) * down;
+    std::array<long, D> key{};
+    for (int a = 0; a < D; ++a)
+      key[a] = static_cast<long>(std::floor(lateral[a] / dx));
+    return key;
+  };
+  struct Item {
+    double depth;  ///< position along gravity
+    double weight; ///< per unit lateral area [Pa]
+    long slot;     ///< compact solid slot, -1 for what only loads
+  };
+  std::map<std::array<long, D>, std::vector<Item>> columns;
+  const double area = std::pow(dx, D - 1);
+  std::vector<long> compact(P.size(), -1);
+  gather(P);
+  for (std::size_t k = 0; k < solid_count_; ++k)
+    compact[slot_of_id_[ids_[k]]] = static_cast<long>(k);
+  for (std::size_t k = solid_count_; k < ids_.size(); ++k) // the clamp
+    compact[slot_of_id_[ids_[k]]] = static_cast<long>(k);
+  // What loads the soil: the soil and any fluid; the clamping walls carry on the soil's stress
+  // as if they were soil, so that the stress does not jump to zero at them (the jump would push
+  // the bottom rows off the floor).
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool clamp = P.phase[i] == Phase::Wall && compact[i] >= 0;
+    if (P.phase[i] == Phase::Solid || is_fluid(P.phase[i]) || clamp) {
+      const double m = clamp ? mat_.density * V0_[compact[i]] : P.m[i];
+      columns[column(P.x[i])].push_back({P.x[i].dot(down), m * g / area, compact[i]});
+    }
+  }
+  const double K0 = mat_.law.poisson_ratio / (1.0 - mat_.law.poisson_ratio);
+  const Mat<D> vertical = down * down.transpose();
+  const Mat<D> lateral = Mat<D>::Identity() - vertical;
+  for (auto& [key, items] : columns) {
+    std::sort(items.begin(), items.end(),
+              [](const Item& a, const Item& b) { return a.depth < b.depth; });
+    double above = 0.0;
+    for (const auto& it : items) {
+      const double sigma_v = -(above + 0.5 * it.weight);
+      if (it.slot >= 0) S0_[it.slot] = sigma_v * (vertical + K0 * lateral);
+      above += it.weight;
+    }
+  }
+}
+
+template <int D>
+double ElasticSolid<D>::time_step() const {
+  double vmax = 0.0;
+  for (std::size_t k = 0; k < solid_count_; ++k)
+    vmax = std::max(vmax, v_[k].norm());
+  return 0.2 * kernel_.h() / (mat_.wave_speed() + vmax);
+}
+
+template <int D>
+void ElasticSolid<D>::gather(const Particles<D>& P) {
+  std::uint32_t top = 0;
+  for (const auto id : P.id)
+    top = std::max(top, id);
+  slot_of_id_.assign(top + 1, 0);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    slot_of_id_[P.id[i]] = static_cast<std::uint32_t>(i);
+  for (std::size_t k = 0; k < solid_count_; ++k) {
+    x_[k] = P.x[slot_of_id_[ids_[k]]];
+    v_[k] = P.v[slot_of_id_[ids_[k]]];
+  }
+}
+
+template <int D>
+void ElasticSolid<D>::scatter(Particles<D>& P) const {
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < ids_.size(); ++k) {
+    const std::size_t i = slot_of_id_[ids_[k]];
+    const Mat<D> F = deformation_gradient(k);
+    const double J = F.determinant();
+    P.stress[i] = F * (hooke_pk2<D>(mat_, F) + S0_[k]) * F.transpose() / J; // Cauchy stress
+    if (k >= solid_count_) continue;
+    Vec<D> x = x_[k];
+    domain_.wrap(x);
+    P.x[i] = x;
+    P.v[i] = v_[k];
+    P.rho[i] = P.rho0[i] / J;
+  }
+}
+
+template <int D>
+int ElasticSolid<D>::advance(Particles<D>& P, const Vec<D>& gravity, double dt) {
+  if (empty()) return 0;
+  gather(P);
+  const int n = std::max(1, static_cast<int>(std::ceil(dt / time_step())));
+  const double h = dt / n;
   std::vector<Vec<D>> acc;
-  elastic_acceleration(c, mat, dx, gravity, acc);
+  for (int s = 0; s < n; ++s) {
+    acceleration(gravity, acc);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Soil) P.v[i] += dt * acc[i];
-  std::vector<Mat<D>> ds;
-  std::vector<double> dr;
-  elastic_stress_rate(c, mat, ds, dr);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_solid(P, i)) continue;
-    P.stress[i] += dt * ds[i];
-    P.rho[i] += dt * dr[i];
-    if (P.phase[i] == Phase::Soil) P.x[i] += dt * P.v[i];
+    for (std::size_t k = 0; k < solid_count_; ++k) {
+      v_[k] += h * acc[k];
+      x_[k] += h * v_[k];
+    }
   }
+  scatter(P);
+  return n;
 }
 
-template Mat<2> artificial_stress<2>(const Mat<2>&, double, double);
-template Mat<3> artificial_stress<3>(const Mat<3>&, double, double);
 #define ISPH_INSTANTIATE(D)                                                                        \
-  template void elastic_acceleration<D>(const SphContext<D>&, const ElasticMaterial&, double,      \
-                                        const Vec<D>&, std::vector<Vec<D>>&);                      \
-  template void elastic_stress_rate<D>(const SphContext<D>&, const ElasticMaterial&,               \
-                                       std::vector<Mat<D>>&, std::vector<double>&);                \
-  template void elastic_substep<D>(const SphContext<D>&, const ElasticMaterial&, double,           \
-                                   const Vec<D>&, double);
+  template Mat<D> hooke_pk2<D>(const ElasticMaterial&, const Mat<D>&);                             \
+  template class ElasticSolid<D>;
 ISPH_INSTANTIATE(2)
 ISPH_INSTANTIATE(3)
 

@@ -45,11 +45,18 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
            particles_.phase.end();
   };
   has_soil_ = has(Phase::Soil);
+  if (has(Phase::Solid) && has(Phase::Water))
+    throw ConfigError(
+        "materials.soil.model: elastic soil together with water is not supported yet: the "
+        "two-way coupling is unstable (issue 4); use model: bingham with water, or the elastic "
+        "soil alone");
   interface_.present = has(Phase::Water) && has_soil_;
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
   interface_.water_density = cfg_.water.density;
   interface_.soil_density = cfg_.soil.density;
+  solid_ = ElasticSolid<D>(particles_, kernel_, domain_, {cfg_.soil.elastic, cfg_.soil.density});
+  solid_.prestress_geostatic(particles_, gravity_, cfg_.dx);
   update_neighbours();
 }
 
@@ -157,6 +164,8 @@ StepStats Simulation<D>::step(double dt_cap) {
     P.x[i] += dt * P.v[i] + shift[i];
     domain_.wrap(P.x[i]);
   }
+  // The elastic soil in explicit sub-steps over the same dt.
+  s.solid_substeps = solid_.advance(P, gravity_, dt);
 
   time_ += dt;
   ++steps_;
@@ -169,6 +178,10 @@ StepStats Simulation<D>::step(double dt_cap) {
 #pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass, soil_mass, soil_count)      \
     schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (P.phase[i] == Phase::Solid) {
+      soil_mass += P.m[i];
+      ++soil_count;
+    }
     if (!is_fluid(P.phase[i])) continue;
     const double v2 = P.v[i].squaredNorm();
     vmax = std::max(vmax, std::sqrt(v2));
@@ -216,7 +229,7 @@ void Simulation<D>::check_health(const StepStats& s) const {
                     "larger pressure.max_iterations, or a smaller time.cfl",
                     context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!is_fluid(P.phase[i])) continue;
+    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid) continue;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i]))
       throw BlowUp(fmt::format("{}: NaN or Inf at {}; lower time.cfl or check the scene", context,
                                where(i)));

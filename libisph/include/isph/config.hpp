@@ -70,8 +70,20 @@ struct Material {
 };
 
 /// How the soil deforms (Section 2.2): a Bingham fluid with a Mohr-Coulomb yield stress
-/// (Eq. 19-21), or a Newtonian fluid of the post-yield viscosity (a reference for tests).
-enum class SoilModel { Bingham, Newtonian };
+/// (Eq. 19-21), a Newtonian fluid of the post-yield viscosity (a reference for tests), or a Hooke
+/// elastic solid (Section 2.2.3, elastic.hpp).
+enum class SoilModel { Bingham, Newtonian, Elastic };
+
+/// Hooke's law of the elastic soil (Eq. 24-26) and Monaghan's artificial viscosity (Eq. 39-40).
+struct Elasticity {
+  double youngs_modulus = 1.0e6; ///< E [Pa]
+  double poisson_ratio = 0.3;    ///< nu (the paper writes lambda)
+  double alpha = 0.1;            ///< artificial viscosity, linear term
+  double beta = 0.0;             ///< artificial viscosity, quadratic term
+
+  double bulk_modulus() const { return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio)); }
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
 
 /// The soil's material. The paper gives the density ratio (1.54) only; the rest are the
 /// user's (defaults documented in README.md, "Soil").
@@ -82,6 +94,7 @@ struct Soil {
   double viscosity_max = 1000.0; ///< cap mu_smax of the Bingham viscosity [Pa s] (Eq. 21)
   double cohesion = 0.0;         ///< c [Pa] (Eq. 20)
   double friction_angle = 30.0;  ///< phi [degrees] (Eq. 20)
+  Elasticity elastic;            ///< the elastic model's moduli
 };
 
 /// Fictitious suspension layers between water and soil (Section 2.2.2, Eq. 22-23, after Ulrich et

@@ -1,58 +1,105 @@
 #pragma once
 /// \file elastic.hpp
-/// Soil as a Hooke elastic solid (Section 2.2.3 and 3.3, Eq. 24-26, 35-42): the stress rate of
-/// Hooke's law with the Jaumann rotation terms, Monaghan's artificial viscosity and Gray and
-/// Monaghan's artificial stress against the tensile instability, integrated explicitly.
+/// Soil as a Hooke elastic solid (Section 2.2.3 and 3.3, Eq. 24-26, 35-40), in the total
+/// Lagrangian form: the kernel, the neighbours and the kernel gradients belong to the initial
+/// configuration, and the deformation gradient F is measured from the current positions.
+///
+/// Why not the paper's updated-Lagrangian form (stress rate with the Jaumann terms, neighbours in
+/// the current configuration, Gray and Monaghan's artificial stress, Eq. 41-42): measured on the
+/// oscillating plate (tests/elastic_test.cpp, H = 5 dx), that form without artificial stress loses
+/// 80 % of its kinetic energy within a period at V_f = 0.01 (tensile instability), and with it
+/// (epsilon = 0.3, n = 4) gains energy from a non-conservative pair force until it blows up, even
+/// at V_f = 0.001 (t = 0.40 s). The total Lagrangian form has no tensile instability, needs no
+/// artificial stress, and derives its forces from a stored energy, so the leapfrog keeps the
+/// amplitude. Hooke's law is kept as the constitutive law: St Venant-Kirchhoff, S = lambda tr(E) I
+/// + 2 G E with the Green strain E = (F^T F - I) / 2, which is Eq. 24-25 for small strains and
+/// objective under the large rotations for which the paper adds the Jaumann terms.
+#include "isph/config.hpp"
+#include "isph/domain.hpp"
+#include "isph/kernel.hpp"
+#include "isph/particles.hpp"
 #include "isph/sph.hpp"
+#include <vector>
 
 namespace isph {
 
+/// The elastic soil's material: Hooke's moduli and the artificial viscosity (config.hpp) and the
+/// rest density.
 struct ElasticMaterial {
-  double density = 1540.0;        ///< rest density [kg/m^3]
-  double youngs_modulus = 1.0e6;  ///< E [Pa]
-  double poisson_ratio = 0.3;     ///< nu (the paper writes lambda)
-  double alpha = 0.1;             ///< artificial viscosity, linear (Eq. 39-40)
-  double beta = 0.0;              ///< artificial viscosity, quadratic
-  double artificial_stress = 0.3; ///< epsilon of Eq. 41-42 (acts in tension only)
-  double exponent = 4.0;          ///< n of f_ij = (W_ij / W(dx))^n
+  Elasticity law;
+  double density = 1540.0; ///< rest density [kg/m^3]
 
-  double bulk_modulus() const { return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio)); }
-  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
-  /// c0 = sqrt(K / rho0), the sound speed of the artificial viscosity and of the time step.
+  double bulk_modulus() const { return law.bulk_modulus(); }
+  double shear_modulus() const { return law.shear_modulus(); }
+  /// C = sqrt(K / rho0), the sound speed of the artificial viscosity (Eq. 40).
   double sound_speed() const { return std::sqrt(bulk_modulus() / density); }
+  /// The P-wave speed sqrt((K + 4G/3) / rho0), the fastest signal, which limits the sub-step.
+  double wave_speed() const {
+    return std::sqrt((bulk_modulus() + 4.0 * shear_modulus() / 3.0) / density);
+  }
 };
 
-/// Eq. 35/38-42 at every elastic particle (phase Soil): dv/dt = sum_j m_j (sigma_i / rho_i^2 +
-/// sigma_j / rho_j^2 - Pi_ij I + f_ij^n (R_i + R_j)) . grad_i W_ij + g, with Pi_ij Monaghan's
-/// viscosity (c0, h) and R the artificial stress. Walls are the clamp: they take part in the sums
-/// like solid particles (Gray et al. 2001) but are not accelerated (zero in `acc`).
+/// Second Piola-Kirchhoff stress of Hooke's law on the Green strain (St Venant-Kirchhoff), plane
+/// strain in 2D: S = lambda tr(E) I + 2 G E, E = (F^T F - I) / 2, lambda = K - 2G/3.
 template <int D>
-void elastic_acceleration(const SphContext<D>& c, const ElasticMaterial& mat, double dx,
-                          const Vec<D>& gravity, std::vector<Vec<D>>& acc);
+Mat<D> hooke_pk2(const ElasticMaterial& mat, const Mat<D>& F);
 
-/// Eq. 36-37 with the Jaumann rate, at elastic particles and walls (whose stress evolves with the
-/// velocity gradient they see): d sigma/dt = 2G (eps_dot - tr(eps_dot)/3 I) + K tr(eps_dot) I
-/// + sigma Omega^T + Omega sigma, eps_dot and Omega the symmetric and antisymmetric parts of
-/// grad v = sum_j (m_j / rho_j) (v_j - v_i) (x) grad_i W_ij; and d rho / dt = -rho tr(eps_dot).
-/// In 2D this is plane strain.
+/// The elastic soil (phase Solid) and the wall particles within its kernel support, which clamp
+/// it (they keep their places and take part in its deformation gradient and forces, so the soil
+/// sticks to the walls it was seeded on). Keeps its own compact arrays and reference neighbour
+/// lists, addressed by permanent particle id, so that the store's reordering does not matter.
 template <int D>
-void elastic_stress_rate(const SphContext<D>& c, const ElasticMaterial& mat,
-                         std::vector<Mat<D>>& stress_rate, std::vector<double>& density_rate);
+class ElasticSolid {
+public:
+  ElasticSolid() = default;
+  /// Takes the particles of phase Solid in `P` as the initial (stress-free) configuration.
+  ElasticSolid(const Particles<D>& P, const Kernel& kernel, const Domain<D>& domain,
+               const ElasticMaterial& mat);
 
-/// One leapfrog step of the solid (kick, then stress, density and drift from the new velocity):
-/// v += dt a(x, sigma); sigma += dt sigma_dot(v); rho += dt rho_dot(v); x += dt v. Symplectic for
-/// the linear elastic oscillator, so an undamped plate keeps its amplitude.
-template <int D>
-void elastic_substep(const SphContext<D>& c, const ElasticMaterial& mat, double dx,
-                     const Vec<D>& gravity, double dt);
+  bool empty() const { return ids_.empty(); }
+  /// Number of solid particles, the clamping walls excluded.
+  std::size_t solid_count() const { return solid_count_; }
+  const ElasticMaterial& material() const { return mat_; }
 
-/// The artificial stress R_i of Eq. 41-42 from the stress and density of one particle.
-template <int D>
-Mat<D> artificial_stress(const Mat<D>& sigma, double rho, double epsilon);
+  /// Advances the solid by dt in explicit sub-steps of at most 0.2 h / (c_p + max |v|) (method.md),
+  /// each a leapfrog kick and drift: v += dt_s (div_0 P / rho0 + g), x += dt_s v.
+  /// Reads x and v from `P`, writes back x, v, the Cauchy stress and the density rho0 / det F.
+  /// Returns the number of sub-steps.
+  int advance(Particles<D>& P, const Vec<D>& gravity, double dt);
 
-/// Stable explicit step of the solid: 0.2 h / (c0 + max |v|) (Eq. 35's sub-step, method.md).
-inline double elastic_time_step(const ElasticMaterial& mat, double h, double max_speed) {
-  return 0.2 * h / (mat.sound_speed() + max_speed);
-}
+  /// Starts the solid in equilibrium with gravity and what lies on it (the K0 procedure of
+  /// geotechnical codes): the vertical stress at each solid particle is minus the weight per unit
+  /// area of the water and solid in its column above it (half its own included), the horizontal
+  /// K0 = nu / (1 - nu) times it (no lateral strain). Exact for horizontal layers; elsewhere the
+  /// remainder relaxes dynamically. Without it a layer loaded at t = 0 rings at an acceleration
+  /// pi^2 q / (4 rho_s Hs), above g for any load q > 0.4 rho_s g Hs, and tears from the water.
+  void prestress_geostatic(const Particles<D>& P, const Vec<D>& gravity, double dx);
+
+  /// The sub-step limit at the current velocities.
+  double time_step() const;
+
+  /// The deformation gradient of compact particle k (for tests): F = sum_j V0_j (x_j - x_k) (x)
+  /// grad0 W_kj B_k, B_k the kernel-gradient correction of the initial configuration.
+  Mat<D> deformation_gradient(std::size_t k) const;
+
+private:
+  void gather(const Particles<D>& P);
+  void scatter(Particles<D>& P) const;
+  void acceleration(const Vec<D>& gravity, std::vector<Vec<D>>& acc) const;
+
+  ElasticMaterial mat_;
+  Kernel kernel_{KernelType::Quintic, D, 1.0};
+  Domain<D> domain_;
+  std::size_t solid_count_ = 0;     ///< compact slots [0, solid_count_) move; the rest clamp
+  std::vector<std::uint32_t> ids_;  ///< permanent id of each compact slot
+  std::vector<Vec<D>> x_, v_;       ///< current position and velocity
+  std::vector<double> V0_;          ///< initial volume m / rho0
+  std::vector<Mat<D>> B_;           ///< kernel-gradient correction of the initial configuration
+  std::vector<Mat<D>> S0_;          ///< initial stress (second Piola-Kirchhoff, geostatic)
+  std::vector<std::size_t> offset_; ///< CSR of the reference neighbours
+  std::vector<std::uint32_t> nbr_;  ///< compact index of each reference neighbour
+  std::vector<Vec<D>> grad0_;       ///< grad_k W_kj in the initial configuration
+  std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed per gather
+};
 
 } // namespace isph

@@ -2,6 +2,7 @@
 /// \file simulation.hpp
 /// The ISPH time step (Section 2.1.1, Fig. 1) over the shared particle store.
 #include "isph/config.hpp"
+#include "isph/elastic.hpp"
 #include "isph/implicit_viscosity.hpp"
 #include "isph/material_interface.hpp"
 #include "isph/pressure_poisson.hpp"
@@ -21,14 +22,15 @@ struct StepStats {
   double max_speed = 0.0;      ///< max |v| over fluid particles [m/s]
   double kinetic_energy = 0.0; ///< sum m |v|^2 / 2 over fluid particles [J, or J/m in 2D]
   double total_mass = 0.0;     ///< fluid mass [kg, or kg/m in 2D]
-  double soil_mass = 0.0;      ///< of the soil particles alone [kg, or kg/m in 2D]
+  double soil_mass = 0.0;      ///< of the soil particles alone (flowing or elastic) [kg, or kg/m]
   std::size_t soil_particles = 0;
+  int solid_substeps = 0; ///< explicit sub-steps of the elastic soil in this step
   double neighbour_seconds = 0.0;
   double other_seconds = 0.0; ///< everything but neighbour search, the PPE and the viscous solve
   double wall_seconds = 0.0;  ///< whole step
 };
 
-/// A water run: owns the particles, the neighbour lists and the PPE solver.
+/// A run: owns the particles, the neighbour lists, the PPE solver and the elastic soil.
 template <int D>
 class Simulation {
 public:
@@ -73,6 +75,7 @@ private:
   bool implicit_viscosity_ = false; ///< the viscous predictor is solved (ViscousSolve)
   HalfSpaceFraction half_space_;
   MaterialInterface<D> interface_;
+  ElasticSolid<D> solid_; ///< the elastic soil, empty without one
 };
 
 } // namespace isph
