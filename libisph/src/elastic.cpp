@@ -20,31 +20,26 @@ ElasticSolid<D>::ElasticSolid(const Particles<D>& P, const Kernel& kernel, const
   const std::size_t n = P.size();
   const double support = kernel.support();
   // The solid first, then the walls within its support (the clamp).
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Solid) ids_.push_back(P.id[i]);
-  solid_count_ = ids_.size();
-  if (ids_.empty()) return;
-  NeighbourList<D> all;
-  all.build(P.x, domain, support);
-  std::vector<char> clamp(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.phase[i] != Phase::Solid) continue;
-    for (auto it = all.begin(i); it != all.end(i); ++it)
-      if (P.phase[*it] == Phase::Wall) clamp[*it] = 1;
-  }
   std::vector<std::size_t> slots;
   for (std::size_t i = 0; i < n; ++i)
     if (P.phase[i] == Phase::Solid) slots.push_back(i);
+  solid_count_ = slots.size();
+  if (slots.empty()) return;
+  NeighbourList<D> all;
+  all.build(P.x, domain, support);
+  std::vector<char> clamp(n, 0);
+  for (std::size_t k = 0; k < solid_count_; ++k)
+    for (auto it = all.begin(slots[k]); it != all.end(slots[k]); ++it)
+      if (P.phase[*it] == Phase::Wall) clamp[*it] = 1;
   for (std::size_t i = 0; i < n; ++i)
-    if (clamp[i]) {
-      slots.push_back(i);
-      ids_.push_back(P.id[i]);
-    }
+    if (clamp[i]) slots.push_back(i);
   const std::size_t m = slots.size();
+  ids_.resize(m);
   x_.resize(m);
   v_.assign(m, Vec<D>::Zero());
   V0_.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
+    ids_[k] = P.id[slots[k]];
     x_[k] = P.x[slots[k]];
     v_[k] = k < solid_count_ ? P.v[slots[k]] : Vec<D>::Zero();
     V0_[k] = P.m[slots[k]] / P.rho0[slots[k]];
@@ -137,9 +132,7 @@ void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& g
   const double area = std::pow(dx, D - 1);
   std::vector<long> compact(P.size(), -1);
   gather(P);
-  for (std::size_t k = 0; k < solid_count_; ++k)
-    compact[slot_of_id_[ids_[k]]] = static_cast<long>(k);
-  for (std::size_t k = solid_count_; k < ids_.size(); ++k) // the clamp
+  for (std::size_t k = 0; k < ids_.size(); ++k) // the solid and its clamp
     compact[slot_of_id_[ids_[k]]] = static_cast<long>(k);
   // What loads the soil: the soil and any fluid; the clamping walls carry on the soil's stress
   // as if they were soil, so that the stress does not jump to zero at them (the jump would push

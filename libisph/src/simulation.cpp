@@ -178,7 +178,7 @@ StepStats Simulation<D>::step(double dt_cap) {
 #pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass, soil_mass, soil_count)      \
     schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.phase[i] == Phase::Solid) {
+    if (P.phase[i] == Phase::Soil || P.phase[i] == Phase::Solid) { // flowing or elastic
       soil_mass += P.m[i];
       ++soil_count;
     }
@@ -187,10 +187,6 @@ StepStats Simulation<D>::step(double dt_cap) {
     vmax = std::max(vmax, std::sqrt(v2));
     ke += 0.5 * P.m[i] * v2;
     mass += P.m[i];
-    if (P.phase[i] == Phase::Soil) {
-      soil_mass += P.m[i];
-      ++soil_count;
-    }
   }
   s.max_speed = vmax;
   s.kinetic_energy = ke;
