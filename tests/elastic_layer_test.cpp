@@ -68,16 +68,129 @@ TEST(ElasticSoilValidation, LayerStaysInGeostaticEquilibrium) {
   EXPECT_LT(worst_settlement, 0.1 * settle_from_zero);
 }
 
-TEST(ElasticSoil, WithWaterIsRefusedWithAReason) {
-  // Water on the layer, appended to the bodies list.
+// Water 0.2 m deep on the layer (appended to the bodies), the soil's start given by
+// materials.soil.initial_stress.
+std::string with_water(const std::string& initial_stress) {
   std::string yaml = layer_scene;
-  yaml.insert(yaml.find("time:"), "  - {kind: water, box: {lo: [0, 0.1], hi: [0.2, 0.2]}}\n");
-  try {
-    testing_support::make_simulation<2>(yaml);
-    FAIL() << "elastic soil with water was accepted";
-  } catch (const isph::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("elastic"), std::string::npos) << e.what();
+  yaml.insert(yaml.find("time:"), "  - {kind: water, box: {lo: [0, 0.1], hi: [0.2, 0.3]}}\n");
+  yaml.replace(yaml.find("hi: [0.2, 0.3], periodic"), 14, "hi: [0.2, 0.5]");
+  yaml.replace(yaml.find("poisson_ratio: 0.3}"), 19,
+               "poisson_ratio: 0.3, initial_stress: " + initial_stress + "}");
+  return yaml;
+}
+
+// Coupled both ways (Simulation::coupled_projection): the soil is a moving wall of the water's
+// projection and carries the water's pressure on it. Started in equilibrium with the water at
+// rest on it, nothing may move: the still-water criteria of the tank (hydrostatic_test.cpp).
+TEST(ElasticSoil, StillWaterOnTheLayerStaysStill) {
+  const double g = 9.81, Hw = 0.2, dx = 0.01;
+  auto sim = testing_support::make_simulation<2>(with_water("geostatic"));
+  double water_vmax = 0.0, top_drift = 0.0, top0 = 0.0, intercept = 0.0, slope = 0.0;
+  int samples = 0;
+  const auto top_row = [&] {
+    const auto& P = sim->particles();
+    double y = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == isph::Phase::Solid && P.x[i][1] > 0.1 - dx) y += P.x[i][1], ++n;
+    return y / n;
+  };
+  top0 = top_row();
+  testing_support::run_until(*sim, 0.3, [&](const isph::StepStats& s) {
+    EXPECT_EQ(s.soil_particles, 200u);
+    EXPECT_LE(s.coupling_iterations, 30);
+    const auto& P = sim->particles();
+    double sy = 0, sp = 0, syy = 0, syp = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.phase[i] != isph::Phase::Water) continue;
+      water_vmax = std::max(water_vmax, P.v[i].norm());
+      if (P.surface[i]) continue;
+      const double y = P.x[i][1], p = P.p[i];
+      sy += y, sp += p, syy += y * y, syp += y * p, ++n;
+    }
+    const double b = (n * syp - sy * sp) / (n * syy - sy * sy);
+    slope += b;
+    intercept += (sp - b * sy) / n + b * 0.1; // p at the bed, y = 0.1
+    top_drift = std::max(top_drift, std::abs(top_row() - top0));
+    ++samples;
+  });
+  slope /= samples, intercept /= samples;
+  const double nu = 0.3, M = 1.0e6 * (1 - nu) / ((1 + nu) * (1 - 2 * nu)); // oedometric modulus
+  // The free surface is held at p = 0 on its top row of particles, dx/2 below the water's top.
+  const double rho_g = 1000 * g, depth = Hw - 0.5 * dx,
+               loaded = rho_g * depth * (0.1 - 0.5 * dx) / M;
+  fmt::print("still water on elastic soil: max |v| {:.2e} m/s (criterion {:.2e}), bed pressure "
+             "{:.1f} Pa (exact {:.1f}), slope {:.1f} Pa/m ({:.1f}), soil top drift {:.2e} m\n",
+             water_vmax, 0.01 * std::sqrt(g * Hw), intercept, rho_g * depth, -slope, rho_g,
+             top_drift);
+  EXPECT_LT(water_vmax, 0.01 * std::sqrt(g * Hw));
+  EXPECT_NEAR(intercept / (rho_g * depth), 1.0, 0.02);
+  EXPECT_NEAR(-slope / rho_g, 1.0, 0.02);
+  EXPECT_LT(top_drift, 0.1 * loaded); // far below the settlement of loading it (next test)
+}
+
+// The water put on a layer that carries only its own weight (initial_stress: self_weight): the
+// soil settles by the oedometric strain, the top row by q y_top / M (q = rho_w g Hw,
+// M = K + 4G/3), and rings about it at the period of a rod fixed at its foot and carrying the
+// water's mass rho_w Hw on its top: beta tan(beta) = rho_s Hs / (rho_w Hw), omega = beta c_p / Hs
+// (13.5 ms without the water, 27.2 ms with it). Both need the coupling both ways: the load makes
+// the settlement, the water moving with the soil makes the period.
+TEST(ElasticSoil, WaterLoadSettlesTheLayerAtTheLoadedPeriod) {
+  const double g = 9.81, Hs = 0.1, Hw = 0.2, rho_s = 1540, rho_w = 1000, dx = 0.01;
+  const double E = 1.0e6, nu = 0.3, K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu));
+  const double M = K + 4 * G / 3, c_p = std::sqrt(M / rho_s), y_top = Hs - 0.5 * dx;
+  double beta = 0.5; // beta tan(beta) = rho_s Hs / (rho_w Hw), by Newton
+  for (int k = 0; k < 50; ++k) {
+    const double f = beta * std::tan(beta) - rho_s * Hs / (rho_w * Hw);
+    beta -= f / (std::tan(beta) + beta / std::pow(std::cos(beta), 2));
   }
+  const double period = 2 * M_PI * Hs / (beta * c_p), settlement = rho_w * g * Hw * y_top / M;
+  auto sim = testing_support::make_simulation<2>(with_water("self_weight"));
+  std::vector<double> t, d;
+  const auto top_row = [&] {
+    const auto& P = sim->particles();
+    double y = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == isph::Phase::Solid && P.x[i][1] > Hs - dx) y += P.x[i][1], ++n;
+    return y / n;
+  };
+  const double top0 = top_row();
+  testing_support::run_until(*sim, 4.5 * period, [&](const isph::StepStats& s) {
+    t.push_back(s.time);
+    d.push_back(top0 - top_row());
+  });
+  // Mean settlement, and the period from the upward crossings of it.
+  double mean = 0.0, weight = 0.0;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    mean += 0.5 * (d[k] + d[k - 1]) * (t[k] - t[k - 1]), weight += t[k] - t[k - 1];
+  mean /= weight;
+  // Upward crossings of the mean, counted only after the signal has been well below it (the
+  // surface rows' own jitter rides on the settlement).
+  const double band = 0.25 * settlement;
+  std::vector<double> crossings;
+  bool low = false;
+  for (std::size_t k = 1; k < t.size(); ++k) {
+    low = low || d[k] < mean - band;
+    if (low && d[k - 1] < mean && d[k] >= mean) {
+      crossings.push_back(t[k - 1] + (mean - d[k - 1]) / (d[k] - d[k - 1]) * (t[k] - t[k - 1]));
+      low = false;
+    }
+  }
+  ASSERT_GE(crossings.size(), 3u);
+  const double measured = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  // The mean again over whole periods only (the four theoretical periods are not whole ones).
+  mean = 0.0, weight = 0.0;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (t[k - 1] >= crossings.front() && t[k] <= crossings.back())
+      mean += 0.5 * (d[k] + d[k - 1]) * (t[k] - t[k - 1]), weight += t[k] - t[k - 1];
+  mean /= weight;
+  fmt::print("elastic layer under water: mean settlement {:.3e} m (q y / M = {:.3e}), period "
+             "{:.2f} ms (theory {:.2f} ms, without water {:.2f} ms)\n",
+             mean, settlement, 1e3 * measured, 1e3 * period, 1e3 * 4 * Hs / c_p);
+  EXPECT_NEAR(mean / settlement, 1.0, 0.05);
+  EXPECT_NEAR(measured / period, 1.0, 0.05);
 }
 
 } // namespace

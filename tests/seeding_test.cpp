@@ -123,6 +123,9 @@ TEST(Seeding, Wedge2D) {
 TEST(Seeding, SoilHump2D) {
   check_scene<2>("soil_hump_2d.yaml");
 }
+TEST(Seeding, DamBreakElasticBed2D) {
+  check_scene<2>("dam_break_elastic_bed_2d.yaml");
+}
 TEST(Seeding, Seawall3DCoarse) {
   check_scene<3>("seawall_3d.yaml", {"dx=0.02"});
 }

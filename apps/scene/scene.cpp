@@ -253,8 +253,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
   r.keys(root, "",
          {"dimension", "dx", "h_over_dx", "kernel", "gravity", "domain", "materials", "bodies",
-          "time", "pressure", "turbulence", "viscosity", "suspension", "shifting", "neighbours",
-          "render", "profiles"});
+          "time", "pressure", "turbulence", "viscosity", "suspension", "shifting", "coupling",
+          "neighbours", "render", "profiles"});
   if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
   r.integer(root, "", "dimension", c.dim);
   if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
@@ -315,7 +315,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       auto& so = c.soil;
       r.keys(w, p,
              {"model", "density", "viscosity", "viscosity_max", "cohesion", "friction_angle",
-              "youngs_modulus", "poisson_ratio", "artificial_viscosity"});
+              "youngs_modulus", "poisson_ratio", "artificial_viscosity", "initial_stress"});
       if (w["model"]) {
         const auto model = r.word(w["model"], p + ".model", {"bingham", "newtonian", "elastic"});
         so.model = model == "bingham"     ? isph::SoilModel::Bingham
@@ -330,6 +330,13 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       r.number(w, p, "youngs_modulus", so.elastic.youngs_modulus);
       r.number(w, p, "poisson_ratio", so.elastic.poisson_ratio);
       r.number(w, p, "artificial_viscosity", so.elastic.alpha);
+      if (w["initial_stress"]) {
+        const auto s = r.word(w["initial_stress"], p + ".initial_stress",
+                              {"geostatic", "self_weight", "none"});
+        so.elastic.initial_stress = s == "geostatic"     ? isph::InitialStress::Geostatic
+                                    : s == "self_weight" ? isph::InitialStress::SelfWeight
+                                                         : isph::InitialStress::None;
+      }
       if (!(so.elastic.youngs_modulus > 0))
         r.fail(w["youngs_modulus"], p + ".youngs_modulus", "must be positive");
       if (!(so.elastic.poisson_ratio >= 0 && so.elastic.poisson_ratio < 0.5))
@@ -423,6 +430,15 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     r.number(t, p, "coefficient", c.shifting.coefficient);
     r.number(t, p, "tensile", c.shifting.tensile);
     r.number(t, p, "max_over_dx", c.shifting.max_over_dx);
+  }
+  if (const auto t = root["coupling"]) {
+    const std::string p = "coupling";
+    r.keys(t, p, {"tolerance", "max_iterations", "relaxation", "history", "cfl"});
+    r.number(t, p, "tolerance", c.coupling.tolerance);
+    r.integer(t, p, "max_iterations", c.coupling.max_iterations);
+    r.number(t, p, "relaxation", c.coupling.relaxation);
+    r.integer(t, p, "history", c.coupling.history);
+    r.number(t, p, "cfl", c.coupling.cfl);
   }
   if (const auto t = root["render"]) {
     const std::string p = "render";

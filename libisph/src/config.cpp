@@ -65,6 +65,13 @@ void validate(const SimulationConfig& c) {
   if (!(s.tensile >= 0)) fail("shifting.tensile", "must not be negative");
   if (!(s.max_over_dx > 0 && s.max_over_dx <= 0.5))
     fail("shifting.max_over_dx", "must lie in (0, 0.5]");
+  const auto& k = c.coupling;
+  if (!(k.tolerance > 0)) fail("coupling.tolerance", "must be positive");
+  if (!(k.max_iterations >= 1)) fail("coupling.max_iterations", "must be at least 1");
+  if (!(k.relaxation > 0 && k.relaxation <= 1)) fail("coupling.relaxation", "must lie in (0, 1]");
+  if (!(k.history >= 1)) fail("coupling.history", "must be at least 1");
+  if (!(k.cfl > 0 && k.cfl <= 3))
+    fail("coupling.cfl", "must lie in (0, 3] (above about 3 the coupled steps grow)");
   if (!(c.turbulence.cs >= 0)) fail("turbulence.cs", "must not be negative");
   if (!(c.turbulence.length_over_h > 0)) fail("turbulence.length_over_h", "must be positive");
   if (!(c.neighbours.skin_over_h >= 0 && c.neighbours.skin_over_h <= 1))

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace isph {
 
@@ -111,7 +112,8 @@ void ElasticSolid<D>::acceleration(const Vec<D>& gravity, std::vector<Vec<D>>& a
 }
 
 template <int D>
-void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& gravity, double dx) {
+void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& gravity, double dx,
+                                          const std::vector<Vec<D>>& load) {
   const double g = gravity.norm();
   if (empty() || g == 0.0) return;
   const Vec<D> down = gravity / g;
@@ -134,15 +136,20 @@ void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& g
   gather(P);
   for (std::size_t k = 0; k < ids_.size(); ++k) // the solid and its clamp
     compact[slot_of_id_[ids_[k]]] = static_cast<long>(k);
-  // What loads the soil: the soil and any fluid; the clamping walls carry on the soil's stress
-  // as if they were soil, so that the stress does not jump to zero at them (the jump would push
-  // the bottom rows off the floor).
+  // What loads the soil: its weight and `load`; the clamping walls carry on the soil's stress as
+  // if they were soil, so that the stress does not jump to zero at them (the jump would push the
+  // bottom rows off the floor).
+  load_.assign(solid_count_, Vec<D>::Zero());
   for (std::size_t i = 0; i < P.size(); ++i) {
     const bool clamp = P.phase[i] == Phase::Wall && compact[i] >= 0;
-    if (P.phase[i] == Phase::Solid || is_fluid(P.phase[i]) || clamp) {
-      const double m = clamp ? mat_.density * V0_[compact[i]] : P.m[i];
-      columns[column(P.x[i])].push_back({P.x[i].dot(down), m * g / area, compact[i]});
+    if (P.phase[i] != Phase::Solid && !clamp) continue;
+    const double m = mat_.density * V0_[compact[i]];
+    double w = m * g;
+    if (!clamp && !load.empty()) {
+      load_[compact[i]] = load[i];
+      w += m * load[i].dot(down);
     }
+    columns[column(P.x[i])].push_back({P.x[i].dot(down), w / area, compact[i]});
   }
   const double K0 = mat_.law.poisson_ratio / (1.0 - mat_.law.poisson_ratio);
   const Mat<D> vertical = down * down.transpose();
@@ -199,9 +206,7 @@ void ElasticSolid<D>::scatter(Particles<D>& P) const {
 }
 
 template <int D>
-int ElasticSolid<D>::advance(Particles<D>& P, const Vec<D>& gravity, double dt) {
-  if (empty()) return 0;
-  gather(P);
+int ElasticSolid<D>::substeps(const Vec<D>& gravity, double dt, const std::vector<Vec<D>>& extra) {
   const int n = std::max(1, static_cast<int>(std::ceil(dt / time_step())));
   const double h = dt / n;
   std::vector<Vec<D>> acc;
@@ -209,10 +214,53 @@ int ElasticSolid<D>::advance(Particles<D>& P, const Vec<D>& gravity, double dt) 
     acceleration(gravity, acc);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < solid_count_; ++k) {
-      v_[k] += h * acc[k];
+      v_[k] += h * (extra.empty() ? acc[k] : Vec<D>(acc[k] + extra[k]));
       x_[k] += h * v_[k];
     }
   }
+  return n;
+}
+
+template <int D>
+int ElasticSolid<D>::predict(const Particles<D>& P, const Vec<D>& gravity, double dt) {
+  if (empty()) return 0;
+  gather(P);
+  x_start_.assign(x_.begin(), x_.begin() + solid_count_);
+  v_start_.assign(v_.begin(), v_.begin() + solid_count_);
+  return substeps(gravity, dt, load_);
+}
+
+template <int D>
+void ElasticSolid<D>::velocity(std::vector<Vec<D>>& v) const {
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < solid_count_; ++k)
+    v[slot_of_id_[ids_[k]]] = v_[k];
+}
+
+template <int D>
+int ElasticSolid<D>::respond(const Vec<D>& gravity, const std::vector<Vec<D>>& dv, double dt) {
+  if (empty()) return 0;
+  std::vector<Vec<D>> load(solid_count_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < solid_count_; ++k) {
+    load[k] = dv[slot_of_id_[ids_[k]]] / dt;
+    x_[k] = x_start_[k];
+    v_[k] = v_start_[k];
+  }
+  load_ = std::move(load);
+  return substeps(gravity, dt, load_);
+}
+
+template <int D>
+void ElasticSolid<D>::commit(Particles<D>& P) const {
+  if (!empty()) scatter(P);
+}
+
+template <int D>
+int ElasticSolid<D>::advance(Particles<D>& P, const Vec<D>& gravity, double dt) {
+  if (empty()) return 0;
+  gather(P);
+  const int n = substeps(gravity, dt, {});
   scatter(P);
   return n;
 }

@@ -130,7 +130,7 @@ DiagnosticsLog::DiagnosticsLog(const fs::path& file) {
   std::fputs("step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
              "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
              "ppe_solve_seconds,other_seconds,viscous_iterations,viscous_seconds,soil_mass,"
-             "soil_particles,solid_substeps\n",
+             "soil_particles,solid_substeps,coupling_iterations,coupling_residual\n",
              f_);
 }
 
@@ -142,11 +142,12 @@ void DiagnosticsLog::row(const StepStats& s) {
   fmt::print(f_,
              "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.12g},{:.4g},{:.4g},{:.4g},{:.4g},{:"
              ".4g},{},"
-             "{:.4g},{:.12g},{},{}\n",
+             "{:.4g},{:.12g},{},{},{},{:.3e}\n",
              s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
              s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
              s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds, s.viscous.iterations,
-             s.viscous.seconds, s.soil_mass, s.soil_particles, s.solid_substeps);
+             s.viscous.seconds, s.soil_mass, s.soil_particles, s.solid_substeps,
+             s.coupling_iterations, s.coupling_residual);
 }
 
 void DiagnosticsLog::flush() {

@@ -73,7 +73,7 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, co
 
 template <int D>
 PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
-                                        double dt) {
+                                        double dt, bool update_active_set) {
   auto& P = c.particles;
   auto& I = *impl_;
   const std::size_t n = P.size();
@@ -102,10 +102,12 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
   // (sucking) pressure; it is held at p = 0 instead, and released when its extrapolated pressure
   // turns positive. The set carries over between steps in `surface` (so usually one pass).
-  for (int pass = 0; pass < 4; ++pass) {
+  // At most four updates, and always a solve after the last one, so that the set and the
+  // pressure agree.
+  for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
     solve_system(P, st);
-    if (I.closed) break; // p is relative there: no water line
+    if (I.closed || !update_active_set || pass == 4) break; // closed: no water line
     bool changed = false;
 #pragma omp parallel for schedule(static) reduction(|| : changed)
     for (std::size_t w = 0; w < n; ++w) {
@@ -133,6 +135,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       }
     }
     if (!changed) break;
+    st.active_set_changed = true;
   }
   return st;
 }

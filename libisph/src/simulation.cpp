@@ -5,6 +5,7 @@
 #include "isph/particle_shifting.hpp"
 #include "isph/suspension.hpp"
 #include "isph/viscosity.hpp"
+#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -45,19 +46,39 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
            particles_.phase.end();
   };
   has_soil_ = has(Phase::Soil);
-  if (has(Phase::Solid) && has(Phase::Water))
-    throw ConfigError(
-        "materials.soil.model: elastic soil together with water is not supported yet: the "
-        "two-way coupling is unstable (issue 4); use model: bingham with water, or the elastic "
-        "soil alone");
+  coupled_ = has(Phase::Solid) && has(Phase::Water);
   interface_.present = has(Phase::Water) && has_soil_;
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
   interface_.water_density = cfg_.water.density;
   interface_.soil_density = cfg_.soil.density;
   solid_ = ElasticSolid<D>(particles_, kernel_, domain_, {cfg_.soil.elastic, cfg_.soil.density});
-  solid_.prestress_geostatic(particles_, gravity_, cfg_.dx);
   update_neighbours();
+  const InitialStress start = cfg_.soil.elastic.initial_stress;
+  if (start != InitialStress::None)
+    solid_.prestress_geostatic(
+        particles_, gravity_, cfg_.dx,
+        coupled_ && start == InitialStress::Geostatic ? rest_load() : std::vector<Vec<D>>{});
+}
+
+template <int D>
+std::vector<Vec<D>> Simulation<D>::rest_load() {
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  const SphContext<D> c = context();
+  // The projection of water at rest: v* = v + g dt (the pressure does not depend on dt then).
+  const double dt = cfg_.time.dt_max;
+  std::vector<Vec<D>> v_star(P.v);
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) {
+      v_star[i] += dt * gravity_;
+      P.surface[i] = kernel_sum(c, i) < cfg_.pressure.surface_threshold;
+    }
+  ppe_.solve(c, v_star, dt);
+  std::vector<Vec<D>> load(n, Vec<D>::Zero());
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.phase[i] == Phase::Solid) load[i] = water_load(c, i);
+  return load;
 }
 
 template <int D>
@@ -91,6 +112,10 @@ double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) c
   if (vmax > 0.0) dt = std::min(dt, t.cfl * h / vmax);
   if (amax > 0.0) dt = std::min(dt, t.force * std::sqrt(h / amax));
   if (numax > 0.0) dt = std::min(dt, t.viscous * h * h / numax);
+  // With elastic soil the step must resolve the soil's surface rows, whose own period is about
+  // 2 pi dx / c_p: the load is held over the step, and at c_p dt > 3 h the coupled steps grow
+  // (measured: still water over a layer, README "Elastic soil and water").
+  if (coupled_) dt = std::min(dt, cfg_.coupling.cfl * h / solid_.material().wave_speed());
   // Land on dt_cap (an output time) in at most two equal steps rather than one tiny one: the
   // projection's wall condition divides by dt.
   if (dt_cap <= dt) return dt_cap;
@@ -145,15 +170,16 @@ StepStats Simulation<D>::step(double dt_cap) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if (is_fluid(P.phase[i])) P.surface[i] = kernel_sum(c, i) < beta; // walls keep their dry flag
-  s.ppe = ppe_.solve(c, v_star, dt);
+  if (coupled_) {
+    coupled_projection(c, v_star, dt, s);
+  } else {
+    s.ppe = ppe_.solve(c, v_star, dt);
+  }
 
   // Corrector (Eq. 15): v_{n+1} = v* - dt grad p / rho; then x_{n+1} = x_n + dt v_{n+1}.
-  const bool symmetric = cfg_.pressure.gradient == PressureGradient::Symmetric;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    if (is_fluid(P.phase[i]))
-      P.v[i] = v_star[i] - dt * (symmetric ? pressure_acceleration(c, P.p, i)
-                                           : corrected_pressure_acceleration(c, P.p, i));
+    if (is_fluid(P.phase[i])) P.v[i] = v_star[i] + pressure_step(c, i, dt);
   // Shifting (from the distribution at x_n, with this step's surface flags) rides on the move.
   const std::vector<Vec<D>> shift = cfg_.shifting.enabled
                                         ? particle_shift(c, cfg_.shifting, cfg_.dx, dt)
@@ -164,8 +190,12 @@ StepStats Simulation<D>::step(double dt_cap) {
     P.x[i] += dt * P.v[i] + shift[i];
     domain_.wrap(P.x[i]);
   }
-  // The elastic soil in explicit sub-steps over the same dt.
-  s.solid_substeps = solid_.advance(P, gravity_, dt);
+  // The elastic soil: with water, as it responded to the projection's load; alone, its explicit
+  // sub-steps over the same dt.
+  if (coupled_)
+    solid_.commit(P);
+  else
+    s.solid_substeps = solid_.advance(P, gravity_, dt);
 
   time_ += dt;
   ++steps_;
@@ -201,6 +231,91 @@ StepStats Simulation<D>::step(double dt_cap) {
 }
 
 template <int D>
+Vec<D> Simulation<D>::pressure_step(const SphContext<D>& c, std::size_t i, double dt) const {
+  return -dt * (cfg_.pressure.gradient == PressureGradient::Symmetric
+                    ? pressure_acceleration(c, particles_.p, i)
+                    : corrected_pressure_acceleration(c, particles_.p, i));
+}
+
+template <int D>
+Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i) const {
+  const auto& P = particles_;
+  Vec<D> f = Vec<D>::Zero();
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    if (is_fluid(P.phase[q.j])) f -= c.volume(q.j) * (P.p[i] + P.p[q.j]) * q.gradW();
+  });
+  return c.volume(i) * f / P.m[i];
+}
+
+template <int D>
+void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
+                                       double dt, StepStats& s) {
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  std::vector<std::size_t> soil;
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.phase[i] == Phase::Solid) soil.push_back(i);
+  const Eigen::Index m = static_cast<Eigen::Index>(soil.size()) * D;
+  const auto flatten = [&](const std::vector<Vec<D>>& v) {
+    Eigen::VectorXd x(m);
+    for (std::size_t k = 0; k < soil.size(); ++k)
+      x.template segment<D>(k * D) = v[soil[k]];
+    return x;
+  };
+  std::vector<Vec<D>> load(n, Vec<D>::Zero()), v_end(n, Vec<D>::Zero());
+  s.solid_substeps = solid_.predict(P, gravity_, dt);
+  solid_.velocity(v_end);
+  // x: the soil velocity the projection sees (its wall velocity); x~ = S(x): what the soil does
+  // under the load of that projection; the step is done when they agree.
+  Eigen::VectorXd x = flatten(v_end);
+  std::vector<Eigen::VectorXd> outputs, residuals;
+  const double tolerance = cfg_.coupling.tolerance * gravity_.norm() * dt;
+  for (int k = 0; k < cfg_.coupling.max_iterations; ++k) {
+    for (std::size_t q = 0; q < soil.size(); ++q)
+      v_star[soil[q]] = x.template segment<D>(q * D);
+    // The walls held at p = 0 may change in the first iterations (the soil's surface rows wet or
+    // dry), which restarts the quasi-Newton history; then they are kept, so that it converges.
+    const PressureStats st = ppe_.solve(c, v_star, dt, k < 3);
+    s.ppe.iterations += st.iterations;
+    s.ppe.assemble_seconds += st.assemble_seconds;
+    s.ppe.solve_seconds += st.solve_seconds;
+    s.ppe.unknowns = st.unknowns;
+    s.ppe.residual = st.residual;
+#pragma omp parallel for schedule(static)
+    for (std::size_t q = 0; q < soil.size(); ++q)
+      load[soil[q]] = dt * water_load(c, soil[q]);
+    s.solid_substeps += solid_.respond(gravity_, load, dt);
+    solid_.velocity(v_end);
+    ++s.coupling_iterations;
+    const Eigen::VectorXd out = flatten(v_end), r = out - x;
+    double worst = 0.0;
+    for (Eigen::Index q = 0; q < m; q += D)
+      worst = std::max(worst, r.template segment<D>(q).norm());
+    s.coupling_residual = worst;
+    if (worst <= tolerance) break;
+    if (st.active_set_changed) outputs.clear(), residuals.clear();
+    outputs.push_back(out);
+    residuals.push_back(r);
+    if (outputs.size() == 1) {
+      x += cfg_.coupling.relaxation * r;
+      continue;
+    }
+    // Interface quasi-Newton with an inverse Jacobian from least squares (IQN-ILS, Degroote et
+    // al. 2009): the water's added mass, many times the soil's mass a load reaches within a step,
+    // makes plain (even Aitken-relaxed) iteration diverge or crawl.
+    const int last = static_cast<int>(outputs.size()) - 1;
+    const int columns = std::min(last, cfg_.coupling.history);
+    Eigen::MatrixXd V(m, columns), W(m, columns);
+    for (int col = 0; col < columns; ++col) {
+      V.col(col) = residuals[last - col] - residuals[last - col - 1];
+      W.col(col) = outputs[last - col] - outputs[last - col - 1];
+    }
+    const Eigen::VectorXd alpha = V.colPivHouseholderQr().solve(-r);
+    x = out + W * alpha;
+  }
+}
+
+template <int D>
 void Simulation<D>::check_health(const StepStats& s) const {
   const auto& P = particles_;
   const auto where = [&](std::size_t i) {
@@ -224,6 +339,13 @@ void Simulation<D>::check_health(const StepStats& s) const {
                     "after {} iterations, tolerance {:.3g}); try pressure.solver: cholmod, a "
                     "larger pressure.max_iterations, or a smaller time.cfl",
                     context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
+  if (coupled_ && s.coupling_iterations >= cfg_.coupling.max_iterations &&
+      s.coupling_residual > 10.0 * cfg_.coupling.tolerance * gravity_.norm() * s.dt)
+    throw BlowUp(fmt::format(
+        "{}: the coupling of elastic soil and water is not converging (soil velocity mismatch "
+        "{:.3g} m/s after {} iterations); try a smaller coupling.cfl or a larger "
+        "coupling.max_iterations",
+        context, s.coupling_residual, s.coupling_iterations));
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid) continue;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i]))

@@ -46,6 +46,16 @@ struct ShiftingSettings {
   double max_over_dx = 0.1; ///< |dr| <= max_over_dx dx per step
 };
 
+/// The coupling of elastic soil and water (Simulation::coupled_projection): the fixed point
+/// between the projection and the soil's response to its load, each step.
+struct CouplingSettings {
+  double tolerance = 0.01; ///< stop when the soil's velocity mismatch <= tolerance |g| dt
+  int max_iterations = 30; ///< beyond it, a mismatch over 10 tolerances is a blow-up
+  double relaxation = 0.1; ///< relaxation of the first iterate
+  int history = 8;         ///< iterates kept by the quasi-Newton update
+  double cfl = 1.0;        ///< dt <= cfl h / c_p (c_p the soil's P-wave speed)
+};
+
 struct TimeSettings {
   double end = 1.0;              ///< simulated end time [s]
   double output_interval = 0.05; ///< time between output frames [s]
@@ -75,11 +85,19 @@ struct Material {
 enum class SoilModel { Bingham, Newtonian, Elastic };
 
 /// Hooke's law of the elastic soil (Eq. 24-26) and Monaghan's artificial viscosity (Eq. 39-40).
+/// How the elastic soil's stress starts (ElasticSolid::prestress_geostatic).
+enum class InitialStress {
+  Geostatic,  ///< in equilibrium with its weight and the water at rest on it
+  SelfWeight, ///< with its own weight only: the water's load comes on at t = 0
+  None        ///< stress-free: the soil settles under its weight from t = 0
+};
+
 struct Elasticity {
   double youngs_modulus = 1.0e6; ///< E [Pa]
   double poisson_ratio = 0.3;    ///< nu (the paper writes lambda)
   double alpha = 0.1;            ///< artificial viscosity, linear term
   double beta = 0.0;             ///< artificial viscosity, quadratic term
+  InitialStress initial_stress = InitialStress::Geostatic;
 
   double bulk_modulus() const { return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio)); }
   double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
@@ -134,6 +152,7 @@ struct SimulationConfig {
   ViscositySettings viscosity;
   SuspensionSettings suspension;
   ShiftingSettings shifting;
+  CouplingSettings coupling;
   TimeSettings time;
   NeighbourSettings neighbours;
 

@@ -67,13 +67,28 @@ public:
   /// Returns the number of sub-steps.
   int advance(Particles<D>& P, const Vec<D>& gravity, double dt);
 
+  /// advance() for a solid coupled to the water (Simulation::coupled_projection):
+  /// predict() runs the sub-steps from x_n, v_n on the solid's own copy (the store keeps x_n,
+  /// v_n); respond() runs them again from x_n, v_n with a load dv / dt held over the step (dv
+  /// store-indexed: the projection's velocity correction); velocity() writes the solid's current
+  /// end-of-step velocity into the store-indexed `v`; commit() writes the solid to the store.
+  /// predict() and respond() return the number of sub-steps.
+  int predict(const Particles<D>& P, const Vec<D>& gravity, double dt);
+  int respond(const Vec<D>& gravity, const std::vector<Vec<D>>& dv, double dt);
+  void velocity(std::vector<Vec<D>>& v) const;
+  void commit(Particles<D>& P) const;
+
   /// Starts the solid in equilibrium with gravity and what lies on it (the K0 procedure of
   /// geotechnical codes): the vertical stress at each solid particle is minus the weight per unit
   /// area of the water and solid in its column above it (half its own included), the horizontal
   /// K0 = nu / (1 - nu) times it (no lateral strain). Exact for horizontal layers; elsewhere the
   /// remainder relaxes dynamically. Without it a layer loaded at t = 0 rings at an acceleration
   /// pi^2 q / (4 rho_s Hs), above g for any load q > 0.4 rho_s g Hs, and tears from the water.
-  void prestress_geostatic(const Particles<D>& P, const Vec<D>& gravity, double dx);
+  /// `load` (store-indexed, empty for none) is a further force per unit mass on each solid
+  /// particle, such as the water's pressure on it at rest, carried the same way (and the first
+  /// guess of predict()); any fluid's weight counts only through it.
+  void prestress_geostatic(const Particles<D>& P, const Vec<D>& gravity, double dx,
+                           const std::vector<Vec<D>>& load);
 
   /// The sub-step limit at the current velocities.
   double time_step() const;
@@ -86,13 +101,17 @@ private:
   void gather(const Particles<D>& P);
   void scatter(Particles<D>& P) const;
   void acceleration(const Vec<D>& gravity, std::vector<Vec<D>>& acc) const;
+  /// Sub-steps over dt with an extra acceleration per solid slot (`extra` empty: none).
+  int substeps(const Vec<D>& gravity, double dt, const std::vector<Vec<D>>& extra);
 
   ElasticMaterial mat_;
   Kernel kernel_{KernelType::Quintic, D, 1.0};
   Domain<D> domain_;
-  std::size_t solid_count_ = 0;     ///< compact slots [0, solid_count_) move; the rest clamp
-  std::vector<std::uint32_t> ids_;  ///< permanent id of each compact slot
-  std::vector<Vec<D>> x_, v_;       ///< current position and velocity
+  std::size_t solid_count_ = 0;           ///< compact slots [0, solid_count_) move; the rest clamp
+  std::vector<std::uint32_t> ids_;        ///< permanent id of each compact slot
+  std::vector<Vec<D>> x_, v_;             ///< current position and velocity
+  std::vector<Vec<D>> x_start_, v_start_; ///< the solid's x_n, v_n, kept by predict()
+  std::vector<Vec<D>> load_;        ///< the last load of respond() [m/s^2], predict()'s first guess
   std::vector<double> V0_;          ///< initial volume m / rho0
   std::vector<Mat<D>> B_;           ///< kernel-gradient correction of the initial configuration
   std::vector<Mat<D>> S0_;          ///< initial stress (second Piola-Kirchhoff, geostatic)

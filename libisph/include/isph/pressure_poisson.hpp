@@ -15,6 +15,7 @@ struct PressureStats {
       0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
   double assemble_seconds = 0.0;
   double solve_seconds = 0.0;
+  bool active_set_changed = false; ///< walls were held at p = 0 or released during the solve
 };
 
 /// Solves, at the predicted positions x*,
@@ -37,7 +38,10 @@ public:
   explicit PressurePoisson(const PressureSettings& s);
   ~PressurePoisson();
 
-  PressureStats solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt);
+  /// With `update_active_set` false the walls held at p = 0 stay as they are (the coupling
+  /// iterations of elastic soil and water end with one system).
+  PressureStats solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt,
+                      bool update_active_set = true);
 
 private:
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,

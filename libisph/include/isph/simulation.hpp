@@ -24,7 +24,9 @@ struct StepStats {
   double total_mass = 0.0;     ///< fluid mass [kg, or kg/m in 2D]
   double soil_mass = 0.0;      ///< of the soil particles alone (flowing or elastic) [kg, or kg/m]
   std::size_t soil_particles = 0;
-  int solid_substeps = 0; ///< explicit sub-steps of the elastic soil in this step
+  int solid_substeps = 0;         ///< explicit sub-steps of the elastic soil in this step
+  int coupling_iterations = 0;    ///< projections of water and elastic soil (coupled_projection)
+  double coupling_residual = 0.0; ///< the soil's last velocity mismatch [m/s]
   double neighbour_seconds = 0.0;
   double other_seconds = 0.0; ///< everything but neighbour search, the PPE and the viscous solve
   double wall_seconds = 0.0;  ///< whole step
@@ -58,6 +60,24 @@ public:
 private:
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
   void check_health(const StepStats& s) const;
+  /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
+  Vec<D> pressure_step(const SphContext<D>& c, std::size_t i, double dt) const;
+  /// The projection of water and elastic soil together. The soil takes part in the PPE with its
+  /// predicted velocity and mass, but not its stiffness: the load is then held over the soil's
+  /// sub-steps, and the soil velocity the PPE sees is corrected by what the soil did (fixed point
+  /// with Aitken relaxation) until the two agree within coupling.tolerance |g| dt. A single
+  /// exchange per step is unstable: the water's added mass exceeds the soil's mass that a load
+  /// reaches within a step (rho_s c_p dt per unit area).
+  /// The water's load per unit mass on each elastic-soil particle (store-indexed) with the water
+  /// at rest: what the geostatic stress must carry besides the soil's weight.
+  std::vector<Vec<D>> rest_load();
+  /// The water's pressure force per unit mass on elastic-soil particle i, in the symmetric
+  /// (pairwise equal and opposite) form -sum_w V_i V_w (p_i + p_w) grad_i W_iw / m_i: its sum over
+  /// a flat bed is the water's weight (the corrector's difference form would give only the local
+  /// part of the gradient: its pairs do not cancel).
+  Vec<D> water_load(const SphContext<D>& c, std::size_t i) const;
+  void coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star, double dt,
+                          StepStats& s);
 
   SimulationConfig cfg_;
   Domain<D> domain_;
@@ -72,6 +92,7 @@ private:
   long rebuilds_since_reorder_ = 1L << 30;
   double lattice_sum_ = 1.0;
   bool has_soil_ = false;
+  bool coupled_ = false;            ///< elastic soil and water: coupled_projection()
   bool implicit_viscosity_ = false; ///< the viscous predictor is solved (ViscousSolve)
   HalfSpaceFraction half_space_;
   MaterialInterface<D> interface_;
