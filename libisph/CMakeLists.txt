@@ -12,6 +12,7 @@ add_library(isph_core
   src/particles.cpp
   src/pressure_poisson.cpp
   src/profiles.cpp
+  src/rigid.cpp
   src/simulation.cpp
   src/suspension.cpp
   src/viscosity.cpp)

@@ -504,7 +504,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const auto b = bodies[k];
     const auto path = fmt::format("bodies.{}", k);
-    r.keys(b, path, {"name", "kind", "box", "inner", "mesh", "velocity", "open_top"});
+    r.keys(b, path, {"name", "kind", "box", "inner", "mesh", "velocity", "open_top", "motion"});
     Body body;
     body.name = b["name"] ? b["name"].as<std::string>() : fmt::format("body{}", k);
     if (!b["kind"])
@@ -514,6 +514,12 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     using K = Body::Kind;
     for (const K k : {K::Water, K::Soil, K::Wall, K::Container, K::Structure})
       if (kind == kind_name(k)) body.kind = k;
+    if (b["motion"]) {
+      if (body.kind != Body::Kind::Structure)
+        r.fail(b["motion"], path + ".motion", "only a structure moves (fixed or free)");
+      if (r.word(b["motion"], path + ".motion", {"fixed", "free"}) == "free")
+        c.free_bodies.push_back(static_cast<int>(k));
+    }
     const char* box_key = body.kind == Body::Kind::Container ? "inner" : "box";
     if (b["mesh"] && body.kind == Body::Kind::Container)
       r.fail(b["mesh"], path + ".mesh", "a container is a box ('inner'); give a mesh as a wall");

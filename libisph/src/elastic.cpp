@@ -176,12 +176,7 @@ double ElasticSolid<D>::time_step() const {
 
 template <int D>
 void ElasticSolid<D>::gather(const Particles<D>& P) {
-  std::uint32_t top = 0;
-  for (const auto id : P.id)
-    top = std::max(top, id);
-  slot_of_id_.assign(top + 1, 0);
-  for (std::size_t i = 0; i < P.size(); ++i)
-    slot_of_id_[P.id[i]] = static_cast<std::uint32_t>(i);
+  slot_of_id_ = slots_by_id(P);
   for (std::size_t k = 0; k < solid_count_; ++k) {
     x_[k] = P.x[slot_of_id_[ids_[k]]];
     v_[k] = P.v[slot_of_id_[ids_[k]]];

@@ -46,7 +46,8 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
            particles_.phase.end();
   };
   has_soil_ = has(Phase::Soil);
-  coupled_ = has(Phase::Solid) && has(Phase::Water);
+  rigid_ = RigidBodies<D>(particles_, cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
+  coupled_ = has(Phase::Water) && (has(Phase::Solid) || !rigid_.empty());
   interface_.present = has(Phase::Water) && has_soil_;
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
@@ -115,7 +116,8 @@ double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) c
   // With elastic soil the step must resolve the soil's surface rows, whose own period is about
   // 2 pi dx / c_p: the load is held over the step, and at c_p dt > 3 h the coupled steps grow
   // (measured: still water over a layer, README "Elastic soil and water").
-  if (coupled_) dt = std::min(dt, cfg_.coupling.cfl * h / solid_.material().wave_speed());
+  if (coupled_ && solid_.solid_count() > 0)
+    dt = std::min(dt, cfg_.coupling.cfl * h / solid_.material().wave_speed());
   // Land on dt_cap (an output time) in at most two equal steps rather than one tiny one: the
   // projection's wall condition divides by dt.
   if (dt_cap <= dt) return dt_cap;
@@ -192,10 +194,12 @@ StepStats Simulation<D>::step(double dt_cap) {
   }
   // The elastic soil: with water, as it responded to the projection's load; alone, its explicit
   // sub-steps over the same dt.
-  if (coupled_)
+  if (coupled_) {
     solid_.commit(P);
-  else
+    rigid_.commit(P);
+  } else {
     s.solid_substeps = solid_.advance(P, gravity_, dt);
+  }
 
   time_ += dt;
   ++steps_;
@@ -248,31 +252,52 @@ Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i) const {
 }
 
 template <int D>
+Vec<D> Simulation<D>::body_force(int body) {
+  const SphContext<D> c = context();
+  const auto& P = particles_;
+  Vec<D> f = Vec<D>::Zero();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.body[i] == body && !is_fluid(P.phase[i])) f += P.m[i] * water_load(c, i);
+  return f;
+}
+
+template <int D>
 void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
                                        double dt, StepStats& s) {
   auto& P = particles_;
   const std::size_t n = P.size();
-  std::vector<std::size_t> soil;
+  // What moves with the water: the elastic soil and the free structures.
+  std::vector<std::size_t> moving;
   for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Solid) soil.push_back(i);
-  const Eigen::Index m = static_cast<Eigen::Index>(soil.size()) * D;
+    if (P.phase[i] == Phase::Solid) moving.push_back(i);
+  std::vector<char> is_rigid(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.phase[i] == Phase::Structure &&
+        std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
+            cfg_.free_bodies.end())
+      is_rigid[i] = 1;
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_rigid[i]) moving.push_back(i);
+  const Eigen::Index m = static_cast<Eigen::Index>(moving.size()) * D;
   const auto flatten = [&](const std::vector<Vec<D>>& v) {
     Eigen::VectorXd x(m);
-    for (std::size_t k = 0; k < soil.size(); ++k)
-      x.template segment<D>(k * D) = v[soil[k]];
+    for (std::size_t k = 0; k < moving.size(); ++k)
+      x.template segment<D>(k * D) = v[moving[k]];
     return x;
   };
-  std::vector<Vec<D>> load(n, Vec<D>::Zero()), v_end(n, Vec<D>::Zero());
+  std::vector<Vec<D>> load(n, Vec<D>::Zero()), force(n, Vec<D>::Zero()), v_end(n, Vec<D>::Zero());
   s.solid_substeps = solid_.predict(P, gravity_, dt);
+  rigid_.predict(P, gravity_, dt);
   solid_.velocity(v_end);
+  rigid_.velocity(v_end);
   // x: the soil velocity the projection sees (its wall velocity); x~ = S(x): what the soil does
   // under the load of that projection; the step is done when they agree.
   Eigen::VectorXd x = flatten(v_end);
   std::vector<Eigen::VectorXd> outputs, residuals;
   const double tolerance = cfg_.coupling.tolerance * gravity_.norm() * dt;
   for (int k = 0; k < cfg_.coupling.max_iterations; ++k) {
-    for (std::size_t q = 0; q < soil.size(); ++q)
-      v_star[soil[q]] = x.template segment<D>(q * D);
+    for (std::size_t q = 0; q < moving.size(); ++q)
+      v_star[moving[q]] = x.template segment<D>(q * D);
     // The walls held at p = 0 may change in the first iterations (the soil's surface rows wet or
     // dry), which restarts the quasi-Newton history; then they are kept, so that it converges.
     const PressureStats st = ppe_.solve(c, v_star, dt, k < 3);
@@ -282,10 +307,17 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     s.ppe.unknowns = st.unknowns;
     s.ppe.residual = st.residual;
 #pragma omp parallel for schedule(static)
-    for (std::size_t q = 0; q < soil.size(); ++q)
-      load[soil[q]] = dt * water_load(c, soil[q]);
+    for (std::size_t q = 0; q < moving.size(); ++q) {
+      const std::size_t i = moving[q];
+      if (is_rigid[i])
+        force[i] = P.m[i] * water_load(c, i);
+      else
+        load[i] = dt * water_load(c, i);
+    }
     s.solid_substeps += solid_.respond(gravity_, load, dt);
+    rigid_.respond(gravity_, force, dt);
     solid_.velocity(v_end);
+    rigid_.velocity(v_end);
     ++s.coupling_iterations;
     const Eigen::VectorXd out = flatten(v_end), r = out - x;
     double worst = 0.0;

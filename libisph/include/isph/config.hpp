@@ -5,6 +5,7 @@
 #include "isph/kernel.hpp"
 #include <array>
 #include <string>
+#include <vector>
 
 namespace isph {
 
@@ -147,6 +148,9 @@ struct SimulationConfig {
   Soil soil;
   /// Structure density (the paper's 2800 kg/m^3); its other properties come with the rigid bodies.
   Material structure{"structure", 2800.0, 0.0};
+  /// The scene bodies (indices as in Particles::body) of structures free to move (rigid.hpp);
+  /// the other structures are fixed boundaries.
+  std::vector<int> free_bodies;
   PressureSettings pressure;
   TurbulenceSettings turbulence;
   ViscositySettings viscosity;

@@ -2,6 +2,7 @@
 /// \file particles.hpp
 /// The particle store: one array per field (structure of arrays), shared by every physics model.
 #include "isph/types.hpp"
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -49,5 +50,18 @@ struct Particles {
   /// Reorders every field so that new slot k holds old slot order[k].
   void permute(const std::vector<std::uint32_t>& order);
 };
+
+/// The store's slot of every permanent id (indexed by id), for the models that address
+/// particles by id across the store's reordering.
+template <int D>
+std::vector<std::uint32_t> slots_by_id(const Particles<D>& P) {
+  std::uint32_t top = 0;
+  for (const auto id : P.id)
+    top = std::max(top, id);
+  std::vector<std::uint32_t> slot(top + 1, 0);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    slot[P.id[i]] = static_cast<std::uint32_t>(i);
+  return slot;
+}
 
 } // namespace isph

@@ -6,6 +6,7 @@
 #include "isph/implicit_viscosity.hpp"
 #include "isph/material_interface.hpp"
 #include "isph/pressure_poisson.hpp"
+#include "isph/rigid.hpp"
 #include "isph/sph.hpp"
 #include <memory>
 
@@ -45,6 +46,11 @@ public:
   double time() const { return time_; }
   long steps() const { return steps_; }
   const Particles<D>& particles() const { return particles_; }
+  /// The water's pressure force on the particles seeded from scene body `body` (fixed or free),
+  /// summed from water_load() [N, or N/m in 2D].
+  Vec<D> body_force(int body);
+  /// The structures free to move (empty when the scene has none).
+  const RigidBodies<D>& rigid_bodies() const { return rigid_; }
   Particles<D>& particles() { return particles_; }
   const Domain<D>& domain() const { return domain_; }
   const Kernel& kernel() const { return kernel_; }
@@ -97,6 +103,7 @@ private:
   HalfSpaceFraction half_space_;
   MaterialInterface<D> interface_;
   ElasticSolid<D> solid_; ///< the elastic soil, empty without one
+  RigidBodies<D> rigid_;  ///< the structures free to move, empty without one
 };
 
 } // namespace isph

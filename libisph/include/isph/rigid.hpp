@@ -1,0 +1,56 @@
+#pragma once
+/// \file rigid.hpp
+/// Rigid structures free in translation and rotation (seed paper Section 4.2; 3 degrees of
+/// freedom in 2D, 6 in 3D), made of the particles they were seeded as. For the water they are
+/// moving walls; the water's pressure loads them particle by particle, and the load is summed to
+/// a force and a torque about the centre of mass. Coupled to the water each step like the elastic
+/// soil (Simulation::coupled_projection): predict() moves them from x_n under gravity and their
+/// last load, respond() again under a given load, velocity() gives the particle velocities
+/// V + omega x r the projection sees, commit() writes them to the store.
+#include "isph/particles.hpp"
+#include "isph/types.hpp"
+#include <vector>
+
+namespace isph {
+
+template <int D>
+class RigidBodies {
+public:
+  RigidBodies() = default;
+  /// The structure particles of the scene bodies `free` (indices as in Particles::body), each
+  /// body of the given density with particles of volume dx^D.
+  RigidBodies(const Particles<D>& P, const std::vector<int>& free, double density, double dx);
+
+  bool empty() const { return bodies_.empty(); }
+  std::size_t count() const { return bodies_.size(); }
+  /// Centre of mass [m], velocity [m/s] and (2D) rotation angle [rad] of body b.
+  const Vec<D>& centre(std::size_t b) const { return bodies_[b].c; }
+  const Vec<D>& linear_velocity(std::size_t b) const { return bodies_[b].V; }
+  double mass(std::size_t b) const { return bodies_[b].mass; }
+
+  void predict(const Particles<D>& P, const Vec<D>& gravity, double dt);
+  /// `force` store-indexed [N per particle, or N/m in 2D].
+  void respond(const Vec<D>& gravity, const std::vector<Vec<D>>& force, double dt);
+  void velocity(std::vector<Vec<D>>& v) const;
+  void commit(Particles<D>& P) const;
+
+private:
+  /// 2D: the rotation is an angle and the inertia a scalar (its (0, 0) entry); 3D: a matrix.
+  struct Body {
+    std::vector<std::uint32_t> ids; ///< permanent particle ids
+    std::vector<Vec<D>> r0;         ///< particle offsets from the centre, body frame
+    double mass = 0.0;
+    Mat<D> inertia = Mat<D>::Zero(); ///< about the centre, body frame (2D: I in (0, 0))
+    Vec<D> c = Vec<D>::Zero(), V = Vec<D>::Zero();
+    Mat<D> R = Mat<D>::Identity();
+    Vec<D> omega = Vec<D>::Zero();                          ///< 2D: omega in component 0
+    Vec<D> force = Vec<D>::Zero(), torque = Vec<D>::Zero(); ///< the last load
+  };
+  void advance(Body& b, const Vec<D>& gravity, double dt) const;
+  Vec<D> particle_velocity(const Body& b, const Vec<D>& r) const;
+
+  std::vector<Body> bodies_, start_;
+  std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed by predict()
+};
+
+} // namespace isph

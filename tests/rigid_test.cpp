@@ -1,0 +1,97 @@
+// Rigid structures free to move (rigid.hpp, `motion: free`), coupled to the water like the
+// elastic soil (Simulation::coupled_projection). A box of half the water's density floats with
+// half its height under the water line (Archimedes): released at that draft in a tank, it heaves
+// about it. The water line is where the water's hydrostatic pressure, fitted away from the box,
+// extrapolates to zero (the free surface is held at p = 0 on its top row of particles, dx/2 below
+// the seeded top: hydrostatic_test.cpp).
+#include "support.hpp"
+#include <cmath>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+namespace {
+
+const char* box_scene = R"(
+dimension: 2
+dx: 0.01
+domain: {lo: [-0.05, -0.05], hi: [0.85, 0.7]}
+materials:
+  structure: {density: 500}
+bodies:
+  - {name: box, kind: structure, box: {lo: [0.35, 0.25], hi: [0.45, 0.35]}, motion: free}
+  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.8, 0.6]}, open_top: true}
+  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.8, 0.3]}}
+time: {end: 1.0, output_interval: 1.0}
+)";
+
+TEST(RigidBody, LightBoxFloatsAtHalfItsHeight) {
+  const double side = 0.1;
+  auto sim = testing_support::make_simulation<2>(box_scene);
+  const auto& body = sim->rigid_bodies();
+  ASSERT_EQ(body.count(), 1u);
+  EXPECT_NEAR(body.mass(0), 500 * side * side, 1e-9); // 5 kg/m
+  double centre = 0.0, level = 0.0, weight = 0.0, heave = 0.0;
+  testing_support::run_until(*sim, 1.0, [&](const isph::StepStats& s) {
+    const auto& P = sim->particles();
+    double sy = 0, sp = 0, syy = 0, syp = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.phase[i] != isph::Phase::Water || P.surface[i] || std::abs(P.x[i][0] - 0.4) < 0.15)
+        continue;
+      const double y = P.x[i][1], p = P.p[i];
+      sy += y, sp += p, syy += y * y, syp += y * p, ++n;
+    }
+    const double b = (n * syp - sy * sp) / (n * syy - sy * sy), a = (sp - b * sy) / n;
+    level += -a / b * s.dt;
+    centre += body.centre(0)[1] * s.dt;
+    weight += s.dt;
+    heave = std::max(heave, std::abs(body.linear_velocity(0)[1]));
+  });
+  centre /= weight, level /= weight;
+  const double draft = level - (centre - 0.5 * side);
+  fmt::print("floating box: mean draft {:.4f} m (half its height {:.4f}), water line {:.4f} m, "
+             "largest heave speed {:.3f} m/s, horizontal drift {:.1e} m\n",
+             draft, 0.5 * side, level, heave, body.centre(0)[0] - 0.4);
+  EXPECT_NEAR(draft / (0.5 * side), 1.0, 0.03);
+  EXPECT_NEAR(body.centre(0)[0], 0.4, 1e-3); // symmetric: no sideways drift
+}
+
+} // namespace
+
+// The water's force on a fixed wall of a still tank (the right wall made a structure): the
+// hydrostatic thrust rho g H^2 / 2 per unit width, H from the fitted water line as above.
+TEST(RigidBody, ForceOnAFixedWallIsTheHydrostaticThrust) {
+  const char* scene = R"(
+dimension: 2
+dx: 0.01
+domain: {lo: [-0.05, -0.05], hi: [0.6, 0.7]}
+bodies:
+  - {name: plate, kind: structure, box: {lo: [0.5, -0.03], hi: [0.53, 0.6]}}
+  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.5, 0.6]}, open_top: true}
+  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.5, 0.3]}}
+time: {end: 0.5, output_interval: 0.5}
+)";
+  const double rho_g = 1000 * 9.81;
+  auto sim = testing_support::make_simulation<2>(scene);
+  double force = 0.0, level = 0.0, weight = 0.0;
+  testing_support::run_until(*sim, 0.5, [&](const isph::StepStats& s) {
+    if (s.time < 0.2) return; // settled
+    const auto& P = sim->particles();
+    double sy = 0, sp = 0, syy = 0, syp = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.phase[i] != isph::Phase::Water || P.surface[i]) continue;
+      const double y = P.x[i][1], p = P.p[i];
+      sy += y, sp += p, syy += y * y, syp += y * p, ++n;
+    }
+    const double b = (n * syp - sy * sp) / (n * syy - sy * sy), a = (sp - b * sy) / n;
+    level += -a / b * s.dt;
+    force += sim->body_force(0)[0] * s.dt;
+    weight += s.dt;
+  });
+  force /= weight, level /= weight;
+  const double thrust = 0.5 * rho_g * level * level;
+  fmt::print("force on a fixed wall: {:.2f} N/m (rho g H^2 / 2 = {:.2f} with H = {:.4f} m)\n",
+             force, thrust, level);
+  EXPECT_NEAR(force / thrust, 1.0, 0.02);
+}
