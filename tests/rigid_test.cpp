@@ -1,9 +1,11 @@
 // Rigid structures free to move (rigid.hpp, `motion: free`), coupled to the water like the
 // elastic soil (Simulation::coupled_projection). A box of half the water's density floats with
 // half its height under the water line (Archimedes): released at that draft in a tank, it heaves
-// about it. The water line is where the water's hydrostatic pressure, fitted away from the box,
-// extrapolates to zero (the free surface is held at p = 0 on its top row of particles, dx/2 below
-// the seeded top: hydrostatic_test.cpp).
+// about it. It is twice as wide as high, so that floating level is stable (metacentric height
+// b^2 / (12 d) - (h - d) / 2 > 0 needs b > 1.22 h at this density; a square would roll over). The
+// water line is where the water's hydrostatic pressure, fitted away from the box, extrapolates to
+// zero (the free surface is held at p = 0 on its top row of particles, dx/2 below the seeded top:
+// hydrostatic_test.cpp).
 #include "support.hpp"
 #include <cmath>
 #include <fmt/format.h>
@@ -18,25 +20,25 @@ domain: {lo: [-0.05, -0.05], hi: [0.85, 0.7]}
 materials:
   structure: {density: 500}
 bodies:
-  - {name: box, kind: structure, box: {lo: [0.35, 0.25], hi: [0.45, 0.35]}, motion: free}
+  - {name: box, kind: structure, box: {lo: [0.3, 0.25], hi: [0.5, 0.35]}, motion: free}
   - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.8, 0.6]}, open_top: true}
   - {name: water, kind: water, box: {lo: [0, 0], hi: [0.8, 0.3]}}
 time: {end: 1.0, output_interval: 1.0}
 )";
 
 TEST(RigidBody, LightBoxFloatsAtHalfItsHeight) {
-  const double side = 0.1;
+  const double height = 0.1, width = 0.2;
   auto sim = testing_support::make_simulation<2>(box_scene);
   const auto& body = sim->rigid_bodies();
   ASSERT_EQ(body.count(), 1u);
-  EXPECT_NEAR(body.mass(0), 500 * side * side, 1e-9); // 5 kg/m
-  double centre = 0.0, level = 0.0, weight = 0.0, heave = 0.0;
+  EXPECT_NEAR(body.mass(0), 500 * height * width, 1e-9); // 10 kg/m
+  double centre = 0.0, level = 0.0, weight = 0.0, heave = 0.0, roll = 0.0;
   testing_support::run_until(*sim, 1.0, [&](const isph::StepStats& s) {
     const auto& P = sim->particles();
     double sy = 0, sp = 0, syy = 0, syp = 0;
     int n = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
-      if (P.phase[i] != isph::Phase::Water || P.surface[i] || std::abs(P.x[i][0] - 0.4) < 0.15)
+      if (P.phase[i] != isph::Phase::Water || P.surface[i] || std::abs(P.x[i][0] - 0.4) < 0.2)
         continue;
       const double y = P.x[i][1], p = P.p[i];
       sy += y, sp += p, syy += y * y, syp += y * p, ++n;
@@ -46,14 +48,18 @@ TEST(RigidBody, LightBoxFloatsAtHalfItsHeight) {
     centre += body.centre(0)[1] * s.dt;
     weight += s.dt;
     heave = std::max(heave, std::abs(body.linear_velocity(0)[1]));
+    const auto& R = body.rotation(0);
+    roll = std::max(roll, std::abs(std::atan2(R(1, 0), R(0, 0))));
   });
   centre /= weight, level /= weight;
-  const double draft = level - (centre - 0.5 * side);
+  const double draft = level - (centre - 0.5 * height);
   fmt::print("floating box: mean draft {:.4f} m (half its height {:.4f}), water line {:.4f} m, "
-             "largest heave speed {:.3f} m/s, horizontal drift {:.1e} m\n",
-             draft, 0.5 * side, level, heave, body.centre(0)[0] - 0.4);
-  EXPECT_NEAR(draft / (0.5 * side), 1.0, 0.03);
+             "largest heave speed {:.3f} m/s, horizontal drift {:.1e} m, largest roll {:.1e} "
+             "rad\n",
+             draft, 0.5 * height, level, heave, body.centre(0)[0] - 0.4, roll);
+  EXPECT_NEAR(draft / (0.5 * height), 1.0, 0.03);
   EXPECT_NEAR(body.centre(0)[0], 0.4, 1e-3); // symmetric: no sideways drift
+  EXPECT_LT(roll, 0.01);
 }
 
 } // namespace

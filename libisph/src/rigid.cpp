@@ -10,7 +10,7 @@ namespace {
 /// The rotation by the vector a (its length the angle): Rodrigues' formula; in 2D a(0) is the
 /// angle.
 template <int D>
-Mat<D> rotation(const Vec<D>& a) {
+Mat<D> rotation_by(const Vec<D>& a) {
   Mat<D> R = Mat<D>::Identity();
   if constexpr (D == 2) {
     const double c = std::cos(a[0]), s = std::sin(a[0]);
@@ -81,7 +81,7 @@ void RigidBodies<D>::advance(Body& b, const Vec<D>& gravity, double dt) const {
     const Mat<D> I = b.R * b.inertia * b.R.transpose();
     b.omega += dt * I.inverse() * (b.torque - b.omega.cross(I * b.omega));
   }
-  b.R = rotation<D>(dt * b.omega) * b.R;
+  b.R = rotation_by<D>(dt * b.omega) * b.R;
 }
 
 template <int D>

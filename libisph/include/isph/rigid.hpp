@@ -27,6 +27,8 @@ public:
   const Vec<D>& centre(std::size_t b) const { return bodies_[b].c; }
   const Vec<D>& linear_velocity(std::size_t b) const { return bodies_[b].V; }
   double mass(std::size_t b) const { return bodies_[b].mass; }
+  /// The rotation from the body's initial orientation.
+  const Mat<D>& rotation(std::size_t b) const { return bodies_[b].R; }
 
   void predict(const Particles<D>& P, const Vec<D>& gravity, double dt);
   /// `force` store-indexed [N per particle, or N/m in 2D].
