@@ -1,5 +1,6 @@
-# The seed paper's model 2: a seawall standing on a soil hump in the flume. The soil models are
-# not in this version yet, so this scene is for `isph seed` (isph run rejects soil bodies).
+# The seed paper's model 2: a seawall standing on a soil hump in the flume. Here the soil is the
+# default Bingham soil and the seawall a fixed structure; the paper's elastic hump under a free
+# seawall needs contact between structures and soil (issue 5, not in yet).
 dimension: 2
 dx: 0.005
 gravity: [0, -9.81]
