@@ -101,3 +101,54 @@ time: {end: 0.5, output_interval: 0.5}
              force, thrust, level);
   EXPECT_NEAR(force / thrust, 1.0, 0.02);
 }
+
+// The same in 3D at a coarse dx (the 6 degrees of freedom: inertia tensor, Rodrigues rotations):
+// a slab 0.2 x 0.2 x 0.1 m of 500 kg/m^3 floats level at half its height. Labelled validation
+// (168 s on 2 threads) and failing the 3 % at dx = 0.02, five particles over the slab's height:
+// measured draft -4.2 %, tilt 2.9e-5 rad (2D at ten particles: -2.0 %).
+TEST(RigidBodyValidation, LightSlabFloatsAtHalfItsHeight3D) {
+  const char* scene = R"(
+dimension: 3
+dx: 0.02
+domain: {lo: [-0.08, -0.08, -0.08], hi: [0.68, 0.68, 0.6]}
+materials:
+  structure: {density: 500}
+bodies:
+  - {name: slab, kind: structure, box: {lo: [0.2, 0.2, 0.1], hi: [0.4, 0.4, 0.2]}, motion: free}
+  - {name: tank, kind: container, inner: {lo: [0, 0, 0], hi: [0.6, 0.6, 0.5]}, open_top: true}
+  - {name: water, kind: water, box: {lo: [0, 0, 0], hi: [0.6, 0.6, 0.15]}}
+gravity: [0, 0, -9.81]
+time: {end: 1.0, output_interval: 1.0}
+)";
+  const double height = 0.1;
+  auto sim = testing_support::make_simulation<3>(scene);
+  const auto& body = sim->rigid_bodies();
+  ASSERT_EQ(body.count(), 1u);
+  EXPECT_NEAR(body.mass(0), 500 * 0.2 * 0.2 * height, 1e-9);
+  double centre = 0.0, level = 0.0, weight = 0.0, tilt = 0.0;
+  testing_support::run_until(*sim, 1.0, [&](const isph::StepStats& s) {
+    const auto& P = sim->particles();
+    double sz = 0, sp = 0, szz = 0, szp = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const double rx = P.x[i][0] - 0.3, ry = P.x[i][1] - 0.3;
+      if (P.phase[i] != isph::Phase::Water || P.surface[i] ||
+          std::max(std::abs(rx), std::abs(ry)) < 0.15)
+        continue;
+      const double z = P.x[i][2], p = P.p[i];
+      sz += z, sp += p, szz += z * z, szp += z * p, ++n;
+    }
+    const double b = (n * szp - sz * sp) / (n * szz - sz * sz), a = (sp - b * sz) / n;
+    level += -a / b * s.dt;
+    centre += body.centre(0)[2] * s.dt;
+    weight += s.dt;
+    tilt = std::max(tilt, std::acos(std::min(1.0, body.rotation(0)(2, 2))));
+  });
+  centre /= weight, level /= weight;
+  const double draft = level - (centre - 0.5 * height);
+  fmt::print("floating slab 3D: mean draft {:.4f} m (half its height {:.4f}), water line {:.4f} m, "
+             "largest tilt {:.1e} rad\n",
+             draft, 0.5 * height, level, tilt);
+  EXPECT_NEAR(draft / (0.5 * height), 1.0, 0.03);
+  EXPECT_LT(tilt, 0.01);
+}
