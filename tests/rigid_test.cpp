@@ -13,6 +13,21 @@
 
 namespace {
 
+/// The water line: where the pressure of the water particles off the free surface that `keep`
+/// accepts, fitted linearly along the vertical axis (the last), extrapolates to zero.
+template <int D, class Keep>
+double water_line(const isph::Particles<D>& P, Keep keep) {
+  double sz = 0, sp = 0, szz = 0, szp = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != isph::Phase::Water || P.surface[i] || !keep(P.x[i])) continue;
+    const double z = P.x[i][D - 1], p = P.p[i];
+    sz += z, sp += p, szz += z * z, szp += z * p, ++n;
+  }
+  const double b = (n * szp - sz * sp) / (n * szz - sz * sz), a = (sp - b * sz) / n;
+  return -a / b;
+}
+
 const char* box_scene = R"(
 dimension: 2
 dx: 0.01
@@ -34,17 +49,9 @@ TEST(RigidBody, LightBoxFloatsAtHalfItsHeight) {
   EXPECT_NEAR(body.mass(0), 500 * height * width, 1e-9); // 10 kg/m
   double centre = 0.0, level = 0.0, weight = 0.0, heave = 0.0, roll = 0.0;
   testing_support::run_until(*sim, 1.0, [&](const isph::StepStats& s) {
-    const auto& P = sim->particles();
-    double sy = 0, sp = 0, syy = 0, syp = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      if (P.phase[i] != isph::Phase::Water || P.surface[i] || std::abs(P.x[i][0] - 0.4) < 0.2)
-        continue;
-      const double y = P.x[i][1], p = P.p[i];
-      sy += y, sp += p, syy += y * y, syp += y * p, ++n;
-    }
-    const double b = (n * syp - sy * sp) / (n * syy - sy * sy), a = (sp - b * sy) / n;
-    level += -a / b * s.dt;
+    level +=
+        water_line(sim->particles(), [](const auto& x) { return std::abs(x[0] - 0.4) >= 0.2; }) *
+        s.dt;
     centre += body.centre(0)[1] * s.dt;
     weight += s.dt;
     heave = std::max(heave, std::abs(body.linear_velocity(0)[1]));
@@ -82,16 +89,7 @@ time: {end: 0.5, output_interval: 0.5}
   double force = 0.0, level = 0.0, weight = 0.0;
   testing_support::run_until(*sim, 0.5, [&](const isph::StepStats& s) {
     if (s.time < 0.2) return; // settled
-    const auto& P = sim->particles();
-    double sy = 0, sp = 0, syy = 0, syp = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      if (P.phase[i] != isph::Phase::Water || P.surface[i]) continue;
-      const double y = P.x[i][1], p = P.p[i];
-      sy += y, sp += p, syy += y * y, syp += y * p, ++n;
-    }
-    const double b = (n * syp - sy * sp) / (n * syy - sy * sy), a = (sp - b * sy) / n;
-    level += -a / b * s.dt;
+    level += water_line(sim->particles(), [](const auto&) { return true; }) * s.dt;
     force += sim->body_force(0)[0] * s.dt;
     weight += s.dt;
   });
@@ -127,19 +125,10 @@ time: {end: 1.0, output_interval: 1.0}
   EXPECT_NEAR(body.mass(0), 500 * 0.2 * 0.2 * height, 1e-9);
   double centre = 0.0, level = 0.0, weight = 0.0, tilt = 0.0;
   testing_support::run_until(*sim, 1.0, [&](const isph::StepStats& s) {
-    const auto& P = sim->particles();
-    double sz = 0, sp = 0, szz = 0, szp = 0;
-    int n = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      const double rx = P.x[i][0] - 0.3, ry = P.x[i][1] - 0.3;
-      if (P.phase[i] != isph::Phase::Water || P.surface[i] ||
-          std::max(std::abs(rx), std::abs(ry)) < 0.15)
-        continue;
-      const double z = P.x[i][2], p = P.p[i];
-      sz += z, sp += p, szz += z * z, szp += z * p, ++n;
-    }
-    const double b = (n * szp - sz * sp) / (n * szz - sz * sz), a = (sp - b * sz) / n;
-    level += -a / b * s.dt;
+    const auto beside = [](const auto& x) {
+      return std::max(std::abs(x[0] - 0.3), std::abs(x[1] - 0.3)) >= 0.15;
+    };
+    level += water_line(sim->particles(), beside) * s.dt;
     centre += body.centre(0)[2] * s.dt;
     weight += s.dt;
     tilt = std::max(tilt, std::acos(std::min(1.0, body.rotation(0)(2, 2))));
