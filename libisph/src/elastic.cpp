@@ -233,16 +233,16 @@ void ElasticSolid<D>::velocity(std::vector<Vec<D>>& v) const {
 }
 
 template <int D>
-int ElasticSolid<D>::respond(const Vec<D>& gravity, const std::vector<Vec<D>>& dv, double dt) {
+int ElasticSolid<D>::respond(const Vec<D>& gravity, const std::vector<Vec<D>>& acceleration,
+                             double dt) {
   if (empty()) return 0;
-  std::vector<Vec<D>> load(solid_count_);
+  load_.resize(solid_count_); // initial_stress: none leaves it unset
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < solid_count_; ++k) {
-    load[k] = dv[slot_of_id_[ids_[k]]] / dt;
+    load_[k] = acceleration[slot_of_id_[ids_[k]]];
     x_[k] = x_start_[k];
     v_[k] = v_start_[k];
   }
-  load_ = std::move(load);
   return substeps(gravity, dt, load_);
 }
 

@@ -125,6 +125,15 @@ void RigidBodies<D>::velocity(std::vector<Vec<D>>& v) const {
 }
 
 template <int D>
+std::vector<std::size_t> RigidBodies<D>::slots() const {
+  std::vector<std::size_t> out;
+  for (const auto& b : bodies_)
+    for (const auto id : b.ids)
+      out.push_back(slot_of_id_[id]);
+  return out;
+}
+
+template <int D>
 void RigidBodies<D>::commit(Particles<D>& P) const {
   for (const auto& b : bodies_)
     for (std::size_t p = 0; p < b.ids.size(); ++p) {

@@ -71,15 +71,22 @@ std::vector<Vec<D>> Simulation<D>::rest_load() {
   const double dt = cfg_.time.dt_max;
   std::vector<Vec<D>> v_star(P.v);
   for (std::size_t i = 0; i < n; ++i)
-    if (is_fluid(P.phase[i])) {
-      v_star[i] += dt * gravity_;
-      P.surface[i] = kernel_sum(c, i) < cfg_.pressure.surface_threshold;
-    }
+    if (is_fluid(P.phase[i])) v_star[i] += dt * gravity_;
+  flag_free_surface(c);
   ppe_.solve(c, v_star, dt);
   std::vector<Vec<D>> load(n, Vec<D>::Zero());
   for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Solid) load[i] = water_load(c, i);
+    if (P.phase[i] == Phase::Solid) load[i] = water_load(c, i) / P.m[i];
   return load;
+}
+
+template <int D>
+void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
+  auto& P = particles_;
+  const double beta = cfg_.pressure.surface_threshold;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (is_fluid(P.phase[i])) P.surface[i] = kernel_sum(c, i) < beta;
 }
 
 template <int D>
@@ -168,10 +175,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. The projection is done
   // at x_n, not at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g,
   // which puts spurious sources along them (README, "Choices that differ").
-  const double beta = cfg_.pressure.surface_threshold;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (is_fluid(P.phase[i])) P.surface[i] = kernel_sum(c, i) < beta; // walls keep their dry flag
+  flag_free_surface(c);
   if (coupled_) {
     coupled_projection(c, v_star, dt, s);
   } else {
@@ -248,7 +252,7 @@ Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i) const {
   c.for_each_pair(i, [&](const Pair<D>& q) {
     if (is_fluid(P.phase[q.j])) f -= c.volume(q.j) * (P.p[i] + P.p[q.j]) * q.gradW();
   });
-  return c.volume(i) * f / P.m[i];
+  return c.volume(i) * f;
 }
 
 template <int D>
@@ -257,7 +261,7 @@ Vec<D> Simulation<D>::body_force(int body) {
   const auto& P = particles_;
   Vec<D> f = Vec<D>::Zero();
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.body[i] == body && !is_fluid(P.phase[i])) f += P.m[i] * water_load(c, i);
+    if (P.body[i] == body && !is_fluid(P.phase[i])) f += water_load(c, i);
   return f;
 }
 
@@ -266,18 +270,17 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
                                        double dt, StepStats& s) {
   auto& P = particles_;
   const std::size_t n = P.size();
-  // What moves with the water: the elastic soil and the free structures.
+  s.solid_substeps = solid_.predict(P, gravity_, dt);
+  rigid_.predict(P, gravity_, dt);
+  // What moves with the water: the elastic soil and the free structures' particles.
   std::vector<std::size_t> moving;
   for (std::size_t i = 0; i < n; ++i)
     if (P.phase[i] == Phase::Solid) moving.push_back(i);
+  const std::vector<std::size_t> rigid = rigid_.slots();
   std::vector<char> is_rigid(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Structure &&
-        std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
-            cfg_.free_bodies.end())
-      is_rigid[i] = 1;
-  for (std::size_t i = 0; i < n; ++i)
-    if (is_rigid[i]) moving.push_back(i);
+  for (const std::size_t i : rigid)
+    is_rigid[i] = 1;
+  moving.insert(moving.end(), rigid.begin(), rigid.end());
   const Eigen::Index m = static_cast<Eigen::Index>(moving.size()) * D;
   const auto flatten = [&](const std::vector<Vec<D>>& v) {
     Eigen::VectorXd x(m);
@@ -286,8 +289,6 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     return x;
   };
   std::vector<Vec<D>> load(n, Vec<D>::Zero()), force(n, Vec<D>::Zero()), v_end(n, Vec<D>::Zero());
-  s.solid_substeps = solid_.predict(P, gravity_, dt);
-  rigid_.predict(P, gravity_, dt);
   solid_.velocity(v_end);
   rigid_.velocity(v_end);
   // x: the soil velocity the projection sees (its wall velocity); x~ = S(x): what the soil does
@@ -310,9 +311,9 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     for (std::size_t q = 0; q < moving.size(); ++q) {
       const std::size_t i = moving[q];
       if (is_rigid[i])
-        force[i] = P.m[i] * water_load(c, i);
+        force[i] = water_load(c, i);
       else
-        load[i] = dt * water_load(c, i);
+        load[i] = water_load(c, i) / P.m[i];
     }
     s.solid_substeps += solid_.respond(gravity_, load, dt);
     rigid_.respond(gravity_, force, dt);

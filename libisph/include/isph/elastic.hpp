@@ -69,12 +69,12 @@ public:
 
   /// advance() for a solid coupled to the water (Simulation::coupled_projection):
   /// predict() runs the sub-steps from x_n, v_n on the solid's own copy (the store keeps x_n,
-  /// v_n); respond() runs them again from x_n, v_n with a load dv / dt held over the step (dv
-  /// store-indexed: the projection's velocity correction); velocity() writes the solid's current
-  /// end-of-step velocity into the store-indexed `v`; commit() writes the solid to the store.
-  /// predict() and respond() return the number of sub-steps.
+  /// v_n) under gravity and the last load; respond() runs them again from x_n, v_n with the load
+  /// `acceleration` (store-indexed, [m/s^2]) held over the step; velocity() writes the solid's
+  /// current end-of-step velocity into the store-indexed `v`; commit() writes the solid to the
+  /// store. predict() and respond() return the number of sub-steps.
   int predict(const Particles<D>& P, const Vec<D>& gravity, double dt);
-  int respond(const Vec<D>& gravity, const std::vector<Vec<D>>& dv, double dt);
+  int respond(const Vec<D>& gravity, const std::vector<Vec<D>>& acceleration, double dt);
   void velocity(std::vector<Vec<D>>& v) const;
   void commit(Particles<D>& P) const;
 

@@ -34,6 +34,8 @@ public:
   /// `force` store-indexed [N per particle, or N/m in 2D].
   void respond(const Vec<D>& gravity, const std::vector<Vec<D>>& force, double dt);
   void velocity(std::vector<Vec<D>>& v) const;
+  /// The store slots of the bodies' particles, as of the last predict().
+  std::vector<std::size_t> slots() const;
   void commit(Particles<D>& P) const;
 
 private:

@@ -68,20 +68,23 @@ private:
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
   Vec<D> pressure_step(const SphContext<D>& c, std::size_t i, double dt) const;
-  /// The projection of water and elastic soil together. The soil takes part in the PPE with its
-  /// predicted velocity and mass, but not its stiffness: the load is then held over the soil's
-  /// sub-steps, and the soil velocity the PPE sees is corrected by what the soil did (fixed point
-  /// with Aitken relaxation) until the two agree within coupling.tolerance |g| dt. A single
-  /// exchange per step is unstable: the water's added mass exceeds the soil's mass that a load
-  /// reaches within a step (rho_s c_p dt per unit area).
+  /// Flags the fluid particles on the free surface (kernel sum below pressure.surface_threshold);
+  /// walls keep their dry flag.
+  void flag_free_surface(const SphContext<D>& c);
   /// The water's load per unit mass on each elastic-soil particle (store-indexed) with the water
   /// at rest: what the geostatic stress must carry besides the soil's weight.
   std::vector<Vec<D>> rest_load();
-  /// The water's pressure force per unit mass on elastic-soil particle i, in the symmetric
-  /// (pairwise equal and opposite) form -sum_w V_i V_w (p_i + p_w) grad_i W_iw / m_i: its sum over
-  /// a flat bed is the water's weight (the corrector's difference form would give only the local
-  /// part of the gradient: its pairs do not cancel).
+  /// The water's pressure force on boundary particle i (elastic soil, structure), in the
+  /// symmetric (pairwise equal and opposite) form -sum_w V_i V_w (p_i + p_w) grad_i W_iw: its sum
+  /// over a flat bed is the water's weight (the corrector's difference form would give only the
+  /// local part of the gradient: its pairs do not cancel) [N, or N/m in 2D].
   Vec<D> water_load(const SphContext<D>& c, std::size_t i) const;
+  /// The projection of the water with what moves with it (elastic soil, free structures): they
+  /// are moving walls of the PPE, loaded by water_load() held over the step, and the wall
+  /// velocity the PPE sees is iterated (IQN-ILS) until it agrees, within coupling.tolerance
+  /// |g| dt, with what they do under that load. A single exchange per step is unstable: the
+  /// water's added mass exceeds the soil's mass that a load reaches within a step
+  /// (rho_s c_p dt per unit area).
   void coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star, double dt,
                           StepStats& s);
 
