@@ -13,6 +13,7 @@ add_library(isph_core
   src/pressure_poisson.cpp
   src/profiles.cpp
   src/rigid.cpp
+  src/contact.cpp
   src/simulation.cpp
   src/suspension.cpp
   src/viscosity.cpp)

@@ -141,3 +141,122 @@ time: {end: 1.0, output_interval: 1.0}
   EXPECT_NEAR(draft / (0.5 * height), 1.0, 0.03);
   EXPECT_LT(tilt, 0.01);
 }
+
+// A box of the paper's 2800 kg/m^3 standing on the floor of a water tank (no water under it, so
+// the water on top presses it down) stays at rest on the floor (contact.hpp): its overlap with the
+// floor is the contact law's, load / (m omega^2), omega = 2 pi / (10 contact steps), the load its
+// weight and the water's pressure on its top face; no jitter.
+TEST(RigidBody, HeavyBoxStandsStillOnTheFloor) {
+  const char* scene = R"(
+dimension: 2
+dx: 0.01
+domain: {lo: [-0.05, -0.05], hi: [0.65, 0.6]}
+bodies:
+  - {name: box, kind: structure, box: {lo: [0.25, 0], hi: [0.35, 0.1]}, motion: free}
+  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.6, 0.5]}, open_top: true}
+  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.6, 0.35]}}
+time: {end: 0.5, output_interval: 0.5}
+)";
+  auto sim = testing_support::make_simulation<2>(scene);
+  const auto& body = sim->rigid_bodies();
+  const double m = body.mass(0), g = 9.81;
+  double overlap = 0.0, weight = 0.0, load = 0.0, speed = 0.0;
+  testing_support::run_until(*sim, 0.5, [&](const isph::StepStats& s) {
+    if (s.time < 0.1) return; // settled onto its contacts
+    speed = std::max(speed, body.linear_velocity(0).norm());
+    overlap -= (body.centre(0)[1] - 0.05) * s.dt;
+    load += (m * g - sim->body_force(0)[1]) * s.dt;
+    weight += s.dt;
+  });
+  overlap /= weight, load /= weight;
+  const double contact_dt = 0.05 * std::sqrt(0.01 / g); // time.force sqrt(h / g)
+  const double omega = 2 * M_PI / (10 * contact_dt);
+  const double expected = load / (m * omega * omega);
+  fmt::print("heavy box on the floor: overlap {:.3e} m (contact law {:.3e} m under {:.1f} N/m), "
+             "largest speed after 0.1 s {:.1e} m/s\n",
+             overlap, expected, load, speed);
+  EXPECT_NEAR(overlap / expected, 1.0, 0.05);
+  EXPECT_LT(overlap, 0.02 * 0.01); // under 2 % of dx
+  EXPECT_LT(speed, 1e-3);
+}
+
+// The same box released 0.03 m above the floor sinks, lands at about half a metre a second and
+// comes to rest on the floor: no deeper than the floor's particle roughness (a particle nested
+// between two floor particles sits 0.134 dx low), at rest with under 10 % of its landing speed. It
+// does not rest as still as the box placed on the floor: a few water particles stay trapped under
+// it and rattle (README, "Structures": weak points).
+TEST(RigidBody, HeavyBoxSinksAndComesToRestOnTheFloor) {
+  const char* scene = R"(
+dimension: 2
+dx: 0.01
+domain: {lo: [-0.05, -0.05], hi: [0.65, 0.6]}
+bodies:
+  - {name: box, kind: structure, box: {lo: [0.25, 0.03], hi: [0.35, 0.13]}, motion: free}
+  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.6, 0.5]}, open_top: true}
+  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.6, 0.35]}}
+time: {end: 0.6, output_interval: 0.6}
+)";
+  auto sim = testing_support::make_simulation<2>(scene);
+  const auto& body = sim->rigid_bodies();
+  ASSERT_EQ(body.count(), 1u);
+  EXPECT_NEAR(body.mass(0), 2800 * 0.1 * 0.1, 1e-9);
+  double lowest = 1e9, landed = -1.0, landing_speed = 0.0, rest_speed = 0.0;
+  testing_support::run_until(*sim, 0.6, [&](const isph::StepStats& s) {
+    const double bottom = body.centre(0)[1] - 0.05; // the box's bottom face; the floor's is 0
+    lowest = std::min(lowest, bottom);
+    landing_speed = std::max(landing_speed, body.linear_velocity(0).norm());
+    if (landed < 0 && bottom < 1e-3) landed = s.time;
+    if (s.time >= 0.4) rest_speed = std::max(rest_speed, body.linear_velocity(0).norm());
+  });
+  fmt::print("heavy box released above the floor: landed at t = {:.3f} s at {:.3f} m/s, deepest "
+             "bottom {:.2e} m, largest speed at rest (t >= 0.4 s) {:.1e} m/s, x {:.4f} m\n",
+             landed, landing_speed, lowest, rest_speed, body.centre(0)[0]);
+  EXPECT_GT(landed, 0.0);
+  EXPECT_GT(lowest, -0.2 * 0.01);
+  EXPECT_LT(body.centre(0)[1] - 0.05, 0.1 * 0.01); // on the floor at the end
+  EXPECT_LT(rest_speed, 0.1 * landing_speed);
+}
+
+// Without gravity and without walls, a box moving through a blob of water (free surface all
+// round) hands its momentum to the water through the pair forces, and the total momentum of box
+// and water stays what it was to round-off: the water's pressure load on the body (water_load) and
+// its viscous force (viscous_reaction) are the reactions of what the body does to the water. With
+// the paper's symmetric pressure gradient; the default kernel-corrected one is not pairwise
+// momentum-conserving (measured here: 13 % of the momentum drifts in 0.5 s; README, "Structures").
+TEST(RigidBody, MomentumOfBoxAndWaterIsConserved) {
+  const char* scene = R"(
+dimension: 2
+dx: 0.01
+gravity: [0, 0]
+domain: {lo: [-0.5, -0.5], hi: [1.0, 0.8]}
+materials:
+  structure: {density: 1000}
+bodies:
+  - {name: box, kind: structure, box: {lo: [0.15, 0.1], hi: [0.25, 0.2]}, motion: free,
+     velocity: [0.2, 0]}
+  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.5, 0.3]}}
+time: {end: 0.5, output_interval: 0.5, dt_max: 2e-3}
+pressure: {gradient: symmetric}
+)";
+  auto sim = testing_support::make_simulation<2>(scene);
+  const auto& body = sim->rigid_bodies();
+  ASSERT_EQ(body.count(), 1u);
+  const auto momentum = [&] {
+    isph::Vec<2> p = body.mass(0) * body.linear_velocity(0);
+    const auto& P = sim->particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == isph::Phase::Water) p += P.m[i] * P.v[i];
+    return p;
+  };
+  const isph::Vec<2> p0 = momentum();
+  EXPECT_NEAR(p0[0], 10 * 0.2, 1e-9); // the box's 10 kg/m at 0.2 m/s
+  double drift = 0.0;
+  testing_support::run_until(*sim, 0.5, [&](const isph::StepStats&) {
+    drift = std::max(drift, (momentum() - p0).norm());
+  });
+  fmt::print("box through water: box speed {:.4f} -> {:.4f} m/s, largest momentum drift {:.2e} "
+             "of {:.2f} kg m/s per m\n",
+             0.2, body.linear_velocity(0)[0], drift, p0.norm());
+  EXPECT_LT(body.linear_velocity(0)[0], 0.19); // it did hand momentum over
+  EXPECT_LT(drift / p0.norm(), 1e-9);
+}

@@ -72,6 +72,11 @@ void validate(const SimulationConfig& c) {
   if (!(k.history >= 1)) fail("coupling.history", "must be at least 1");
   if (!(k.cfl > 0 && k.cfl <= 3))
     fail("coupling.cfl", "must lie in (0, 3] (above about 3 the coupled steps grow)");
+  const auto& ct = c.contact;
+  if (!(ct.friction >= 0)) fail("contact.friction", "must not be negative");
+  if (!(ct.period_steps >= 5))
+    fail("contact.period_steps", "must be at least 5 (a shorter contact is not resolved)");
+  if (!(ct.damping >= 0 && ct.damping <= 2)) fail("contact.damping", "must lie in [0, 2]");
   if (!(c.turbulence.cs >= 0)) fail("turbulence.cs", "must not be negative");
   if (!(c.turbulence.length_over_h > 0)) fail("turbulence.length_over_h", "must be positive");
   if (!(c.neighbours.skin_over_h >= 0 && c.neighbours.skin_over_h <= 1))

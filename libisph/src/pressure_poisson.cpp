@@ -16,10 +16,12 @@ template <int D>
 struct PressurePoisson<D>::Impl {
   RowMatrix A;
   Eigen::VectorXd b, p;
-  std::vector<int> index;     ///< unknown number of each particle, -1 when not in the system
-  std::vector<Vec<D>> normal; ///< unit normal of each wall particle that faces fluid
-  bool closed = false;        ///< no Dirichlet condition anywhere: p up to a constant
-  double b_scale = 0.0;       ///< |b| before the projection: the residual's reference
+  std::vector<int> index;    ///< unknown number of each particle, -1 when not in the system
+  std::vector<int> particle; ///< the particle of each unknown
+  std::vector<std::uint8_t> anchored; ///< unknowns coupled to a p = 0 (free-surface) neighbour
+  std::vector<Vec<D>> normal;         ///< unit normal of each wall particle that faces fluid
+  bool closed = false;                ///< no Dirichlet condition anywhere: p up to a constant
+  double b_scale = 0.0;               ///< |b| before the projection: the residual's reference
 };
 
 template <int D>
@@ -106,6 +108,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // pressure agree.
   for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    if (!I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
     solve_system(P, st);
     if (I.closed || !update_active_set || pass == 4) break; // closed: no water line
     bool changed = false;
@@ -159,7 +162,10 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
 
   // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
   // couples to fluid only; a fluid row to every unknown neighbour.
-  std::vector<int> rows(unknowns), row_nnz(unknowns + 1, 0);
+  std::vector<int>& rows = I.particle;
+  std::vector<int> row_nnz(unknowns + 1, 0);
+  rows.resize(unknowns);
+  I.anchored.assign(unknowns, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (I.index[i] >= 0) rows[I.index[i]] = static_cast<int>(i);
   auto couples = [&](std::size_t i, std::uint32_t j) {
@@ -203,7 +209,10 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
       } else {
         rhs += cij * wall_target(c, v_star, I.normal[i], i, q, dt);
       }
-      if (I.index[j] < 0) return; // Dirichlet neighbour, p_j = 0
+      if (I.index[j] < 0) { // Dirichlet neighbour, p_j = 0
+        I.anchored[r] = 1;
+        return;
+      }
       if (diag_pos < 0 && I.index[j] > r) diag_pos = k++;
       col[k] = I.index[j];
       val[k] = -cij;
@@ -232,6 +241,37 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
   I.b_scale = I.b.norm();
   if (I.closed) I.b.array() -= I.b.mean();
   st.assemble_seconds += seconds_since(t0);
+}
+
+template <int D>
+bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
+  auto& I = *impl_;
+  const int unknowns = static_cast<int>(I.b.size());
+  std::vector<int> component(unknowns, -1), stack;
+  bool pinned = false;
+  for (int seed = 0; seed < unknowns; ++seed) {
+    if (component[seed] >= 0) continue;
+    bool anchored = false;
+    int fluid_row = -1;
+    component[seed] = seed;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const int r = stack.back();
+      stack.pop_back();
+      anchored = anchored || I.anchored[r];
+      if (fluid_row < 0 && is_fluid(P.phase[I.particle[r]])) fluid_row = r;
+      for (RowMatrix::InnerIterator it(I.A, r); it; ++it)
+        if (component[it.col()] < 0) {
+          component[it.col()] = seed;
+          stack.push_back(static_cast<int>(it.col()));
+        }
+    }
+    if (!anchored && fluid_row >= 0) {
+      P.surface[I.particle[fluid_row]] = 1;
+      pinned = true;
+    }
+  }
+  return pinned;
 }
 
 template <int D>

@@ -50,10 +50,12 @@ RigidBodies<D>::RigidBodies(const Particles<D>& P, const std::vector<int>& free,
       if (P.phase[i] == Phase::Structure && P.body[i] == b) {
         body.ids.push_back(P.id[i]);
         x.push_back(P.x[i]);
+        body.V += P.v[i]; // the scene's initial velocity (no initial spin)
       }
     if (x.empty()) continue;
     const double n = static_cast<double>(x.size());
     body.mass = m * n;
+    body.V /= n;
     for (const auto& xi : x)
       body.c += xi / n;
     // Point masses plus each particle's own cell (a square or cube of side dx: m dx^2 / 6).
@@ -93,9 +95,17 @@ Vec<D> RigidBodies<D>::particle_velocity(const Body& b, const Vec<D>& r) const {
 }
 
 template <int D>
-void RigidBodies<D>::predict(const Particles<D>& P, const Vec<D>& gravity, double dt) {
+void RigidBodies<D>::locate(const Particles<D>& P) {
   if (empty()) return;
   slot_of_id_ = slots_by_id(P);
+  body_of_slot_.assign(P.size(), -1);
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    for (const auto id : bodies_[k].ids)
+      body_of_slot_[slot_of_id_[id]] = static_cast<int>(k);
+}
+
+template <int D>
+void RigidBodies<D>::predict(const Vec<D>& gravity, double dt) {
   start_ = bodies_;
   for (auto& b : bodies_)
     advance(b, gravity, dt);

@@ -1,5 +1,6 @@
 #include "isph/simulation.hpp"
 #include "isph/bingham.hpp"
+#include "isph/contact.hpp"
 #include "isph/implicit_viscosity.hpp"
 #include "isph/operators.hpp"
 #include "isph/particle_shifting.hpp"
@@ -85,8 +86,29 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
   auto& P = particles_;
   const double beta = cfg_.pressure.surface_threshold;
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (is_fluid(P.phase[i])) P.surface[i] = kernel_sum(c, i) < beta;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    P.surface[i] = kernel_sum(c, i) < beta;
+    if (rigid_.empty() || P.surface[i]) continue;
+    // Fluid pinched between a free body and another boundary, in a gap narrower than 1.8 dx
+    // (the sum of its distances to the nearest particle of each), holds less than one particle
+    // layer: its pressure is not resolved there, and solved for, it lifted a body that had landed
+    // on the floor off its contacts (measured: 16 kPa under a box where the water's depth gives
+    // 3.4 kPa). It is held at p = 0, as under a body sealed on the floor.
+    double to_body = 1e300, to_other = 1e300;
+    int body = -1;
+    c.for_each_pair(i, [&](const Pair<D>& q) {
+      if (is_fluid(P.phase[q.j])) return;
+      const int b = rigid_.body_of(q.j);
+      if (b >= 0 && (body < 0 || b == body)) {
+        body = b;
+        to_body = std::min(to_body, q.r);
+      } else {
+        to_other = std::min(to_other, q.r);
+      }
+    });
+    if (to_body + to_other < 1.8 * cfg_.dx) P.surface[i] = 1;
+  }
 }
 
 template <int D>
@@ -125,11 +147,25 @@ double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) c
   // (measured: still water over a layer, README "Elastic soil and water").
   if (coupled_ && solid_.solid_count() > 0)
     dt = std::min(dt, cfg_.coupling.cfl * h / solid_.material().wave_speed());
+  if (!rigid_.empty()) dt = std::min(dt, contact_dt());
   // Land on dt_cap (an output time) in at most two equal steps rather than one tiny one: the
   // projection's wall condition divides by dt.
   if (dt_cap <= dt) return dt_cap;
   if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
   return dt;
+}
+
+template <int D>
+double Simulation<D>::coupling_tolerance(double dt) const {
+  const double g = gravity_.norm();
+  return cfg_.coupling.tolerance * (g > 0.0 ? g : 9.81) * dt;
+}
+
+template <int D>
+double Simulation<D>::contact_dt() const {
+  const double g = gravity_.norm();
+  const double dt = cfg_.time.dt_max;
+  return g > 0.0 ? std::min(dt, cfg_.time.force * std::sqrt(kernel_.h() / g)) : dt;
 }
 
 template <int D>
@@ -140,6 +176,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   const std::size_t n = P.size();
 
   update_neighbours();
+  rigid_.locate(P);
   s.neighbour_seconds = seconds_since(t0);
   if (interface_.present) locate_interface(context(), half_space_, interface_);
   const SphContext<D> c = context();
@@ -172,12 +209,14 @@ StepStats Simulation<D>::step(double dt_cap) {
       if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
   }
 
+  const std::vector<Vec<D>> held = held_forces(c, wall_v.no_slip, log_law);
+
   // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. The projection is done
   // at x_n, not at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g,
   // which puts spurious sources along them (README, "Choices that differ").
   flag_free_surface(c);
   if (coupled_) {
-    coupled_projection(c, v_star, dt, s);
+    coupled_projection(c, v_star, held, dt, s);
   } else {
     s.ppe = ppe_.solve(c, v_star, dt);
   }
@@ -200,10 +239,12 @@ StepStats Simulation<D>::step(double dt_cap) {
   // sub-steps over the same dt.
   if (coupled_) {
     solid_.commit(P);
-    rigid_.commit(P);
   } else {
     s.solid_substeps = solid_.advance(P, gravity_, dt);
+    rigid_.predict(gravity_, dt);
+    rigid_.respond(gravity_, held, dt);
   }
+  rigid_.commit(P);
 
   time_ += dt;
   ++steps_;
@@ -249,10 +290,25 @@ template <int D>
 Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i) const {
   const auto& P = particles_;
   Vec<D> f = Vec<D>::Zero();
+  if (c.dry_wall(i)) return f; // the fluid's pressure gradient leaves dry walls out
   c.for_each_pair(i, [&](const Pair<D>& q) {
     if (is_fluid(P.phase[q.j])) f -= c.volume(q.j) * (P.p[i] + P.p[q.j]) * q.gradW();
   });
   return c.volume(i) * f;
+}
+
+template <int D>
+std::vector<Vec<D>> Simulation<D>::held_forces(const SphContext<D>& c,
+                                               const std::vector<Vec<D>>& v_no_slip,
+                                               bool log_law) const {
+  std::vector<Vec<D>> f(particles_.size(), Vec<D>::Zero());
+  if (rigid_.empty()) return f;
+  const std::vector<std::size_t> slots = rigid_.slots();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < slots.size(); ++k)
+    f[slots[k]] = viscous_reaction(c, v_no_slip, slots[k], log_law, cfg_.dx);
+  add_contact_forces(c, rigid_, cfg_.contact, cfg_.dx, contact_dt(), f);
+  return f;
 }
 
 template <int D>
@@ -267,11 +323,11 @@ Vec<D> Simulation<D>::body_force(int body) {
 
 template <int D>
 void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
-                                       double dt, StepStats& s) {
+                                       const std::vector<Vec<D>>& held, double dt, StepStats& s) {
   auto& P = particles_;
   const std::size_t n = P.size();
   s.solid_substeps = solid_.predict(P, gravity_, dt);
-  rigid_.predict(P, gravity_, dt);
+  rigid_.predict(gravity_, dt);
   // What moves with the water: the elastic soil and the free structures' particles.
   std::vector<std::size_t> moving;
   for (std::size_t i = 0; i < n; ++i)
@@ -295,7 +351,7 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
   // under the load of that projection; the step is done when they agree.
   Eigen::VectorXd x = flatten(v_end);
   std::vector<Eigen::VectorXd> outputs, residuals;
-  const double tolerance = cfg_.coupling.tolerance * gravity_.norm() * dt;
+  const double tolerance = coupling_tolerance(dt);
   for (int k = 0; k < cfg_.coupling.max_iterations; ++k) {
     for (std::size_t q = 0; q < moving.size(); ++q)
       v_star[moving[q]] = x.template segment<D>(q * D);
@@ -311,9 +367,9 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     for (std::size_t q = 0; q < moving.size(); ++q) {
       const std::size_t i = moving[q];
       if (is_rigid[i])
-        force[i] = water_load(c, i);
+        force[i] = water_load(c, i) + held[i];
       else
-        load[i] = water_load(c, i) / P.m[i];
+        load[i] = (water_load(c, i) + held[i]) / P.m[i];
     }
     s.solid_substeps += solid_.respond(gravity_, load, dt);
     rigid_.respond(gravity_, force, dt);
@@ -373,14 +429,15 @@ void Simulation<D>::check_health(const StepStats& s) const {
                     "larger pressure.max_iterations, or a smaller time.cfl",
                     context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
   if (coupled_ && s.coupling_iterations >= cfg_.coupling.max_iterations &&
-      s.coupling_residual > 10.0 * cfg_.coupling.tolerance * gravity_.norm() * s.dt)
+      s.coupling_residual > 10.0 * coupling_tolerance(s.dt))
     throw BlowUp(fmt::format(
-        "{}: the coupling of elastic soil and water is not converging (soil velocity mismatch "
+        "{}: the coupling of the water and what moves with it (elastic soil, free structures) "
+        "is not converging (velocity mismatch "
         "{:.3g} m/s after {} iterations); try a smaller coupling.cfl or a larger "
         "coupling.max_iterations",
         context, s.coupling_residual, s.coupling_iterations));
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid) continue;
+    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid && rigid_.body_of(i) < 0) continue;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i]))
       throw BlowUp(fmt::format("{}: NaN or Inf at {}; lower time.cfl or check the scene", context,
                                where(i)));

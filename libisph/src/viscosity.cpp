@@ -84,13 +84,31 @@ Vec<D> viscous_acceleration(const SphContext<D>& c, const std::vector<Vec<D>>& v
   return a;
 }
 
+template <int D>
+Vec<D> viscous_reaction(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip, std::size_t w,
+                        bool log_law, double dx) {
+  const auto& P = c.particles;
+  Vec<D> f = Vec<D>::Zero();
+  c.for_each_pair(w, [&](const Pair<D>& q) {
+    const std::size_t i = q.j;
+    if (!is_fluid(P.phase[i])) return;
+    const Pair<D> from_i{static_cast<std::uint32_t>(w), -q.rij, q.r, q.W, q.F};
+    const double k =
+        viscous_coefficient(c, i, from_i, P.mu[i] + P.mu_t[i], wall_viscosity(c, i, log_law, dx));
+    f -= P.m[i] * k * (v_no_slip[i] - v_no_slip[w]);
+  });
+  return f;
+}
+
 #define ISPH_INSTANTIATE(D)                                                                        \
   template void water_viscosity<D>(const SphContext<D>&, const std::vector<Vec<D>>&,               \
                                    const Material&, const TurbulenceSettings&);                    \
   template WallVelocities<D> wall_velocities<D>(const SphContext<D>&);                             \
   template double wall_viscosity<D>(const SphContext<D>&, std::size_t, bool, double);              \
   template Vec<D> viscous_acceleration<D>(const SphContext<D>&, const std::vector<Vec<D>>&,        \
-                                          std::size_t, bool, double);
+                                          std::size_t, bool, double);                              \
+  template Vec<D> viscous_reaction<D>(const SphContext<D>&, const std::vector<Vec<D>>&,            \
+                                      std::size_t, bool, double);
 ISPH_INSTANTIATE(2)
 ISPH_INSTANTIATE(3)
 

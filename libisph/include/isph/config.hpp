@@ -50,11 +50,21 @@ struct ShiftingSettings {
 /// The coupling of elastic soil and water (Simulation::coupled_projection): the fixed point
 /// between the projection and the soil's response to its load, each step.
 struct CouplingSettings {
-  double tolerance = 0.01; ///< stop when the soil's velocity mismatch <= tolerance |g| dt
+  double tolerance = 0.01; ///< stop when the velocity mismatch <= tolerance |g| dt (9.81 if g = 0)
   int max_iterations = 30; ///< beyond it, a mismatch over 10 tolerances is a blow-up
   double relaxation = 0.1; ///< relaxation of the first iterate
   int history = 8;         ///< iterates kept by the quasi-Newton update
   double cfl = 1.0;        ///< dt <= cfl h / c_p (c_p the soil's P-wave speed)
+};
+
+/// Contact of the free rigid bodies with walls, fixed structures, the elastic soil and each other
+/// (contact.hpp): a spring and dashpot per pair of particles closer than dx, with Coulomb
+/// friction. The spring is set from the step, not from a modulus: the body's contact period is
+/// period_steps steps, so that the explicit contact is resolved whatever the body's mass.
+struct ContactSettings {
+  double friction = 0.5;      ///< Coulomb friction coefficient [-]
+  double period_steps = 10.0; ///< contact period of a body on its contacts, in time steps
+  double damping = 1.0; ///< damping ratio (1: critical, the body comes to rest without bounce)
 };
 
 struct TimeSettings {
@@ -157,6 +167,7 @@ struct SimulationConfig {
   SuspensionSettings suspension;
   ShiftingSettings shifting;
   CouplingSettings coupling;
+  ContactSettings contact;
   TimeSettings time;
   NeighbourSettings neighbours;
 

@@ -47,6 +47,12 @@ private:
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                 const std::vector<Vec<D>>& v_ext, const std::vector<std::uint8_t>& faces_fluid,
                 double dt, PressureStats& st);
+  /// Water cut off from every free surface (trapped between a structure and the floor, say) makes
+  /// an island of the system with only Neumann conditions: singular, and its right-hand side in
+  /// general inconsistent, which breaks the solvers. One fluid particle of each such island is
+  /// set to p = 0 (as a free surface), as the global closed-domain case fixes the mean. Returns
+  /// whether it pinned any (the system must then be assembled again).
+  bool pin_islands(Particles<D>& P);
   /// Solves the assembled system and scatters the pressures (0 off the system) to the particles.
   void solve_system(Particles<D>& P, PressureStats& st);
   struct Impl;

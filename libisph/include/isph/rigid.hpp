@@ -4,9 +4,9 @@
 /// freedom in 2D, 6 in 3D), made of the particles they were seeded as. For the water they are
 /// moving walls; the water's pressure loads them particle by particle, and the load is summed to
 /// a force and a torque about the centre of mass. Coupled to the water each step like the elastic
-/// soil (Simulation::coupled_projection): predict() moves them from x_n under gravity and their
-/// last load, respond() again under a given load, velocity() gives the particle velocities
-/// V + omega x r the projection sees, commit() writes them to the store.
+/// soil (Simulation::coupled_projection): locate() finds their particles, predict() moves them from
+/// x_n under gravity and their last load, respond() again under a given load, velocity() gives the
+/// particle velocities V + omega x r the projection sees, commit() writes them to the store.
 #include "isph/particles.hpp"
 #include "isph/types.hpp"
 #include <vector>
@@ -30,7 +30,13 @@ public:
   /// The rotation from the body's initial orientation.
   const Mat<D>& rotation(std::size_t b) const { return bodies_[b].R; }
 
-  void predict(const Particles<D>& P, const Vec<D>& gravity, double dt);
+  /// Finds the bodies' particles in the store (after a renumbering); called once a step before
+  /// the others.
+  void locate(const Particles<D>& P);
+  /// The body of store slot i, or -1 (as of the last locate()).
+  int body_of(std::size_t i) const { return body_of_slot_.empty() ? -1 : body_of_slot_[i]; }
+
+  void predict(const Vec<D>& gravity, double dt);
   /// `force` store-indexed [N per particle, or N/m in 2D].
   void respond(const Vec<D>& gravity, const std::vector<Vec<D>>& force, double dt);
   void velocity(std::vector<Vec<D>>& v) const;
@@ -54,7 +60,8 @@ private:
   Vec<D> particle_velocity(const Body& b, const Vec<D>& r) const;
 
   std::vector<Body> bodies_, start_;
-  std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed by predict()
+  std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed by locate()
+  std::vector<int> body_of_slot_;
 };
 
 } // namespace isph

@@ -85,8 +85,21 @@ private:
   /// |g| dt, with what they do under that load. A single exchange per step is unstable: the
   /// water's added mass exceeds the soil's mass that a load reaches within a step
   /// (rho_s c_p dt per unit area).
-  void coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star, double dt,
-                          StepStats& s);
+  void coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
+                          const std::vector<Vec<D>>& held, double dt, StepStats& s);
+  /// The forces on the free structures held over the step besides the water's pressure (and, in
+  /// reaction, on the elastic soil they touch): the fluid's viscous force (viscous_reaction())
+  /// and contact (contact.hpp), at x_n and v_n [N, or N/m in 2D], store-indexed.
+  std::vector<Vec<D>> held_forces(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip,
+                                  bool log_law) const;
+  /// The step the contact springs are set for (contact.hpp), and the largest step taken while
+  /// bodies are free: the step gravity allows fluid at rest, time.force sqrt(h / |g|) (dt_max
+  /// without gravity). A spring set from each step's own dt would shift a resting body's overlap
+  /// (proportional to dt^2) whenever the step changes.
+  double contact_dt() const;
+  /// The coupling's velocity tolerance for a step dt: coupling.tolerance |g| dt (standard gravity
+  /// without gravity) [m/s].
+  double coupling_tolerance(double dt) const;
 
   SimulationConfig cfg_;
   Domain<D> domain_;

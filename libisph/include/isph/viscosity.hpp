@@ -82,4 +82,12 @@ template <int D>
 Vec<D> viscous_acceleration(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip,
                             std::size_t i, bool log_law, double dx);
 
+/// The viscous force [N, or N/m in 2D] of the fluid on boundary particle w (a free structure's):
+/// minus the sum of what w does to each fluid neighbour i in viscous_acceleration(),
+/// -sum_i m_i c_iw (v_i - v_w), so that action equals reaction pair by pair. With the implicit
+/// predictor the fluid feels its wall at the new velocity; this reaction is taken at v_n.
+template <int D>
+Vec<D> viscous_reaction(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip, std::size_t w,
+                        bool log_law, double dx);
+
 } // namespace isph
