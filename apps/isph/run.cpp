@@ -2,6 +2,7 @@
 #include "isph/output.hpp"
 #include "isph/profiles.hpp"
 #include "isph/simulation.hpp"
+#include "metrics.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
 #include <algorithm>
@@ -200,6 +201,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
   LiveRender live(sc.render, out, cfg.dx);
   live.frame(sim.particles(), 0.0, 0);
   ProfileLog profiles(sc.profiles, out, sim);
+  MetricsLog<D> metrics(sc, out, sim);
   if (!quiet)
     fmt::print(stderr, "isph: {}D, {} particles, dx = {} m, h = {} m, end {} s, {} threads -> {}\n",
                D, sim.particles().size(), cfg.dx, cfg.h(), cfg.time.end, omp_get_max_threads(),
@@ -218,6 +220,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
         frames.write(sim.particles(), sim.time());
         live.frame(sim.particles(), sim.time(), frames.frames() - 1);
         profiles.frame(sim.particles(), sim.time());
+        metrics.frame(sim.time());
         diag.flush();
         ++frame;
       }
@@ -234,6 +237,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
   }
   progress.update(s, true);
   progress.done();
+  metrics.finish();
   if (!quiet)
     fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall{}\n", sim.steps(),
                frames.frames(),

@@ -251,10 +251,10 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   s.file = name;
   auto& c = s.config;
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
-  r.keys(root, "",
-         {"dimension", "dx", "h_over_dx", "kernel", "gravity", "domain", "materials", "bodies",
-          "time", "pressure", "turbulence", "viscosity", "suspension", "shifting", "coupling",
-          "neighbours", "render", "profiles"});
+  r.keys(root, "", {"dimension",  "dx",         "h_over_dx",  "kernel",   "gravity",
+                    "domain",     "materials",  "bodies",     "time",     "pressure",
+                    "turbulence", "viscosity",  "suspension", "shifting", "coupling",
+                    "contact",    "neighbours", "render",     "profiles", "metrics"});
   if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
   r.integer(root, "", "dimension", c.dim);
   if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
@@ -440,6 +440,13 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     r.integer(t, p, "history", c.coupling.history);
     r.number(t, p, "cfl", c.coupling.cfl);
   }
+  if (const auto t = root["contact"]) {
+    const std::string p = "contact";
+    r.keys(t, p, {"friction", "period_steps", "damping"});
+    r.number(t, p, "friction", c.contact.friction);
+    r.number(t, p, "period_steps", c.contact.period_steps);
+    r.number(t, p, "damping", c.contact.damping);
+  }
   if (const auto t = root["render"]) {
     const std::string p = "render";
     auto& R = s.render;
@@ -490,6 +497,18 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       }
     }
   }
+  if (const auto t = root["metrics"]) {
+    const std::string p = "metrics";
+    r.keys(t, p, {"structure", "behind"});
+    if (t["structure"]) s.metrics.structure = t["structure"].as<std::string>();
+    if (t["behind"]) {
+      const auto v = r.vec(t["behind"], p + ".behind", 2);
+      if (!(v[1] > v[0]))
+        r.fail(t["behind"], p + ".behind", "expected [x_lo, x_hi] with x_hi > x_lo [m]");
+      s.metrics.behind = {v[0], v[1]};
+      s.metrics.behind_given = true;
+    }
+  }
   if (const auto t = root["neighbours"]) {
     const std::string p = "neighbours";
     r.keys(t, p, {"skin_over_h", "reorder_every"});
@@ -538,8 +557,10 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       body.box = r.box(b[box_key], path + "." + box_key, c.dim);
     }
     if (b["velocity"]) {
-      if (body.kind != Body::Kind::Water)
-        r.fail(b["velocity"], path + ".velocity", "only water bodies move");
+      const bool free = !c.free_bodies.empty() && c.free_bodies.back() == static_cast<int>(k);
+      if (body.kind != Body::Kind::Water && !free)
+        r.fail(b["velocity"], path + ".velocity",
+               "only water bodies and structures with 'motion: free' start moving");
       body.velocity = r.vec(b["velocity"], path + ".velocity", c.dim);
     }
     if (b["open_top"]) {
@@ -549,6 +570,12 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     }
     s.bodies.push_back(body);
   }
+  if (!s.metrics.structure.empty() &&
+      std::none_of(s.bodies.begin(), s.bodies.end(), [&](const Body& b) {
+        return b.kind == Body::Kind::Structure && b.name == s.metrics.structure;
+      }))
+    r.fail(root["metrics"]["structure"], "metrics.structure",
+           fmt::format("no structure body is named '{}'", s.metrics.structure));
   if (std::none_of(s.bodies.begin(), s.bodies.end(), [](const Body& b) {
         return b.kind == Body::Kind::Water || b.kind == Body::Kind::Soil;
       }))
@@ -676,7 +703,7 @@ isph::Particles<D> seed_particles(Scene& s) {
         nodes = geom::lattice_fill(b.box, dx, D);
       else // a wall mesh: only the layers on its solid side that cover the kernel support
         nodes = geom::mesh_nodes(*b.mesh, dx, D, b.section, kind == K::Wall ? layers * dx : 0.0);
-      // Walls and (for now fixed) structures stand in for water in the kernel sums: they carry
+      // Walls and structures stand in for water in the kernel sums: they carry
       // the water's rest density; the structure's own density enters its mass properties.
       const bool elastic = c.soil.model == isph::SoilModel::Elastic;
       const auto phase = kind == K::Water  ? isph::Phase::Water

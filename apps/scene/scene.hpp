@@ -63,10 +63,18 @@ struct ProfilesBlock {
   double bin = 0.0;          ///< bin width along x [m]; 0: dx
 };
 
+/// What DIR/metrics.csv measures (`metrics:` block, apps/isph/metrics.hpp).
+struct MetricsBlock {
+  std::string structure;              ///< the structure body judged; empty: the first one
+  bool behind_given = false;          ///< else from its landward face to the domain's end
+  std::array<double, 2> behind{0, 0}; ///< x range of the scour and overtopping window [m]
+};
+
 struct Scene {
   std::filesystem::path file;
   RenderBlock render;
   ProfilesBlock profiles;
+  MetricsBlock metrics;
   isph::SimulationConfig config;
   std::vector<Body> bodies;
   bool domain_given = false;

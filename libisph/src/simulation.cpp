@@ -57,7 +57,7 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
   solid_ = ElasticSolid<D>(particles_, kernel_, domain_, {cfg_.soil.elastic, cfg_.soil.density});
   update_neighbours();
   const InitialStress start = cfg_.soil.elastic.initial_stress;
-  if (start != InitialStress::None)
+  if (start != InitialStress::None && solid_.solid_count() > 0)
     solid_.prestress_geostatic(
         particles_, gravity_, cfg_.dx,
         coupled_ && start == InitialStress::Geostatic ? rest_load() : std::vector<Vec<D>>{});
@@ -287,12 +287,13 @@ Vec<D> Simulation<D>::pressure_step(const SphContext<D>& c, std::size_t i, doubl
 }
 
 template <int D>
-Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i) const {
+Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i, bool water_only) const {
   const auto& P = particles_;
   Vec<D> f = Vec<D>::Zero();
   if (c.dry_wall(i)) return f; // the fluid's pressure gradient leaves dry walls out
   c.for_each_pair(i, [&](const Pair<D>& q) {
-    if (is_fluid(P.phase[q.j])) f -= c.volume(q.j) * (P.p[i] + P.p[q.j]) * q.gradW();
+    if (water_only ? P.phase[q.j] == Phase::Water : is_fluid(P.phase[q.j]))
+      f -= c.volume(q.j) * (P.p[i] + P.p[q.j]) * q.gradW();
   });
   return c.volume(i) * f;
 }
@@ -312,12 +313,12 @@ std::vector<Vec<D>> Simulation<D>::held_forces(const SphContext<D>& c,
 }
 
 template <int D>
-Vec<D> Simulation<D>::body_force(int body) {
+Vec<D> Simulation<D>::body_force(int body, bool water_only) {
   const SphContext<D> c = context();
   const auto& P = particles_;
   Vec<D> f = Vec<D>::Zero();
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.body[i] == body && !is_fluid(P.phase[i])) f += water_load(c, i);
+    if (P.body[i] == body && !is_fluid(P.phase[i])) f += water_load(c, i, water_only);
   return f;
 }
 

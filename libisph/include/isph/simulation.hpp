@@ -47,8 +47,9 @@ public:
   long steps() const { return steps_; }
   const Particles<D>& particles() const { return particles_; }
   /// The water's pressure force on the particles seeded from scene body `body` (fixed or free),
-  /// summed from water_load() [N, or N/m in 2D].
-  Vec<D> body_force(int body);
+  /// summed from water_load() [N, or N/m in 2D]; with water_only, of the water alone (not the
+  /// flowing soil's, which carries a structure standing on it).
+  Vec<D> body_force(int body, bool water_only = false);
   /// The structures free to move (empty when the scene has none).
   const RigidBodies<D>& rigid_bodies() const { return rigid_; }
   Particles<D>& particles() { return particles_; }
@@ -78,7 +79,8 @@ private:
   /// symmetric (pairwise equal and opposite) form -sum_w V_i V_w (p_i + p_w) grad_i W_iw: its sum
   /// over a flat bed is the water's weight (the corrector's difference form would give only the
   /// local part of the gradient: its pairs do not cancel) [N, or N/m in 2D].
-  Vec<D> water_load(const SphContext<D>& c, std::size_t i) const;
+  /// water_only: from the water's particles alone (not the flowing soil's).
+  Vec<D> water_load(const SphContext<D>& c, std::size_t i, bool water_only = false) const;
   /// The projection of the water with what moves with it (elastic soil, free structures): they
   /// are moving walls of the PPE, loaded by water_load() held over the step, and the wall
   /// velocity the PPE sees is iterated (IQN-ILS) until it agrees, within coupling.tolerance

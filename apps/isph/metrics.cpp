@@ -1,0 +1,101 @@
+#include "metrics.hpp"
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+template <int D>
+MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim)
+    : sim_(&sim), dir_(out) {
+  const auto& mb = sc.metrics;
+  for (std::size_t k = 0; k < sc.bodies.size() && body_ < 0; ++k)
+    if (sc.bodies[k].kind == scene::Body::Kind::Structure &&
+        (mb.structure.empty() || sc.bodies[k].name == mb.structure))
+      body_ = static_cast<int>(k);
+  if (body_ < 0) return;
+  const auto& free = sim.config().free_bodies;
+  const auto it = std::find(free.begin(), free.end(), body_);
+  if (it != free.end()) rigid_ = static_cast<int>(it - free.begin());
+  const auto& P = sim.particles();
+  // The window behind the structure: from its landward face at t = 0 to the domain's end.
+  double back = -1e300, n = 0;
+  centre0_.setZero();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.body[i] == body_) {
+      back = std::max(back, P.x[i][0] + 0.5 * sim.config().dx);
+      centre0_ += P.x[i];
+      ++n;
+    }
+  centre0_ /= n;
+  x_lo_ = mb.behind_given ? mb.behind[0] : back;
+  x_hi_ = mb.behind_given ? mb.behind[1] : sim.domain().hi[0];
+  initial_ = isph::height_profile(P, x_lo_, x_hi_, sim.config().dx, sim.config().dx);
+  landward0_ = measure()[6];
+  csv_.open(out / "metrics.csv");
+  csv_ << fmt::format("# structure '{}'; scour and overtopping over x in [{:.4g}, {:.4g}] m "
+                      "(behind it); SI units: m, m^2 (per unit width in 2D) or m^3, rad, N (N/m "
+                      "in 2D), Pa; force and pressure the water's, their largest so far\n",
+                      sc.bodies[body_].name, x_lo_, x_hi_)
+       << "time," << fmt::format("{}", fmt::join(metric_names(), ",")) << "\n";
+  frame(0.0);
+}
+
+template <int D>
+std::vector<double> MetricsLog<D>::measure() {
+  const auto& P = sim_->particles();
+  const double dx = sim_->config().dx;
+  const auto change = isph::bed_change(initial_, isph::height_profile(P, x_lo_, x_hi_, dx, dx));
+  double displacement = 0.0, rotation = 0.0;
+  if (rigid_ >= 0) {
+    const auto& R = sim_->rigid_bodies();
+    displacement = (R.centre(rigid_) - centre0_).norm();
+    const auto& M = R.rotation(rigid_);
+    if constexpr (D == 2)
+      rotation = std::atan2(M(1, 0), M(0, 0));
+    else
+      rotation = std::acos(std::clamp(0.5 * (M.trace() - 1.0), -1.0, 1.0));
+  }
+  // The water's pressure on the structure: the largest of the water particles within 1.5 dx of it.
+  const auto c = sim_->context();
+  double pressure = 0.0, landward = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.body[i] == body_)
+      c.for_each_pair(i, [&](const isph::Pair<D>& q) {
+        if (P.phase[q.j] == isph::Phase::Water && q.r < 1.5 * dx)
+          pressure = std::max(pressure, P.p[q.j]);
+      });
+    if (P.phase[i] == isph::Phase::Water && P.x[i][0] > x_lo_) landward += std::pow(dx, D);
+  }
+  max_pressure_ = std::max(max_pressure_, pressure);
+  max_force_ = std::max(max_force_, sim_->body_force(body_, true).norm());
+  return {change.max_depth, change.eroded, displacement,         rotation,
+          max_force_,       max_pressure_, landward - landward0_};
+}
+
+template <int D>
+void MetricsLog<D>::frame(double time) {
+  if (body_ < 0) return;
+  last_ = measure();
+  csv_ << fmt::format("{:.6g},{:.6g}\n", time, fmt::join(last_, ","));
+  csv_.flush();
+}
+
+template <int D>
+void MetricsLog<D>::finish() {
+  if (body_ < 0) return;
+  const fs::path file = dir_ / "metrics_summary.csv", tmp = dir_ / "metrics_summary.csv.tmp";
+  {
+    std::ofstream f(tmp);
+    f << fmt::format("{}\n{:.6g}\n", fmt::join(metric_names(), ","), fmt::join(last_, ","));
+  }
+  fs::rename(tmp, file);
+}
+
+template class MetricsLog<2>;
+template class MetricsLog<3>;
+
+} // namespace app

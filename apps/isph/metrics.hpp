@@ -1,0 +1,52 @@
+#pragma once
+/// \file metrics.hpp
+/// What a design is judged by (`DIR/metrics.csv`, one row per output frame, and
+/// `DIR/metrics_summary.csv`, one row at the end): the scour behind the structure from the bed
+/// profile, the structure's displacement and rotation, the largest water force and pressure on
+/// it, and the water that went over it. Measurements of the particle store and the simulation's
+/// bodies; no physics.
+#include "isph/profiles.hpp"
+#include "isph/simulation.hpp"
+#include "scene.hpp"
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace app {
+
+/// The summary's columns, in order (also what `isph compare` tabulates).
+inline const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> names{"scour_depth",       "scour_area", "displacement",
+                                              "rotation",          "max_force",  "max_pressure",
+                                              "overtopping_volume"};
+  return names;
+}
+
+template <int D>
+class MetricsLog {
+public:
+  /// Off (writes nothing) when the scene has no structure body.
+  MetricsLog(const scene::Scene& sc, const std::filesystem::path& out, isph::Simulation<D>& sim);
+  void frame(double time);
+  /// Writes metrics_summary.csv (the last frame's scour, displacement, rotation and overtopping;
+  /// the largest force and pressure over the run).
+  void finish();
+
+private:
+  std::vector<double> measure();
+
+  isph::Simulation<D>* sim_ = nullptr;
+  std::filesystem::path dir_;
+  int body_ = -1;  ///< the structure's scene body
+  int rigid_ = -1; ///< its index among the free bodies, -1 when fixed
+  double x_lo_ = 0.0, x_hi_ = 0.0;
+  isph::HeightProfile initial_;
+  isph::Vec<D> centre0_;
+  double landward0_ = 0.0;
+  double max_force_ = 0.0, max_pressure_ = 0.0;
+  std::vector<double> last_;
+  std::ofstream csv_;
+};
+
+} // namespace app

@@ -1,0 +1,27 @@
+# Seed paper Section 4.2, model 1: a seawall standing free on a flat Bingham soil foundation, hit
+# by a dam-break surge that overtops it and scours the soil behind it (the landward side, x > 1.35).
+# The paper gives no dimensions; these are a laboratory flume's (assets/README.md): flume 2 m long,
+# soil 0.06 m deep over its whole floor, reservoir 0.5 m long and 0.3 m deep on the soil, the
+# trapezoidal seawall (0.15 m base, 0.2 m high, 2800 kg/m^3) on the soil with its seaward toe at
+# x = 1.2 m. `isph compare` ranks it against extended_structure_on_soil_2d.yaml and
+# wedge_on_soil_2d.yaml (the same flume, surge and window).
+dimension: 2
+dx: 0.01
+gravity: [0, -9.81]
+domain: {lo: [-0.12, -0.12], hi: [2.12, 0.6]}
+materials:
+  water: {density: 1000, viscosity: 1.0e-3}
+  # viscosity_max: the Bingham cap, high enough that the unyielded soil under the wall creeps
+  # less than a millimetre a second under its weight (README, "Structures").
+  soil: {model: bingham, density: 1540, viscosity: 0.1, viscosity_max: 1.0e5, cohesion: 0,
+         friction_angle: 30}
+  structure: {density: 2800}
+bodies:
+  - {name: seawall, kind: structure, motion: free,
+     mesh: {file: ../meshes/seawall.stl, translate: [1.2, 0.06, 0]}}
+  - {name: flume, kind: wall, mesh: {file: ../meshes/flume.stl}}
+  - {name: bed, kind: soil, box: {lo: [0, 0], hi: [2.0, 0.06]}}
+  - {name: reservoir, kind: water, box: {lo: [0, 0.06], hi: [0.5, 0.36]}}
+time: {end: 1.5, output_interval: 0.05, cfl: 0.2}
+metrics: {structure: seawall, behind: [1.35, 2.0]}
+render: {color: phase, width: 1280, height: 400}
