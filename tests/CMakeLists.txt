@@ -41,3 +41,6 @@ add_test(NAME cli.run_writes_outputs
 add_test(NAME cli.mesh_check_and_seed
   COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DASSETS=${PROJECT_SOURCE_DIR}/assets
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_geometry -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_geometry.cmake)
+add_test(NAME cli.compare_designs
+  COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_compare
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.cmake)

@@ -1,5 +1,6 @@
 /// \file main.cpp
 /// The `isph` command line: verbs wired to the libraries.
+#include "compare.hpp"
 #include "mesh_check_cmd.hpp"
 #include "render_run.hpp"
 #include "run.hpp"
@@ -46,6 +47,21 @@ int main(int argc, char** argv) {
   v->add_flag("--movie", ren.movie, "Also make movie.mp4 with ffmpeg");
   v->add_flag("!--walls", ren.walls, "Hide wall particles (--no-walls)");
 
+  comparison::CompareOptions cmp;
+  auto* c = cli.add_subcommand(
+      "compare", "Compare designs: run scenes (or read finished runs) and tabulate, plot and "
+                 "render their metrics (scour behind the structure, its motion, loads)");
+  c->add_option("inputs", cmp.inputs, "Scene files (YAML) or finished run directories")->required();
+  c->add_option("--out", cmp.out, "Output directory")->capture_default_str();
+  c->add_option("--dx", cmp.dx,
+                "Resolution to run the scenes at [m] (repeatable: two give the resolution "
+                "check; default each scene's dx)")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--end-time", cmp.end_time, "Simulated end time [s], overrides time.end")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--threads", cmp.threads, "OpenMP threads (default: all cores)")
+      ->check(CLI::PositiveNumber);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -56,5 +72,6 @@ int main(int argc, char** argv) {
   if (*s) return app::seed(sd);
   if (*mc) return app::mesh_check(mesh_files);
   if (*v) return render::render_run(ren);
+  if (*c) return comparison::compare_designs(cmp);
   return app::InputError;
 }

@@ -18,7 +18,13 @@ struct File {
                                            f.string()));
     if (H5Fis_hdf5(f.c_str()) <= 0)
       throw std::runtime_error(fmt::format("{}: not an HDF5 file", f.string()));
-    id = H5Fopen(f.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    // Without HDF5's file lock: a reader needs none, and within the process that wrote the file
+    // (isph compare, after its runs) the writer's lock is still seen as held (measured with
+    // HDF5 1.10.8: "unable to lock the file", errno 11).
+    const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_file_locking(access, false, true);
+    id = H5Fopen(f.c_str(), H5F_ACC_RDONLY, access);
+    H5Pclose(access);
     if (id < 0) throw std::runtime_error(fmt::format("{}: cannot be opened", f.string()));
   }
   ~File() {

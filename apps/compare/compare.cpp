@@ -1,0 +1,284 @@
+#include "compare.hpp"
+#include "line_plot.hpp"
+#include "metrics.hpp"
+#include "render_run.hpp"
+#include "renderer.hpp"
+#include "run.hpp"
+#include "scene.hpp"
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace comparison {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  std::string design;
+  double dx = 0.0;
+  fs::path dir;
+  std::vector<double> summary;                ///< metric_names() order
+  std::vector<std::vector<double>> over_time; ///< rows of metrics.csv: time, metrics...
+};
+
+struct Failure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<double> numbers(const std::string& line) {
+  std::vector<double> v;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ','))
+    v.push_back(std::stod(cell));
+  return v;
+}
+
+/// The numeric rows of a CSV file with one header line after any '#' comments.
+std::vector<std::vector<double>> read_csv(const fs::path& file) {
+  std::ifstream f(file);
+  if (!f) throw Failure(fmt::format("{}: cannot be read", file.string()));
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  bool header = false;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    try {
+      rows.push_back(numbers(line));
+    } catch (const std::exception&) {
+      throw Failure(fmt::format("{}: malformed row '{}'", file.string(), line));
+    }
+  }
+  return rows;
+}
+
+void load_metrics(Run& r) {
+  const auto summary = read_csv(r.dir / "metrics_summary.csv");
+  if (summary.size() != 1 || summary[0].size() != app::metric_names().size())
+    throw Failure(fmt::format("{}: expected one row of {} metrics", r.dir.string(),
+                              app::metric_names().size()));
+  r.summary = summary[0];
+  r.over_time = read_csv(r.dir / "metrics.csv");
+}
+
+/// The runs of every input at every resolution, running the scenes that have no finished run.
+std::vector<Run> gather(const CompareOptions& opt) {
+  std::vector<Run> runs;
+  for (const auto& in : opt.inputs) {
+    if (fs::is_directory(in)) {
+      if (!fs::exists(in / "metrics_summary.csv"))
+        throw Failure(fmt::format("{}: not a finished run with metrics (no metrics_summary.csv; "
+                                  "the scene needs a structure body and must run to its end)",
+                                  in.string()));
+      Run r{in.filename().string(), 0.0, in, {}, {}};
+      r.dx = render::run_dx(in, isph::read_frame(in / "particles.h5", 0));
+      runs.push_back(std::move(r));
+      continue;
+    }
+    if (!fs::is_regular_file(in))
+      throw Failure(fmt::format("{}: neither a scene file nor a run directory", in.string()));
+    const auto scene = scene::load_scene(in);
+    const std::vector<double> resolutions =
+        opt.dx.empty() ? std::vector<double>{scene.config.dx} : opt.dx;
+    for (const double dx : resolutions) {
+      Run r{in.stem().string(), dx, opt.out / fmt::format("dx_{:g}", dx) / in.stem(), {}, {}};
+      if (!fs::exists(r.dir / "metrics_summary.csv")) {
+        fmt::print(stderr, "isph compare: running {} at dx = {:g} m -> {}\n", in.string(), dx,
+                   r.dir.string());
+        app::RunOptions ro;
+        ro.scene = in;
+        ro.out = r.dir;
+        ro.overrides = {fmt::format("dx={}", dx), "render.enabled=false"};
+        ro.end_time = opt.end_time;
+        ro.threads = opt.threads;
+        ro.quiet = true;
+        if (const int rc = app::run(ro); rc != 0)
+          throw Failure(fmt::format("the run of {} at dx = {:g} m failed (exit code {}; see "
+                                    "{}/blowup.txt if it blew up)",
+                                    in.string(), dx, rc, r.dir.string()));
+        if (!fs::exists(r.dir / "metrics_summary.csv"))
+          throw Failure(
+              fmt::format("{}: wrote no metrics (the scene has no structure body)", in.string()));
+      }
+      runs.push_back(std::move(r));
+    }
+  }
+  for (auto& r : runs)
+    load_metrics(r);
+  return runs;
+}
+
+const std::vector<std::string>& units() {
+  static const std::vector<std::string> u{"m", "m^2", "m", "rad", "N", "Pa", "m^2"};
+  return u;
+}
+
+/// The designs at resolution dx ordered by scour area (then depth), least first.
+std::vector<const Run*> ranking(const std::vector<Run>& runs, double dx) {
+  std::vector<const Run*> at;
+  for (const auto& r : runs)
+    if (r.dx == dx) at.push_back(&r);
+  std::stable_sort(at.begin(), at.end(), [](const Run* a, const Run* b) {
+    return std::tie(a->summary[1], a->summary[0]) < std::tie(b->summary[1], b->summary[0]);
+  });
+  return at;
+}
+
+void write_tables(const std::vector<Run>& runs, const std::vector<double>& resolutions,
+                  const fs::path& out) {
+  const auto& names = app::metric_names();
+  std::string csv = fmt::format("design,dx,{}\n", fmt::join(names, ","));
+  for (const auto& r : runs)
+    csv += fmt::format("{},{:g},{:.6g}\n", r.design, r.dx, fmt::join(r.summary, ","));
+  std::ofstream(out / "comparison.csv") << csv;
+
+  std::string md = "# Design comparison\n\nMetrics at the end of each run (DIR/metrics.csv): scour "
+                   "depth and area behind the structure, its displacement and rotation, the "
+                   "largest water force and pressure on it, the water that went over it (per "
+                   "unit width in 2D).\n";
+  std::vector<std::string> head{"design"};
+  for (std::size_t k = 0; k < names.size(); ++k)
+    head.push_back(fmt::format("{} [{}]", names[k], units()[k]));
+  std::string rule;
+  for (std::size_t k = 0; k < head.size(); ++k)
+    rule += "---|";
+  for (const double dx : resolutions) {
+    md += fmt::format("\n## dx = {:g} m\n\n| {} |\n|{}\n", dx, fmt::join(head, " | "), rule);
+    for (const Run* r : ranking(runs, dx))
+      md += fmt::format("| {} | {:.4g} |\n", r->design, fmt::join(r->summary, " | "));
+  }
+  md += "\n## Least scour behind the structure\n\n";
+  std::vector<std::vector<std::string>> orders;
+  for (const double dx : resolutions) {
+    std::vector<std::string> order;
+    for (const Run* r : ranking(runs, dx))
+      order.push_back(r->design);
+    md += fmt::format("- dx = {:g} m: {}\n", dx, fmt::join(order, " < "));
+    orders.push_back(order);
+  }
+  const double fine = resolutions.front();
+  const auto f = ranking(runs, fine);
+  if (resolutions.size() < 2) {
+    md += "\nOne resolution only: run with two `--dx` values to check the ranking.\n";
+  } else if (f.size() < 2) {
+    md += "\nFewer than two designs at the finest resolution: nothing to rank.\n";
+  } else {
+    const bool same = std::all_of(orders.begin(), orders.end(),
+                                  [&](const auto& o) { return o == orders.front(); });
+    const bool best = std::all_of(orders.begin(), orders.end(), [&](const auto& o) {
+      return !o.empty() && o.front() == orders.front().front();
+    });
+    // How sure: the best design's margin over the next at the finest resolution, against how
+    // much the designs' scour areas moved between the two finest resolutions.
+    const double coarse = resolutions[1];
+    const auto c = ranking(runs, coarse);
+    double change = 0.0;
+    for (const Run* a : f)
+      for (const Run* b : c)
+        if (a->design == b->design)
+          change = std::max(change, std::abs(a->summary[1] - b->summary[1]));
+    const double margin = f[1]->summary[1] - f[0]->summary[1];
+    md += fmt::format(
+        "\n{} At dx = {:g} m {} leads {} by {:.3g} m^2 of scour area; between dx = {:g} and "
+        "{:g} m the designs' scour areas moved by up to {:.3g} m^2, so the lead is {}.\n",
+        same   ? "The ranking is the same at every resolution."
+        : best ? "The best design is the same at every resolution; the others' order changes."
+               : "The ranking changes with the resolution: the best design is not settled.",
+        fine, f[0]->design, f[1]->design, margin, coarse, fine, change,
+        margin > change ? "larger than that change" : "within that change: not conclusive");
+  }
+  std::ofstream(out / "comparison.md") << md;
+}
+
+void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
+  fs::create_directories(out / "plots");
+  const auto& names = app::metric_names();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    std::vector<Series> series;
+    for (const auto& r : runs) {
+      if (r.dx != dx) continue;
+      Series s{r.design, {}, {}};
+      for (const auto& row : r.over_time)
+        if (row.size() > k + 1) {
+          s.x.push_back(row[0]);
+          s.y.push_back(row[k + 1]);
+        }
+      series.push_back(std::move(s));
+    }
+    render::write_png(
+        out / "plots" / (names[k] + ".png"),
+        line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]", units()[k], series));
+  }
+}
+
+/// The designs' last frames at resolution dx, one above the other, each labelled.
+void write_final_states(const std::vector<Run>& runs, double dx, const fs::path& out) {
+  const int w = 1280, h = 320;
+  render::Renderer renderer(w, h);
+  render::Image all;
+  all.width = w;
+  std::vector<const Run*> at;
+  for (const auto& r : runs)
+    if (r.dx == dx) at.push_back(&r);
+  all.height = h * static_cast<int>(at.size());
+  all.rgb.assign(static_cast<std::size_t>(all.width) * all.height * 3, 255);
+  const std::uint8_t black[3] = {0, 0, 0};
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const fs::path h5 = at[k]->dir / "particles.h5";
+    const auto times = isph::frame_times(h5);
+    const auto last = isph::read_frame(h5, static_cast<int>(times.size()) - 1);
+    render::Style style;
+    style.width = w;
+    style.height = h;
+    style.dx = dx;
+    const auto img = renderer.draw(last, render::frame_view(isph::read_frame(h5, 0)), style);
+    std::copy(img.rgb.begin(), img.rgb.end(),
+              all.rgb.begin() + static_cast<std::ptrdiff_t>(k * img.rgb.size()));
+    render::draw_text(all, 12, static_cast<int>(k) * h + h - 28, at[k]->design, 2, black);
+  }
+  render::write_png(out / "final_states.png", all);
+}
+
+} // namespace
+
+int compare_designs(const CompareOptions& opt) {
+  try {
+    if (opt.inputs.empty()) throw Failure("give at least one scene file or run directory");
+    fs::create_directories(opt.out);
+    const auto runs = gather(opt);
+    std::vector<double> resolutions;
+    for (const auto& r : runs)
+      if (std::find(resolutions.begin(), resolutions.end(), r.dx) == resolutions.end())
+        resolutions.push_back(r.dx);
+    std::sort(resolutions.begin(), resolutions.end()); // finest first
+    write_tables(runs, resolutions, opt.out);
+    write_plots(runs, resolutions.front(), opt.out);
+    write_final_states(runs, resolutions.front(), opt.out);
+    fmt::print(stderr,
+               "isph compare: {} runs -> {}/comparison.md, comparison.csv, plots/, "
+               "final_states.png\n",
+               runs.size(), opt.out.string());
+    return app::Ok;
+  } catch (const Failure& e) {
+    fmt::print(stderr, "isph compare: {}\n", e.what());
+    return app::InputError;
+  } catch (const scene::SceneError& e) {
+    fmt::print(stderr, "isph compare: {}\n", e.what());
+    return app::InputError;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "isph compare: {}\n", e.what());
+    return app::RuntimeFailure;
+  }
+}
+
+} // namespace comparison

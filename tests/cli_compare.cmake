@@ -1,0 +1,65 @@
+# `isph compare` on two small designs at two resolutions: the tables, the plots and the image of
+# the final states; a finished run is read back instead of run again; bad inputs fail cleanly.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+# A column of water on a soil bed released against a block standing on it; the two designs differ
+# in the block's width.
+foreach(design narrow wide)
+  if(design STREQUAL narrow)
+    set(hi 0.84)
+  else()
+    set(hi 0.96)
+  endif()
+  file(WRITE ${OUT}/${design}.yaml "dimension: 2
+dx: 0.04
+domain: {lo: [-0.2, -0.2], hi: [1.8, 0.8]}
+bodies:
+  - {name: block, kind: structure, motion: free, box: {lo: [0.72, 0.12], hi: [${hi}, 0.36]}}
+  - {name: flume, kind: container, inner: {lo: [0, 0], hi: [1.6, 0.6]}, open_top: true}
+  - {name: bed, kind: soil, box: {lo: [0, 0], hi: [1.6, 0.12]}}
+  - {name: water, kind: water, box: {lo: [0, 0.12], hi: [0.4, 0.52]}}
+time: {end: 0.1, output_interval: 0.05}
+")
+endforeach()
+execute_process(COMMAND ${ISPH} compare ${OUT}/narrow.yaml ${OUT}/wide.yaml --dx 0.04 --dx 0.05
+                        --out ${OUT}/cmp RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "isph compare failed with exit code ${rc}: ${err}")
+endif()
+foreach(f comparison.csv comparison.md final_states.png plots/scour_area.png plots/displacement.png
+          dx_0.04/narrow/metrics.csv dx_0.05/wide/metrics_summary.csv)
+  if(NOT EXISTS ${OUT}/cmp/${f})
+    message(FATAL_ERROR "isph compare did not write ${f}")
+  endif()
+endforeach()
+file(READ ${OUT}/cmp/comparison.md md)
+foreach(pattern "## dx = 0.04 m" "## dx = 0.05 m" "\\| narrow \\|" "\\| wide \\|"
+                "Least scour behind the structure" "- dx = 0.04 m: (narrow < wide|wide < narrow)")
+  if(NOT md MATCHES "${pattern}")
+    message(FATAL_ERROR "comparison.md lacks '${pattern}':\n${md}")
+  endif()
+endforeach()
+file(STRINGS ${OUT}/cmp/comparison.csv rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 5) # header and two designs at two resolutions
+  message(FATAL_ERROR "comparison.csv: expected 5 lines, got ${n}")
+endif()
+# Finished runs are read back, not run again (a second call only re-reads).
+file(TIMESTAMP ${OUT}/cmp/dx_0.04/narrow/metrics_summary.csv before)
+execute_process(COMMAND ${ISPH} compare ${OUT}/narrow.yaml ${OUT}/cmp/dx_0.05/wide --dx 0.04
+                        --out ${OUT}/cmp RESULT_VARIABLE rc ERROR_VARIABLE err)
+file(TIMESTAMP ${OUT}/cmp/dx_0.04/narrow/metrics_summary.csv after)
+if(NOT rc EQUAL 0 OR NOT before STREQUAL after OR err MATCHES "running")
+  message(FATAL_ERROR "re-reading finished runs: exit code ${rc}, ran again: ${err}")
+endif()
+execute_process(COMMAND ${ISPH} compare ${OUT}/missing.yaml --out ${OUT}/bad RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "missing.yaml: neither a scene file nor a run directory")
+  message(FATAL_ERROR "missing input: expected exit code 2 and a message, got ${rc}: ${err}")
+endif()
+execute_process(COMMAND ${ISPH} compare ${OUT} --out ${OUT}/bad2 RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "not a finished run with metrics")
+  message(FATAL_ERROR "unfinished run directory: expected exit code 2, got ${rc}: ${err}")
+endif()
