@@ -5,7 +5,7 @@
 dimension: 2
 dx: 0.01
 gravity: [0, -9.81]
-domain: {lo: [-0.12, -0.12], hi: [2.12, 0.6]}
+domain: {lo: [-0.12, -0.12], hi: [2.12, 1.5]}   # high: the splash over the wall rises above 0.6 m
 materials:
   water: {density: 1000, viscosity: 1.0e-3}
   soil: {model: elastic, density: 1540, youngs_modulus: 5.0e6, poisson_ratio: 0.3}

@@ -4,7 +4,7 @@
 dimension: 2
 dx: 0.01
 gravity: [0, -9.81]
-domain: {lo: [-0.12, -0.12], hi: [2.12, 0.6]}
+domain: {lo: [-0.12, -0.12], hi: [2.12, 1.5]}   # high: the splash over the wall rises above 0.6 m
 materials:
   water: {density: 1000, viscosity: 1.0e-3}
   # viscosity_max: the Bingham cap, 100 times the Louvain case's, so that the unyielded soil under

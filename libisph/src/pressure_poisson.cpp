@@ -344,10 +344,12 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i)
     P.p[i] = I.index[i] >= 0 ? I.p[I.index[i]] : 0.0;
-  if (!I.closed && settings_.clamp_negative)
+  if (!I.closed && settings_.clamp_negative) {
+    const bool keep = suction_ && suction_->size() == P.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(P.phase[i])) P.p[i] = std::max(0.0, P.p[i]);
+      if (is_fluid(P.phase[i]) && !(keep && (*suction_)[i])) P.p[i] = std::max(0.0, P.p[i]);
+  }
 }
 
 template class PressurePoisson<2>;

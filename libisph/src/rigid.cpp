@@ -74,14 +74,16 @@ RigidBodies<D>::RigidBodies(const Particles<D>& P, const std::vector<int>& free,
 
 template <int D>
 void RigidBodies<D>::advance(Body& b, const Vec<D>& gravity, double dt) const {
-  // Semi-implicit Euler: velocities from the load, then the pose from the new velocities.
-  b.V += dt * (b.force / b.mass + gravity);
+  // Semi-implicit Euler: velocities from the load (the viscous drag implicit in them), then the
+  // pose from the new velocities.
+  b.V += dt * (b.force + b.mass * gravity) / (b.mass + dt * b.drag);
   b.c += dt * b.V;
   if constexpr (D == 2) {
-    b.omega[0] += dt * b.torque[0] / b.inertia(0, 0);
+    b.omega[0] += dt * b.torque[0] / (b.inertia(0, 0) + dt * b.spin_drag);
   } else {
     const Mat<D> I = b.R * b.inertia * b.R.transpose();
-    b.omega += dt * I.inverse() * (b.torque - b.omega.cross(I * b.omega));
+    b.omega += dt * (I + dt * b.spin_drag * Mat<D>::Identity()).inverse() *
+               (b.torque - b.omega.cross(I * b.omega));
   }
   b.R = rotation_by<D>(dt * b.omega) * b.R;
 }
@@ -102,6 +104,18 @@ void RigidBodies<D>::locate(const Particles<D>& P) {
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     for (const auto id : bodies_[k].ids)
       body_of_slot_[slot_of_id_[id]] = static_cast<int>(k);
+}
+
+template <int D>
+void RigidBodies<D>::set_drag(const std::vector<double>& drag) {
+  for (auto& b : bodies_) {
+    b.drag = b.spin_drag = 0.0;
+    for (std::size_t p = 0; p < b.ids.size(); ++p) {
+      const double c = drag[slot_of_id_[b.ids[p]]];
+      b.drag += c;
+      b.spin_drag += c * (b.R * b.r0[p]).squaredNorm();
+    }
+  }
 }
 
 template <int D>

@@ -85,11 +85,17 @@ template <int D>
 void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
   auto& P = particles_;
   const double beta = cfg_.pressure.surface_threshold;
+  if (!rigid_.empty()) {
+    suction_.resize(P.size());
+    ppe_.keep_suction(&suction_);
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!is_fluid(P.phase[i])) continue;
     P.surface[i] = kernel_sum(c, i) < beta;
-    if (rigid_.empty() || P.surface[i]) continue;
+    if (rigid_.empty()) continue;
+    suction_[i] = 0;
+    if (P.surface[i]) continue;
     // Fluid pinched between a free body and another boundary, in a gap narrower than 1.8 dx
     // (the sum of its distances to the nearest particle of each), holds less than one particle
     // layer: its pressure is not resolved there, and solved for, it lifted a body that had landed
@@ -108,6 +114,12 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
       }
     });
     if (to_body + to_other < 1.8 * cfg_.dx) P.surface[i] = 1;
+    // Beside a free body the soil keeps its suction: clamped to p >= 0, the soil under a tilting
+    // slab could not follow it up and opened voids under it, and the slab flew off (measured:
+    // extended structure on the Bingham bed, 0.09 rad within 0.1 s; 1.2e-3 rad in 0.3 s without).
+    // Not the water: the suction behind a box moving through water pulled the water into it
+    // (blow-up within 17 steps).
+    suction_[i] = body >= 0 && P.phase[i] == Phase::Soil;
   }
 }
 
@@ -300,14 +312,18 @@ Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i, bool wat
 
 template <int D>
 std::vector<Vec<D>> Simulation<D>::held_forces(const SphContext<D>& c,
-                                               const std::vector<Vec<D>>& v_no_slip,
-                                               bool log_law) const {
+                                               const std::vector<Vec<D>>& v_no_slip, bool log_law) {
   std::vector<Vec<D>> f(particles_.size(), Vec<D>::Zero());
   if (rigid_.empty()) return f;
   const std::vector<std::size_t> slots = rigid_.slots();
+  std::vector<double> drag(particles_.size(), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < slots.size(); ++k)
-    f[slots[k]] = viscous_reaction(c, v_no_slip, slots[k], log_law, cfg_.dx);
+    f[slots[k]] = viscous_reaction(c, v_no_slip, slots[k], log_law, cfg_.dx, drag[slots[k]]);
+  // The drag is taken implicitly where the fluid's viscous term is (with soil); with explicit
+  // viscosity both sides take it at v_n, which keeps action and reaction equal.
+  if (!implicit_viscosity_) std::fill(drag.begin(), drag.end(), 0.0);
+  rigid_.set_drag(drag);
   add_contact_forces(c, rigid_, cfg_.contact, cfg_.dx, contact_dt(), f);
   return f;
 }

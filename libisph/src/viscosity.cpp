@@ -86,9 +86,10 @@ Vec<D> viscous_acceleration(const SphContext<D>& c, const std::vector<Vec<D>>& v
 
 template <int D>
 Vec<D> viscous_reaction(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip, std::size_t w,
-                        bool log_law, double dx) {
+                        bool log_law, double dx, double& drag) {
   const auto& P = c.particles;
   Vec<D> f = Vec<D>::Zero();
+  drag = 0.0;
   c.for_each_pair(w, [&](const Pair<D>& q) {
     const std::size_t i = q.j;
     if (!is_fluid(P.phase[i])) return;
@@ -96,6 +97,7 @@ Vec<D> viscous_reaction(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_
     const double k =
         viscous_coefficient(c, i, from_i, P.mu[i] + P.mu_t[i], wall_viscosity(c, i, log_law, dx));
     f -= P.m[i] * k * (v_no_slip[i] - v_no_slip[w]);
+    drag -= 2.0 * P.m[i] * k; // through the no-slip ghost velocity 2 v_w - (fluid mean)
   });
   return f;
 }
@@ -108,7 +110,7 @@ Vec<D> viscous_reaction(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_
   template Vec<D> viscous_acceleration<D>(const SphContext<D>&, const std::vector<Vec<D>>&,        \
                                           std::size_t, bool, double);                              \
   template Vec<D> viscous_reaction<D>(const SphContext<D>&, const std::vector<Vec<D>>&,            \
-                                      std::size_t, bool, double);
+                                      std::size_t, bool, double, double&);
 ISPH_INSTANTIATE(2)
 ISPH_INSTANTIATE(3)
 

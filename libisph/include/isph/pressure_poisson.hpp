@@ -42,6 +42,10 @@ public:
   /// iterations of elastic soil and water end with one system).
   PressureStats solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt,
                       bool update_active_set = true);
+  /// The fluid particles (store-indexed, nonzero) whose negative pressure is kept when
+  /// pressure.clamp_negative clamps the others; null or empty: none. The caller keeps it alive
+  /// and current.
+  void keep_suction(const std::vector<std::uint8_t>* where) { suction_ = where; }
 
 private:
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
@@ -57,6 +61,7 @@ private:
   void solve_system(Particles<D>& P, PressureStats& st);
   struct Impl;
   PressureSettings settings_;
+  const std::vector<std::uint8_t>* suction_ = nullptr;
   std::unique_ptr<Impl> impl_;
 };
 

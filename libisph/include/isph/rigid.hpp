@@ -36,6 +36,12 @@ public:
   /// The body of store slot i, or -1 (as of the last locate()).
   int body_of(std::size_t i) const { return body_of_slot_.empty() ? -1 : body_of_slot_[i]; }
 
+  /// The fluid's viscous drag on each particle, -d f / d v [kg/s, or kg/(m s) in 2D]
+  /// (store-indexed, as of locate()): summed to a translational and a rotational coefficient per
+  /// body, with which each step takes the viscous force implicitly in the body's velocity,
+  /// m (V' - V) = dt (F - C (V' - V)).
+  void set_drag(const std::vector<double>& drag);
+
   void predict(const Vec<D>& gravity, double dt);
   /// `force` store-indexed [N per particle, or N/m in 2D].
   void respond(const Vec<D>& gravity, const std::vector<Vec<D>>& force, double dt);
@@ -55,6 +61,7 @@ private:
     Mat<D> R = Mat<D>::Identity();
     Vec<D> omega = Vec<D>::Zero();                          ///< 2D: omega in component 0
     Vec<D> force = Vec<D>::Zero(), torque = Vec<D>::Zero(); ///< the last load
+    double drag = 0.0, spin_drag = 0.0;                     ///< set_drag(): sum c, sum c |r|^2
   };
   void advance(Body& b, const Vec<D>& gravity, double dt) const;
   Vec<D> particle_velocity(const Body& b, const Vec<D>& r) const;

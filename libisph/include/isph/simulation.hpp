@@ -91,9 +91,10 @@ private:
                           const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// The forces on the free structures held over the step besides the water's pressure (and, in
   /// reaction, on the elastic soil they touch): the fluid's viscous force (viscous_reaction())
-  /// and contact (contact.hpp), at x_n and v_n [N, or N/m in 2D], store-indexed.
+  /// and contact (contact.hpp), at x_n and v_n [N, or N/m in 2D], store-indexed; hands the
+  /// viscous drag coefficients to the bodies (RigidBodies::set_drag).
   std::vector<Vec<D>> held_forces(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip,
-                                  bool log_law) const;
+                                  bool log_law);
   /// The step the contact springs are set for (contact.hpp), and the largest step taken while
   /// bodies are free: the step gravity allows fluid at rest, time.force sqrt(h / |g|) (dt_max
   /// without gravity). A spring set from each step's own dt would shift a resting body's overlap
@@ -120,8 +121,9 @@ private:
   bool implicit_viscosity_ = false; ///< the viscous predictor is solved (ViscousSolve)
   HalfSpaceFraction half_space_;
   MaterialInterface<D> interface_;
-  ElasticSolid<D> solid_; ///< the elastic soil, empty without one
-  RigidBodies<D> rigid_;  ///< the structures free to move, empty without one
+  ElasticSolid<D> solid_;             ///< the elastic soil, empty without one
+  RigidBodies<D> rigid_;              ///< the structures free to move, empty without one
+  std::vector<std::uint8_t> suction_; ///< fluid beside a free body: p < 0 kept (flag_free_surface)
 };
 
 } // namespace isph

@@ -86,8 +86,11 @@ Vec<D> viscous_acceleration(const SphContext<D>& c, const std::vector<Vec<D>>& v
 /// minus the sum of what w does to each fluid neighbour i in viscous_acceleration(),
 /// -sum_i m_i c_iw (v_i - v_w), so that action equals reaction pair by pair. With the implicit
 /// predictor the fluid feels its wall at the new velocity; this reaction is taken at v_n.
+/// `drag` receives -d f / d v_w = -2 sum_i m_i c_iw >= 0 [kg/s, or kg/(m s) in 2D], with which
+/// the body can take the force implicitly in its own velocity (RigidBodies::set_drag), as the
+/// fluid takes its viscous term with soil (implicit_predictor).
 template <int D>
 Vec<D> viscous_reaction(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip, std::size_t w,
-                        bool log_law, double dx);
+                        bool log_law, double dx, double& drag);
 
 } // namespace isph
