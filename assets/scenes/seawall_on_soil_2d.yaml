@@ -20,6 +20,10 @@ bodies:
   - {name: seawall, kind: structure, motion: free,
      mesh: {file: ../meshes/seawall.stl, translate: [1.2, 0.06, 0]}}
   - {name: flume, kind: wall, mesh: {file: ../meshes/flume.stl}}
+  # The flume's end walls raised to 1 m: the overtopping water runs up the far end and would
+  # spill over its 0.4 m top (and out of the domain).
+  - {name: end_raised, kind: wall, box: {lo: [2.0, 0.4], hi: [2.1, 1.0]}}
+  - {name: start_raised, kind: wall, box: {lo: [-0.1, 0.4], hi: [0, 1.0]}}
   - {name: bed, kind: soil, box: {lo: [0, 0], hi: [2.0, 0.06]}}
   - {name: reservoir, kind: water, box: {lo: [0, 0.06], hi: [0.5, 0.36]}}
 time: {end: 1.5, output_interval: 0.05, cfl: 0.2}
