@@ -2,9 +2,15 @@ add_library(isph_scene scene/scene.cpp)
 target_include_directories(isph_scene PUBLIC scene)
 target_link_libraries(isph_scene PUBLIC isph_core isph_geom PRIVATE yaml-cpp fmt::fmt)
 
-add_executable(isph isph/main.cpp isph/run.cpp isph/metrics.cpp isph/seed.cpp
-                    isph/mesh_check_cmd.cpp compare/compare.cpp compare/line_plot.cpp)
+# What a structure run is judged by (DIR/metrics.csv): a library, so that the tests check it.
+add_library(isph_metrics isph/metrics.cpp)
+target_include_directories(isph_metrics PUBLIC isph)
+target_link_libraries(isph_metrics PUBLIC isph_scene isph_core PRIVATE fmt::fmt)
+
+add_executable(isph isph/main.cpp isph/run.cpp isph/seed.cpp isph/mesh_check_cmd.cpp
+                    compare/compare.cpp compare/line_plot.cpp)
 target_include_directories(isph PRIVATE isph compare)
+target_link_libraries(isph PRIVATE isph_metrics)
 target_link_libraries(isph PRIVATE isph_scene isph_core isph_geom CLI11::CLI11 fmt::fmt)
 
 add_executable(isph-bench bench/bench.cpp)

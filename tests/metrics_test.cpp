@@ -1,0 +1,71 @@
+// The design metrics (apps/isph/metrics.hpp) on a bed changed by hand: a known scour (the top soil
+// layer taken off over 0.2 m of the window behind the wall) and a known overtopping (water
+// particles moved behind it), against what metrics.csv reports.
+#include "metrics.hpp"
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+namespace {
+
+std::vector<double> last_row(const std::filesystem::path& csv) {
+  std::ifstream f(csv);
+  std::string line, last;
+  while (std::getline(f, line))
+    if (!line.empty() && line[0] != '#') last = line;
+  std::vector<double> v;
+  std::stringstream ss(last);
+  std::string cell;
+  while (std::getline(ss, cell, ','))
+    v.push_back(std::stod(cell));
+  return v;
+}
+
+} // namespace
+
+TEST(Metrics, ScourAndOvertoppingOfAKnownBedChange) {
+  const char* yaml = R"(
+dimension: 2
+dx: 0.01
+domain: {lo: [-0.05, -0.05], hi: [1.05, 0.5]}
+bodies:
+  - {name: wall, kind: structure, box: {lo: [0.4, 0.05], hi: [0.5, 0.25]}}
+  - {name: flume, kind: container, inner: {lo: [0, 0], hi: [1.0, 0.4]}, open_top: true}
+  - {name: bed, kind: soil, box: {lo: [0, 0], hi: [1.0, 0.05]}}
+  - {name: water, kind: water, box: {lo: [0, 0.05], hi: [0.3, 0.2]}}
+metrics: {structure: wall, behind: [0.5, 1.0]}
+time: {end: 0.1, output_interval: 0.1}
+)";
+  auto sc = scene::parse_scene(yaml, "metrics-scene");
+  isph::Simulation<2> sim(sc.config, scene::seed_particles<2>(sc));
+  const auto dir = std::filesystem::temp_directory_path() / "isph_metrics_test";
+  std::filesystem::create_directories(dir);
+  app::MetricsLog<2> log(sc, dir, sim);
+  auto& P = sim.particles();
+  const double dx = 0.01;
+  int moved = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    // The top soil layer over x in [0.6, 0.8) goes (to far below the window's columns' reach).
+    if (P.phase[i] == isph::Phase::Soil && P.x[i][0] > 0.6 && P.x[i][0] < 0.8 && P.x[i][1] > 0.04) {
+      P.phase[i] = isph::Phase::Water;
+      P.x[i][0] -= 0.5; // into the reservoir, outside the window
+    }
+    // Ten water particles land on the bed behind the wall.
+    if (P.phase[i] == isph::Phase::Water && moved < 10 && P.x[i][1] > 0.15 && P.x[i][0] < 0.1) {
+      P.x[i] = {0.855 + moved * dx, 0.055};
+      ++moved;
+    }
+  }
+  ASSERT_EQ(moved, 10);
+  sim.update_neighbours();
+  log.frame(0.1);
+  const auto row = last_row(dir / "metrics.csv");
+  ASSERT_EQ(row.size(), 8u);                // time and the seven metrics
+  EXPECT_NEAR(row[1], dx, 1e-12);           // scour depth: one layer
+  EXPECT_NEAR(row[2], 0.2 * dx, 1e-12);     // scour area: 0.2 m by one layer
+  EXPECT_EQ(row[3], 0.0);                   // a fixed wall does not move
+  EXPECT_NEAR(row[7], 10 * dx * dx, 1e-12); // overtopping: ten particles' areas
+  std::filesystem::remove_all(dir);
+}
