@@ -1,4 +1,5 @@
 #include "compare.hpp"
+#include "isph/types.hpp"
 #include "line_plot.hpp"
 #include "metrics.hpp"
 #include "render_run.hpp"
@@ -10,7 +11,6 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 namespace comparison {
@@ -179,18 +179,17 @@ void write_tables(const std::vector<Run>& runs, const std::vector<double>& resol
       return !o.empty() && o.front() == orders.front().front();
     });
     // How sure: the best design's margin over the next at the finest resolution, against how
-    // much the designs' scour areas moved between the two finest resolutions.
+    // much the scour areas of those two moved between the two finest resolutions (summed).
     const double coarse = resolutions[1];
     const auto c = ranking(runs, coarse);
     double change = 0.0;
-    for (const Run* a : f)
+    for (const Run* a : {f[0], f[1]})
       for (const Run* b : c)
-        if (a->design == b->design)
-          change = std::max(change, std::abs(a->summary[1] - b->summary[1]));
+        if (a->design == b->design) change += std::abs(a->summary[1] - b->summary[1]);
     const double margin = f[1]->summary[1] - f[0]->summary[1];
     md += fmt::format(
         "\n{} At dx = {:g} m {} leads {} by {:.3g} m^2 of scour area; between dx = {:g} and "
-        "{:g} m the designs' scour areas moved by up to {:.3g} m^2, so the lead is {}.\n",
+        "{:g} m the two designs' scour areas moved by {:.3g} m^2 together, so the lead is {}.\n",
         same   ? "The ranking is the same at every resolution."
         : best ? "The best design is the same at every resolution; the others' order changes."
                : "The ranking changes with the resolution: the best design is not settled.",
@@ -233,6 +232,29 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
   all.height = h * static_cast<int>(at.size());
   all.rgb.assign(static_cast<std::size_t>(all.width) * all.height * 3, 255);
   const std::uint8_t black[3] = {0, 0, 0};
+  // One frame for all: what is not wall in the designs' first and last frames, with a margin
+  // (the walls' own extent would frame the raised end walls, not the flow).
+  render::View view;
+  view.lo = {1e300, 1e300, 1e300};
+  view.hi = {-1e300, -1e300, -1e300};
+  for (const Run* r : at) {
+    const fs::path h5 = r->dir / "particles.h5";
+    const int frames = static_cast<int>(isph::frame_times(h5).size());
+    for (const int k : {0, frames - 1}) {
+      const auto f = isph::read_frame(h5, k);
+      view.three_d = view.three_d || render::frame_view(f).three_d;
+      for (std::size_t i = 0; i < f.x.size(); ++i)
+        if (f.phase[i] != static_cast<int>(isph::Phase::Wall))
+          for (int a = 0; a < 3; ++a) {
+            view.lo[a] = std::min(view.lo[a], f.x[i][a]);
+            view.hi[a] = std::max(view.hi[a], f.x[i][a]);
+          }
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    const double margin = 0.05 * (view.hi[a] - view.lo[a]) + 4 * dx;
+    view.lo[a] -= margin, view.hi[a] += margin;
+  }
   for (std::size_t k = 0; k < at.size(); ++k) {
     const fs::path h5 = at[k]->dir / "particles.h5";
     const auto times = isph::frame_times(h5);
@@ -241,7 +263,7 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
     style.width = w;
     style.height = h;
     style.dx = dx;
-    const auto img = renderer.draw(last, render::frame_view(isph::read_frame(h5, 0)), style);
+    const auto img = renderer.draw(last, view, style);
     std::copy(img.rgb.begin(), img.rgb.end(),
               all.rgb.begin() + static_cast<std::ptrdiff_t>(k * img.rgb.size()));
     render::draw_text(all, 12, static_cast<int>(k) * h + h - 28, at[k]->design, 2, black);

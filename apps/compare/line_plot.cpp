@@ -49,7 +49,7 @@ render::Image line_plot(const std::string& title, const std::string& x_label,
   if (y_lo >= 0) y_lo = 0;
   if (y_hi <= y_lo) y_hi = y_lo + 1;
   if (x_hi <= x_lo) x_hi = x_lo + 1;
-  const int left = 90, right = width - 190, top = 40, bottom = height - 50;
+  const int left = 110, right = width - 240, top = 40, bottom = height - 50;
   const auto px = [&](double x) { return left + (x - x_lo) / (x_hi - x_lo) * (right - left); };
   const auto py = [&](double y) { return bottom - (y - y_lo) / (y_hi - y_lo) * (bottom - top); };
   for (int k = 0; k <= 5; ++k) { // grid and ticks
@@ -75,7 +75,7 @@ render::Image line_plot(const std::string& title, const std::string& x_label,
         draw_line(img, px(S.x[k - 1]), py(S.y[k - 1]), px(S.x[k]), py(S.y[k]), c);
     const int ly = top + 10 + static_cast<int>(s) * 22;
     img.fill_rect(right + 12, ly + 4, 20, 6, c);
-    render::draw_text(img, right + 38, ly, S.name.substr(0, 12), 2, black);
+    render::draw_text(img, right + 38, ly, S.name.substr(0, 16), 2, black);
   }
   return img;
 }

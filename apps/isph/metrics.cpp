@@ -33,7 +33,8 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Sim
   centre0_ /= n;
   x_lo_ = mb.behind_given ? mb.behind[0] : back;
   x_hi_ = mb.behind_given ? mb.behind[1] : sim.domain().hi[0];
-  initial_ = isph::height_profile(P, x_lo_, x_hi_, sim.config().dx, sim.config().dx);
+  initial_ = isph::height_profile(P, x_lo_, x_hi_, sim.config().dx, sim.config().dx,
+                                  sim.config().vertical_axis());
   landward0_ = measure()[6];
   csv_.open(out / "metrics.csv");
   csv_ << fmt::format("# structure '{}'; scour and overtopping over x in [{:.4g}, {:.4g}] m "
@@ -48,7 +49,8 @@ template <int D>
 std::vector<double> MetricsLog<D>::measure() {
   const auto& P = sim_->particles();
   const double dx = sim_->config().dx;
-  const auto change = isph::bed_change(initial_, isph::height_profile(P, x_lo_, x_hi_, dx, dx));
+  const auto change = isph::bed_change(
+      initial_, isph::height_profile(P, x_lo_, x_hi_, dx, dx, sim_->config().vertical_axis()));
   double displacement = 0.0, rotation = 0.0;
   if (rigid_ >= 0) {
     const auto& R = sim_->rigid_bodies();

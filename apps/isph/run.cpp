@@ -132,11 +132,11 @@ public:
   template <int D>
   ProfileLog(const scene::ProfilesBlock& b, const fs::path& out, const isph::Simulation<D>& sim)
       : block_(b), dx_(sim.config().dx), bin_(b.bin > 0 ? b.bin : sim.config().dx),
-        x_lo_(sim.domain().lo[0]), x_hi_(sim.domain().hi[0]) {
+        x_lo_(sim.domain().lo[0]), x_hi_(sim.domain().hi[0]), up_(sim.config().vertical_axis()) {
     if (!b.enabled) return;
     dir_ = out / "profiles";
     fs::create_directories(dir_);
-    initial_ = isph::height_profile(sim.particles(), x_lo_, x_hi_, bin_, dx_);
+    initial_ = isph::height_profile(sim.particles(), x_lo_, x_hi_, bin_, dx_, up_);
     series_.open(dir_ / "series.csv");
     series_ << "# front: right edge of the last bin (width " << bin_
             << " m) with water at least dx deep; areas per unit width [m^2] against the bed at "
@@ -149,7 +149,7 @@ public:
   template <int D>
   void frame(const isph::Particles<D>& P, double time) {
     if (!block_.enabled) return;
-    const auto now = isph::height_profile(P, x_lo_, x_hi_, bin_, dx_);
+    const auto now = isph::height_profile(P, x_lo_, x_hi_, bin_, dx_, up_);
     const auto change = isph::bed_change(initial_, now);
     long double mass = 0.0;
     std::size_t count = 0;
@@ -177,6 +177,7 @@ public:
 private:
   scene::ProfilesBlock block_;
   double dx_, bin_, x_lo_, x_hi_;
+  int up_;
   fs::path dir_;
   isph::HeightProfile initial_;
   std::ofstream series_;

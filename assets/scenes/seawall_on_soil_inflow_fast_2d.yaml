@@ -4,7 +4,7 @@
 dimension: 2
 dx: 0.01
 gravity: [0, -9.81]
-domain: {lo: [-0.12, -0.12], hi: [2.12, 1.5]}   # high: the splash over the wall rises above 0.6 m
+domain: {lo: [-0.12, -0.12], hi: [2.12, 2.6]}   # high: the splash at 1.5 m/s rises above 1.3 m
 materials:
   water: {density: 1000, viscosity: 1.0e-3}
   # viscosity_max: the Bingham cap, 100 times the Louvain case's, so that the unyielded soil under
@@ -16,10 +16,10 @@ bodies:
   - {name: seawall, kind: structure, motion: free,
      mesh: {file: ../meshes/seawall.stl, translate: [1.2, 0.06, 0]}}
   - {name: flume, kind: wall, mesh: {file: ../meshes/flume.stl}}
-  # The flume's end walls raised to 1 m: the overtopping water runs up the far end and would
-  # spill over its 0.4 m top (and out of the domain).
-  - {name: end_raised, kind: wall, box: {lo: [2.0, 0.4], hi: [2.1, 1.0]}}
-  - {name: start_raised, kind: wall, box: {lo: [-0.1, 0.4], hi: [0, 1.0]}}
+  # The flume's end walls raised to 2.5 m: at 1.5 m/s the overtopping water runs up the far end
+  # past 1.3 m and would spill over a lower top (and out of the domain).
+  - {name: end_raised, kind: wall, box: {lo: [2.0, 0.4], hi: [2.1, 2.5]}}
+  - {name: start_raised, kind: wall, box: {lo: [-0.1, 0.4], hi: [0, 2.5]}}
   - {name: bed, kind: soil, box: {lo: [0, 0], hi: [2.0, 0.06]}}
   - {name: reservoir, kind: water, box: {lo: [0, 0.06], hi: [0.5, 0.36]}, velocity: [1.5, 0]}
 time: {end: 1.5, output_interval: 0.05, cfl: 0.2}

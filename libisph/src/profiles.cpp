@@ -18,8 +18,8 @@ double column_top(std::vector<double>& y, double gap) {
 } // namespace
 
 template <int D>
-HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, double bin,
-                             double dx) {
+HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, double bin, double dx,
+                             int up) {
   HeightProfile h;
   h.x_lo = x_lo;
   h.bin = bin;
@@ -30,8 +30,8 @@ HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, do
     const double u = (P.x[i][0] - x_lo) / bin;
     if (!(u >= 0 && u < double(n))) continue;
     const auto b = static_cast<std::size_t>(u);
-    fluid[b].push_back(P.x[i][1]);
-    (P.phase[i] == Phase::Soil ? soil : water)[b].push_back(P.x[i][1]);
+    fluid[b].push_back(P.x[i][up]);
+    (P.phase[i] == Phase::Soil ? soil : water)[b].push_back(P.x[i][up]);
   }
   h.surface.resize(n);
   h.bed.resize(n);
@@ -72,7 +72,7 @@ BedChange bed_change(const HeightProfile& initial, const HeightProfile& now) {
   return c;
 }
 
-template HeightProfile height_profile<2>(const Particles<2>&, double, double, double, double);
-template HeightProfile height_profile<3>(const Particles<3>&, double, double, double, double);
+template HeightProfile height_profile<2>(const Particles<2>&, double, double, double, double, int);
+template HeightProfile height_profile<3>(const Particles<3>&, double, double, double, double, int);
 
 } // namespace isph

@@ -4,6 +4,7 @@
 /// scene file fills and the solver reads. Defaults are the ones documented in README.md.
 #include "isph/kernel.hpp"
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -172,6 +173,13 @@ struct SimulationConfig {
   NeighbourSettings neighbours;
 
   double h() const { return h_over_dx * dx; }
+  /// The vertical: the axis of gravity's largest component (the last axis without gravity).
+  int vertical_axis() const {
+    int up = dim - 1;
+    for (int a = 0; a < dim; ++a)
+      if (std::abs(gravity[a]) > std::abs(gravity[up])) up = a;
+    return up;
+  }
 };
 
 /// Throws ConfigError naming the first impossible value.

@@ -10,7 +10,8 @@ namespace isph {
 /// Heights over bins of width `bin` along x from x_lo: in each bin the top of the continuous column
 /// of fluid (water and soil) and of soil, each followed up from its lowest particle until a gap of
 /// more than 2 dx (so that spray and suspended grains above a gap do not count), plus dx / 2 (the
-/// particle's own extent). NaN where a bin holds no such particle. In 3D all z are pooled.
+/// particle's own extent). NaN where a bin holds no such particle. Heights are along axis `up`
+/// (the axis of gravity); in 3D the third axis, across the flume, is pooled.
 struct HeightProfile {
   double x_lo = 0.0, bin = 0.0;
   std::vector<double> surface; ///< free surface [m]
@@ -22,8 +23,8 @@ struct HeightProfile {
 };
 
 template <int D>
-HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, double bin,
-                             double dx);
+HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, double bin, double dx,
+                             int up = 1);
 
 /// The wave front: the right edge of the last bin whose water column (above the bed, or above the
 /// floor where there is no soil) is at least dx deep, with the bin before it too (a single spray
