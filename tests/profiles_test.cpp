@@ -55,4 +55,18 @@ TEST(Profiles, SurfaceBedFrontAndErosion) {
   EXPECT_NEAR(change.max_depth, 0.02, 1e-9);
 }
 
+// In 3D with z up (gravity along z) the heights are z, the across-flume y pooled: a bed 0.06 m
+// deep across a 0.1 m wide flume, whatever its width.
+TEST(Profiles, HeightsAlongTheVerticalAxisIn3D) {
+  const double dx = 0.01;
+  isph::Particles<3> P;
+  for (double x = 0.5 * dx; x < 0.5; x += dx)
+    for (double y = -0.05 + 0.5 * dx; y < 0.05; y += dx)
+      for (double z = 0.5 * dx; z < 0.06; z += dx)
+        P.add({x, y, z}, {0, 0, 0}, 1.0, 1540.0, isph::Phase::Soil);
+  const auto h = isph::height_profile(P, 0.0, 0.5, dx, dx, 2);
+  for (std::size_t b = 0; b < h.bed.size(); ++b)
+    EXPECT_NEAR(h.bed[b], 0.06, 1e-9) << h.x(b);
+}
+
 } // namespace
