@@ -247,8 +247,9 @@ StepStats Simulation<D>::step(double dt_cap) {
     P.x[i] += dt * P.v[i] + shift[i];
     domain_.wrap(P.x[i]);
   }
-  // The elastic soil: with water, as it responded to the projection's load; alone, its explicit
-  // sub-steps over the same dt.
+  // The elastic soil and the free bodies: with water, as they responded to the projection's
+  // load; without, the soil's explicit sub-steps over the same dt and the bodies under gravity
+  // and what is held (predict() keeps the start of the step that respond() goes from).
   if (coupled_) {
     solid_.commit(P);
   } else {
