@@ -4,26 +4,7 @@
 #include "metrics.hpp"
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <gtest/gtest.h>
-#include <sstream>
-
-namespace {
-
-std::vector<double> last_row(const std::filesystem::path& csv) {
-  std::ifstream f(csv);
-  std::string line, last;
-  while (std::getline(f, line))
-    if (!line.empty() && line[0] != '#') last = line;
-  std::vector<double> v;
-  std::stringstream ss(last);
-  std::string cell;
-  while (std::getline(ss, cell, ','))
-    v.push_back(std::stod(cell));
-  return v;
-}
-
-} // namespace
 
 TEST(Metrics, ScourAndOvertoppingOfAKnownBedChange) {
   const char* yaml = R"(
@@ -61,7 +42,7 @@ time: {end: 0.1, output_interval: 0.1}
   ASSERT_EQ(moved, 10);
   sim.update_neighbours();
   log.frame(0.1);
-  const auto row = last_row(dir / "metrics.csv");
+  const auto row = app::read_metrics(dir / "metrics.csv").back();
   ASSERT_EQ(row.size(), 8u);                // time and the seven metrics
   EXPECT_NEAR(row[1], dx, 1e-12);           // scour depth: one layer
   EXPECT_NEAR(row[2], 0.2 * dx, 1e-12);     // scour area: 0.2 m by one layer

@@ -142,12 +142,10 @@ time: {end: 1.0, output_interval: 1.0}
   EXPECT_LT(tilt, 0.01);
 }
 
-// A box of the paper's 2800 kg/m^3 standing on the floor of a water tank (no water under it, so
-// the water on top presses it down) stays at rest on the floor (contact.hpp): its overlap with the
-// floor is the contact law's, load / (m omega^2), omega = 2 pi / (10 contact steps), the load its
-// weight and the water's pressure on its top face; no jitter.
-TEST(RigidBody, HeavyBoxStandsStillOnTheFloor) {
-  const char* scene = R"(
+namespace {
+
+/// A box of 2800 kg/m^3 (0.1 m square) standing on the floor of a tank under 0.35 m of water.
+const char* heavy_box_scene = R"(
 dimension: 2
 dx: 0.01
 domain: {lo: [-0.05, -0.05], hi: [0.65, 0.6]}
@@ -157,7 +155,15 @@ bodies:
   - {name: water, kind: water, box: {lo: [0, 0], hi: [0.6, 0.35]}}
 time: {end: 0.5, output_interval: 0.5}
 )";
-  auto sim = testing_support::make_simulation<2>(scene);
+
+} // namespace
+
+// A box of the paper's 2800 kg/m^3 standing on the floor of a water tank (no water under it, so
+// the water on top presses it down) stays at rest on the floor (contact.hpp): its overlap with the
+// floor is the contact law's, load / (m omega^2), omega = 2 pi / (10 contact steps), the load its
+// weight and the water's pressure on its top face; no jitter.
+TEST(RigidBody, HeavyBoxStandsStillOnTheFloor) {
+  auto sim = testing_support::make_simulation<2>(heavy_box_scene);
   const auto& body = sim->rigid_bodies();
   const double m = body.mass(0), g = 9.81;
   double overlap = 0.0, weight = 0.0, load = 0.0, speed = 0.0;
@@ -186,17 +192,9 @@ time: {end: 0.5, output_interval: 0.5}
 // does not rest as still as the box placed on the floor: a few water particles stay trapped under
 // it and rattle (README, "Structures": weak points).
 TEST(RigidBody, HeavyBoxSinksAndComesToRestOnTheFloor) {
-  const char* scene = R"(
-dimension: 2
-dx: 0.01
-domain: {lo: [-0.05, -0.05], hi: [0.65, 0.6]}
-bodies:
-  - {name: box, kind: structure, box: {lo: [0.25, 0.03], hi: [0.35, 0.13]}, motion: free}
-  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.6, 0.5]}, open_top: true}
-  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.6, 0.35]}}
-time: {end: 0.6, output_interval: 0.6}
-)";
-  auto sim = testing_support::make_simulation<2>(scene);
+  auto sim = testing_support::make_simulation<2>(
+      heavy_box_scene, {"bodies.0.box={lo: [0.25, 0.03], hi: [0.35, 0.13]}",
+                        "time={end: 0.6, output_interval: 0.6}"});
   const auto& body = sim->rigid_bodies();
   ASSERT_EQ(body.count(), 1u);
   EXPECT_NEAR(body.mass(0), 2800 * 0.1 * 0.1, 1e-9);

@@ -11,7 +11,6 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <fstream>
-#include <sstream>
 
 namespace comparison {
 
@@ -31,35 +30,13 @@ struct Failure : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-std::vector<double> numbers(const std::string& line) {
-  std::vector<double> v;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ','))
-    v.push_back(std::stod(cell));
-  return v;
-}
-
-/// The numeric rows of a CSV file with one header line after any '#' comments.
+/// metrics.csv or metrics_summary.csv of a run; an unreadable file is the input's fault.
 std::vector<std::vector<double>> read_csv(const fs::path& file) {
-  std::ifstream f(file);
-  if (!f) throw Failure(fmt::format("{}: cannot be read", file.string()));
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header = false;
-  while (std::getline(f, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header) {
-      header = true;
-      continue;
-    }
-    try {
-      rows.push_back(numbers(line));
-    } catch (const std::exception&) {
-      throw Failure(fmt::format("{}: malformed row '{}'", file.string(), line));
-    }
+  try {
+    return app::read_metrics(file);
+  } catch (const std::runtime_error& e) {
+    throw Failure(e.what());
   }
-  return rows;
 }
 
 void load_metrics(Run& r) {

@@ -3,10 +3,38 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <sstream>
+#include <stdexcept>
 
 namespace app {
 
 namespace fs = std::filesystem;
+
+std::vector<std::vector<double>> read_metrics(const fs::path& file) {
+  std::ifstream f(file);
+  if (!f) throw std::runtime_error(fmt::format("{}: cannot be read", file.string()));
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  bool header = false;
+  while (std::getline(f, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    std::vector<double> row;
+    std::stringstream cells(line);
+    std::string cell;
+    try {
+      while (std::getline(cells, cell, ','))
+        row.push_back(std::stod(cell));
+    } catch (const std::exception&) {
+      throw std::runtime_error(fmt::format("{}: malformed row '{}'", file.string(), line));
+    }
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
 
 template <int D>
 MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim)

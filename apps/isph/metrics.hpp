@@ -23,6 +23,10 @@ inline const std::vector<std::string>& metric_names() {
   return names;
 }
 
+/// The numeric rows of metrics.csv or metrics_summary.csv (after the '#' comments and the header
+/// line). Throws std::runtime_error naming the file when it cannot be read or a row is not numbers.
+std::vector<std::vector<double>> read_metrics(const std::filesystem::path& file);
+
 template <int D>
 class MetricsLog {
 public:
