@@ -15,12 +15,14 @@ target_link_libraries(isph PRIVATE isph_scene isph_core isph_geom CLI11::CLI11 f
 
 add_executable(isph-bench bench/bench.cpp)
 target_link_libraries(isph-bench PRIVATE isph_scene isph_core isph_geom CLI11::CLI11 fmt::fmt)
+target_link_libraries(isph-bench PRIVATE isph_render)
 
 # The off-screen renderer: OSMesa only (a libGL linked before it would draw nothing).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-add_library(isph_render render/font.cpp render/renderer.cpp render/render_run.cpp)
+add_library(isph_render render/font.cpp render/renderer.cpp render/render_run.cpp
+                        render/structures.cpp)
 target_include_directories(isph_render PUBLIC render)
-target_link_libraries(isph_render PUBLIC isph_core PRIVATE PkgConfig::OSMESA PNG::PNG yaml-cpp fmt::fmt)
+target_link_libraries(isph_render PUBLIC isph_core isph_geom PRIVATE PkgConfig::OSMESA PNG::PNG yaml-cpp fmt::fmt)
 target_link_libraries(isph PRIVATE isph_render)

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests: fast, in the default suite.
 add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp profiles_test.cpp
+                          output_test.cpp
   elastic_test.cpp
   suspension_test.cpp
   scene_test.cpp)

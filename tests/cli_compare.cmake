@@ -28,7 +28,8 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "isph compare failed with exit code ${rc}: ${err}")
 endif()
 foreach(f comparison.csv comparison.md final_states.png plots/scour_area.png plots/displacement.png
-          dx_0.04/narrow/metrics.csv dx_0.05/wide/metrics_summary.csv)
+          dx_0.04/narrow/metrics.csv dx_0.05/wide/metrics_summary.csv
+          dx_0.04/narrow/structures/body_0.obj)
   if(NOT EXISTS ${OUT}/cmp/${f})
     message(FATAL_ERROR "isph compare did not write ${f}")
   endif()
@@ -44,6 +45,13 @@ file(STRINGS ${OUT}/cmp/comparison.csv rows)
 list(LENGTH rows n)
 if(NOT n EQUAL 5) # header and two designs at two resolutions
   message(FATAL_ERROR "comparison.csv: expected 5 lines, got ${n}")
+endif()
+# A montage of the two designs at the same times, the block drawn from its mesh.
+execute_process(COMMAND ${ISPH} render ${OUT}/cmp/dx_0.04/narrow ${OUT}/cmp/dx_0.04/wide
+                        --frames 2 --size 640x240 --out ${OUT}/montage RESULT_VARIABLE rc
+                        ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/montage/montage_00002.png)
+  message(FATAL_ERROR "isph render montage: exit code ${rc}: ${err}")
 endif()
 # Finished runs are read back, not run again (a second call only re-reads).
 file(TIMESTAMP ${OUT}/cmp/dx_0.04/narrow/metrics_summary.csv before)

@@ -2,6 +2,9 @@
 // output, clear errors on bad run directories.
 #include "render_run.hpp"
 #include "renderer.hpp"
+#include "structures.hpp"
+#include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -82,18 +85,205 @@ TEST(Renderer, BadRunDirectoryIsAnInputError) {
   const auto dir = fs::temp_directory_path() / "isph_render_bad";
   fs::remove_all(dir);
   render::RenderOptions o;
-  o.run_dir = dir; // missing
+  o.run_dirs = {dir}; // missing
   o.out = dir / "out";
   EXPECT_EQ(render::render_run(o), 2);
   fs::create_directories(dir);
   std::ofstream(dir / "particles.h5") << "not hdf5 at all";
   EXPECT_EQ(render::render_run(o), 2);
-  o.run_dir = fs::temp_directory_path(); // a directory without particles.h5
+  o.run_dirs = {fs::temp_directory_path()}; // a directory without particles.h5
   EXPECT_EQ(render::render_run(o), 2);
-  o.run_dir = dir;
+  o.run_dirs = {dir};
   o.color = "colour";
   EXPECT_EQ(render::render_run(o), 2);
   EXPECT_FALSE(fs::exists(dir / "out" / "frame_00000.png"));
+}
+
+/// A 2D frame: a structure of 10 x 4 particles (body 0, spacing 0.05, its lower left corner at
+/// `corner`, turned by `angle` about it) and, below it, a water layer (body 1).
+isph::FrameData structure_frame(std::array<double, 2> corner, double angle) {
+  isph::FrameData f;
+  const double dx = 0.05, c = std::cos(angle), s = std::sin(angle);
+  std::uint32_t id = 0;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double u = (i + 0.5) * dx, w = (j + 0.5) * dx;
+      f.x.push_back({corner[0] + c * u - s * w, corner[1] + s * u + c * w, 0.0});
+      f.phase.push_back(static_cast<int>(isph::Phase::Structure));
+      f.body.push_back(0);
+      f.id.push_back(id++);
+    }
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 4; ++j) {
+      f.x.push_back({(i + 0.5) * dx, (j + 0.5) * dx, 0.0});
+      f.phase.push_back(static_cast<int>(isph::Phase::Water));
+      f.body.push_back(1);
+      f.id.push_back(id++);
+    }
+  f.v.assign(f.x.size(), {0, 0, 0});
+  f.p.assign(f.x.size(), 0.0);
+  return f;
+}
+
+TEST(Renderer, BodyPoseFitsAKnownRigidMotion) {
+  // 2D: moved by (0.3, 0.1) and turned 0.4 rad about its corner.
+  const auto a = structure_frame({0.5, 0.4}, 0.0), b = structure_frame({0.8, 0.5}, 0.4);
+  const render::Pose p = render::body_pose(a, b, 0, true);
+  for (std::size_t i = 0; i < 40; ++i) {
+    const Eigen::Vector3d x0(a.x[i][0], a.x[i][1], 0), x1(b.x[i][0], b.x[i][1], 0);
+    EXPECT_LT((p.R * x0 + p.t - x1).norm(), 1e-12);
+  }
+  EXPECT_NEAR(std::atan2(p.R(1, 0), p.R(0, 0)), 0.4, 1e-12);
+  // 3D: a general rotation of a non-planar cloud.
+  isph::FrameData c, d;
+  const Eigen::Matrix3d R =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  const Eigen::Vector3d t(0.1, -0.2, 0.3);
+  for (std::uint32_t k = 0; k < 27; ++k) {
+    const Eigen::Vector3d x(k % 3 * 0.1, k / 3 % 3 * 0.1, k / 9 * 0.1), y = R * x + t;
+    c.x.push_back({x[0], x[1], x[2]});
+    d.x.push_back({y[0], y[1], y[2]});
+    c.id.push_back(k);
+    d.id.push_back(26 - k);
+    c.body.push_back(2);
+    d.body.push_back(2);
+  }
+  std::reverse(d.x.begin(), d.x.end()); // ids matched, not slots
+  const render::Pose q = render::body_pose(c, d, 2, false);
+  EXPECT_LT((q.R - R).norm(), 1e-12);
+  EXPECT_LT((q.t - t).norm(), 1e-12);
+}
+
+TEST(Renderer, StructureDrawnFromItsMeshAtItsPose) {
+  const auto first = structure_frame({0.5, 0.4}, 0.0);
+  const auto moved = structure_frame({1.2, 0.4}, 0.0); // moved right by 0.7 m
+  render::RunDrawing d;
+  d.first = first;
+  d.dx = 0.05;
+  d.meshes.push_back({0, geom::box_mesh({{0.5, 0.4, -0.1}, {1.0, 0.6, 0.1}})});
+  render::Style s;
+  s.width = 640;
+  s.height = 240;
+  s.dx = 0.05;
+  render::Renderer r(s.width, s.height);
+  render::View view = render::frame_view(first);
+  render::apply_camera(view, "0,0:2,0.8");
+  const auto img = d.draw(r, moved, view, s);
+  // The view [0, 2] x [0, 0.8] plus 2 dx fills 470 px across: 470 / 2.2 px per metre, centred.
+  const double scale = 470.0 / 2.2;
+  auto px = [&](double x) { return static_cast<int>(235 + (x - 1.0) * scale); };
+  auto py = [&](double y) { return static_cast<int>(120 - (y - 0.4) * scale); };
+  const std::array<int, 3> red{170, 40, 40}, white{255, 255, 255};
+  EXPECT_EQ(pixel(img, px(1.45), py(0.5)), red);   // the mesh where the body is now
+  EXPECT_EQ(pixel(img, px(0.75), py(0.5)), white); // nothing where it was
+  // The mesh is exact where the particles are not: its corner, which no disc covers fully.
+  EXPECT_EQ(pixel(img, px(1.21), py(0.59)), red);
+}
+
+TEST(Renderer, ConcentrationAndStressColours) {
+  isph::FrameData f;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j) {
+        f.x.push_back({k * 1.0 + i * 0.05, j * 0.05, 0});
+        f.phase.push_back(k == 2 ? 4 : 2 * k); // water, soil, elastic soil
+      }
+  const std::size_t n = f.x.size();
+  f.v.assign(n, {0, 0, 0});
+  f.p.assign(n, 0);
+  f.concentration.assign(n, 0.0);
+  f.stress.assign(n, {0, 0, 0, 0, 0, 0});
+  for (std::size_t i = 100; i < n; ++i)
+    f.concentration[i] = 1.0;
+  // von Mises: uniaxial s gives |s|; pure shear t gives sqrt(3) t.
+  f.stress[200] = {-3000, 0, 0, 0, 0, 0};
+  f.stress[201] = {0, 0, 0, 1000, 0, 0};
+  EXPECT_DOUBLE_EQ(render::field_value(f, 200, render::ColorBy::Stress), 3000.0);
+  EXPECT_NEAR(render::field_value(f, 201, render::ColorBy::Stress), std::sqrt(3.0) * 1000, 1e-9);
+  EXPECT_TRUE(render::coloured_by_field(4, render::ColorBy::Stress));
+  EXPECT_FALSE(render::coloured_by_field(0, render::ColorBy::Stress));
+  EXPECT_FALSE(render::coloured_by_field(1, render::ColorBy::Concentration));
+  render::Style s;
+  s.width = 640;
+  s.height = 200;
+  s.dx = 0.05;
+  s.color = render::ColorBy::Concentration;
+  render::Renderer r(s.width, s.height);
+  const auto view = render::frame_view(f);
+  const auto img = r.draw(f, view, s);
+  const double span = view.hi[0] - view.lo[0] + 0.2, scale = 470.0 / span;
+  auto px = [&](double x) {
+    return static_cast<int>(235 + (x - 0.5 * (view.lo[0] + view.hi[0])) * scale);
+  };
+  EXPECT_EQ(pixel(img, px(0.2), 100), (std::array<int, 3>{68, 1, 84}));    // c = 0: viridis 0
+  EXPECT_EQ(pixel(img, px(1.2), 100), (std::array<int, 3>{253, 231, 37})); // c = 1: viridis 1
+  EXPECT_EQ(pixel(img, px(2.2), 100), (std::array<int, 3>{95, 120, 60}));  // elastic: its phase
+  isph::FrameData old = f;
+  old.concentration.clear();
+  EXPECT_THROW(render::field_value(old, 0, render::ColorBy::Concentration), std::invalid_argument);
+}
+
+TEST(Renderer, ProfileLinesOverTheFrame) {
+  // Water 0.2 m deep over soil 0.1 m deep on [0, 1]: the surface line at y = 0.3, the bed's at 0.1.
+  isph::FrameData f;
+  const double dx = 0.02;
+  for (int i = 0; i < 50; ++i)
+    for (int j = 0; j < 15; ++j) {
+      f.x.push_back({(i + 0.5) * dx, (j + 0.5) * dx, 0});
+      f.phase.push_back(j < 5 ? 2 : 0);
+    }
+  f.v.assign(f.x.size(), {0, 0, 0});
+  f.p.assign(f.x.size(), 0);
+  render::RunDrawing d;
+  d.first = f;
+  d.dx = dx;
+  d.profiles = true;
+  render::Style s;
+  s.width = 640;
+  s.height = 400;
+  s.dx = dx;
+  render::Renderer r(s.width, s.height);
+  render::View view = render::frame_view(f);
+  render::apply_camera(view, "0,0:1,0.5");
+  const auto img = d.draw(r, f, view, s);
+  // The view plus 2 dx each side, 1.08 x 0.58 m, fills the 470 x 400 px plot area across.
+  const double scale = 470.0 / (1.0 + 4 * dx);
+  auto py = [&](double y) { return static_cast<int>(std::lround(200 - (y - 0.25) * scale)); };
+  const int x = 235;
+  auto near_colour = [&](int y0, std::array<int, 3> c) {
+    for (int y = y0 - 2; y <= y0 + 2; ++y)
+      if (pixel(img, x, y) == c) return true;
+    return false;
+  };
+  EXPECT_TRUE(near_colour(py(0.3), {235, 120, 20})); // free surface
+  EXPECT_TRUE(near_colour(py(0.1), {0, 0, 0}));      // bed
+}
+
+TEST(Renderer, CameraSpecifications) {
+  render::View v;
+  render::apply_camera(v, "1,2:3,4");
+  EXPECT_EQ(v.lo[0], 1);
+  EXPECT_EQ(v.hi[1], 4);
+  v.three_d = true;
+  render::apply_camera(v, "10,40,2");
+  EXPECT_EQ(v.azimuth_deg, 10);
+  EXPECT_EQ(v.elevation_deg, 40);
+  EXPECT_EQ(v.zoom, 2);
+  for (const char* bad : {"1,2:3", "a,b", "3,1:1,3", "1", "10,40,-1", "1,2:3,4"})
+    EXPECT_THROW(render::apply_camera(v, bad), std::invalid_argument) << bad; // 3D wants z
+}
+
+TEST(Renderer, StackedImagesKeepEachImage) {
+  render::Image a, b;
+  a.width = 100, a.height = 50, b.width = 80, b.height = 30;
+  a.rgb.assign(100 * 50 * 3, 10);
+  b.rgb.assign(80 * 30 * 3, 200);
+  const auto all = render::stack_images({a, b}, {"", ""});
+  EXPECT_EQ(all.width, 100);
+  EXPECT_EQ(all.height, 80);
+  EXPECT_EQ(pixel(all, 50, 10), (std::array<int, 3>{10, 10, 10}));
+  EXPECT_EQ(pixel(all, 40, 60), (std::array<int, 3>{200, 200, 200}));
+  EXPECT_EQ(pixel(all, 90, 60), (std::array<int, 3>{255, 255, 255}));
 }
 
 } // namespace

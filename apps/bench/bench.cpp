@@ -6,6 +6,7 @@
 /// of about 50k faces. Not a test: run by hand, figures go to docs/performance.md.
 #include "geom/mesh_seed.hpp"
 #include "isph/simulation.hpp"
+#include "renderer.hpp"
 #include "scene.hpp"
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -144,6 +145,37 @@ bodies:
              P.size() / seed, P.size() / (load + seed));
 }
 
+/// Rendering throughput at 1280 x 720: a block of n particles (half water, half soil, a wall
+/// floor), 3D (shaded spheres, perspective) or 2D (discs), drawn `frames` times.
+void bench_render(const std::string& name, std::size_t n, bool three_d, int frames) {
+  isph::FrameData f;
+  const double side = three_d ? std::cbrt(double(n)) : std::sqrt(double(n));
+  const int m = static_cast<int>(std::ceil(side));
+  const double dx = 1.0 / m;
+  for (int i = 0; i < m && f.x.size() < n; ++i)
+    for (int j = 0; j < m && f.x.size() < n; ++j)
+      for (int k = 0; k < (three_d ? m : 1) && f.x.size() < n; ++k) {
+        f.x.push_back({(i + 0.5) * dx, (j + 0.5) * dx, three_d ? (k + 0.5) * dx : 0.0});
+        const int up = three_d ? k : j;
+        f.phase.push_back(up == 0 ? 1 : (up < m / 2 ? 2 : 0));
+      }
+  f.v.assign(f.x.size(), {0.5, 0, 0});
+  f.p.assign(f.x.size(), 0.0);
+  render::Style style;
+  style.dx = dx;
+  style.color = render::ColorBy::Velocity;
+  render::Renderer r(style.width, style.height);
+  const auto view = render::frame_view(f);
+  r.draw(f, view, style); // the first frame compiles the shaders
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < frames; ++k)
+    r.draw(f, view, style);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print("| {} | {} | {} | {} | {}x{} | {:.1f} | {:.2f} |\n", name, omp_get_max_threads(),
+             three_d ? "3D spheres" : "2D discs", f.x.size(), style.width, style.height,
+             1e3 * s / frames, frames / s);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -153,7 +185,9 @@ int main(int argc, char** argv) {
   double sim_time = 0;
   std::string solver = "cg";
   std::vector<std::string> overrides;
-  cli.add_option("--case", cases, "Cases: 2d-20k, 2d-50k, 2d-400k, 3d-200k, seed-2m")
+  cli.add_option("--case", cases,
+                 "Cases: 2d-20k, 2d-50k, 2d-400k, 3d-200k, seed-2m, render-100k, render-1m, "
+                 "render-2d-100k")
       ->capture_default_str();
   cli.add_option("--steps", steps, "Steps per case")->capture_default_str();
   cli.add_option("--time", sim_time, "Simulated time per case instead of --steps [s]");
@@ -174,6 +208,19 @@ int main(int argc, char** argv) {
                    "of which mesh fill [s] | particles/s (seed) | particles/s (load + seed) |\n"
                    "|---|---|---|---|---|---|---|---|---|\n");
         bench_seeding();
+      } else if (c.rfind("render-", 0) == 0) {
+        fmt::print("\n| case | threads | drawn as | particles | image | ms/frame | frames/s |\n"
+                   "|---|---|---|---|---|---|---|\n");
+        if (c == "render-100k")
+          bench_render(c, 100000, true, 5);
+        else if (c == "render-1m")
+          bench_render(c, 1000000, true, 2);
+        else if (c == "render-2d-100k")
+          bench_render(c, 100000, false, 5);
+        else {
+          fmt::print(stderr, "isph-bench: unknown case '{}'\n", c);
+          return 2;
+        }
       } else if (c == "2d-20k")
         bench<2>(c, dam_break_scene(2, 20000, solver), steps, sim_time, overrides);
       else if (c == "2d-50k")

@@ -201,14 +201,9 @@ void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
 void write_final_states(const std::vector<Run>& runs, double dx, const fs::path& out) {
   const int w = 1280, h = 320;
   render::Renderer renderer(w, h);
-  render::Image all;
-  all.width = w;
   std::vector<const Run*> at;
   for (const auto& r : runs)
     if (r.dx == dx) at.push_back(&r);
-  all.height = h * static_cast<int>(at.size());
-  all.rgb.assign(static_cast<std::size_t>(all.width) * all.height * 3, 255);
-  const std::uint8_t black[3] = {0, 0, 0};
   // One frame for all: what is not wall in the designs' first and last frames, with a margin
   // (the walls' own extent would frame the raised end walls, not the flow).
   render::View view;
@@ -232,19 +227,21 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
     const double margin = 0.05 * (view.hi[a] - view.lo[a]) + 4 * dx;
     view.lo[a] -= margin, view.hi[a] += margin;
   }
-  for (std::size_t k = 0; k < at.size(); ++k) {
-    const fs::path h5 = at[k]->dir / "particles.h5";
+  std::vector<render::Image> images;
+  std::vector<std::string> labels;
+  for (const Run* r : at) {
+    const fs::path h5 = r->dir / "particles.h5";
     const auto times = isph::frame_times(h5);
-    const auto last = isph::read_frame(h5, static_cast<int>(times.size()) - 1);
+    const auto drawing = render::run_drawing(r->dir, 1); // the bed lines show the scour
     render::Style style;
     style.width = w;
     style.height = h;
     style.dx = dx;
-    const auto img = renderer.draw(last, view, style);
-    std::copy(img.rgb.begin(), img.rgb.end(),
-              all.rgb.begin() + static_cast<std::ptrdiff_t>(k * img.rgb.size()));
-    render::draw_text(all, 12, static_cast<int>(k) * h + h - 28, at[k]->design, 2, black);
+    images.push_back(drawing.draw(
+        renderer, isph::read_frame(h5, static_cast<int>(times.size()) - 1), view, style));
+    labels.push_back(r->design);
   }
+  const render::Image all = render::stack_images(images, labels);
   render::write_png(out / "final_states.png", all);
 }
 

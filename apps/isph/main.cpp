@@ -38,14 +38,23 @@ int main(int argc, char** argv) {
   mc->add_option("files", mesh_files, "Mesh files")->required();
 
   render::RenderOptions ren;
-  auto* v = cli.add_subcommand("render", "Render the frames of a run directory to PNG (and MP4)");
-  v->add_option("run_dir", ren.run_dir, "Run directory (holds particles.h5)")->required();
-  v->add_option("--out", ren.out, "Image directory (default renders/<run directory name>)");
-  v->add_option("--color", ren.color, "phase | velocity | pressure")->capture_default_str();
+  bool profiles_on = false, profiles_off = false;
+  auto* v = cli.add_subcommand(
+      "render", "Render the frames of a run directory to PNG (and MP4); several: a montage");
+  v->add_option("run_dirs", ren.run_dirs, "Run directories (hold particles.h5)")->required();
+  v->add_option("--out", ren.out,
+                "Image directory (default renders/<run directory name>, renders/montage)");
+  v->add_option("--color", ren.color, "phase | velocity | pressure | concentration | stress")
+      ->capture_default_str();
   v->add_option("--frames", ren.frames, "Frames A:B:STEP (B inclusive; default all)");
   v->add_option("--size", ren.size, "Image size WxH")->capture_default_str();
+  v->add_option("--camera", ren.camera,
+                "Region lo_x,lo_y:hi_x,hi_y (3D: with z), or 3D azimuth,elevation[,zoom] [deg]");
   v->add_flag("--movie", ren.movie, "Also make movie.mp4 with ffmpeg");
   v->add_flag("!--walls", ren.walls, "Hide wall particles (--no-walls)");
+  v->add_flag("--profiles", profiles_on, "Draw the free surface and bed lines (2D)");
+  v->add_flag("--no-profiles", profiles_off,
+              "Do not draw them (default: drawn when the run wrote profiles/)");
 
   comparison::CompareOptions cmp;
   auto* c = cli.add_subcommand(
@@ -71,7 +80,10 @@ int main(int argc, char** argv) {
   if (*r) return app::run(run);
   if (*s) return app::seed(sd);
   if (*mc) return app::mesh_check(mesh_files);
-  if (*v) return render::render_run(ren);
+  if (*v) {
+    if (profiles_on || profiles_off) ren.profiles = profiles_on ? 1 : 0;
+    return render::render_run(ren);
+  }
   if (*c) return comparison::compare_designs(cmp);
   return app::InputError;
 }

@@ -3,7 +3,7 @@
 #include "isph/profiles.hpp"
 #include "isph/simulation.hpp"
 #include "metrics.hpp"
-#include "renderer.hpp"
+#include "render_run.hpp"
 #include "scene.hpp"
 #include <algorithm>
 #include <chrono>
@@ -63,27 +63,49 @@ private:
 
 /// The particles as a frame for the renderer (what FrameWriter writes).
 template <int D>
-isph::FrameData to_frame(const isph::Particles<D>& P, double time) {
+isph::FrameData to_frame(const isph::Particles<D>& P, double time,
+                         const std::vector<double>& concentration) {
   isph::FrameData f;
   f.time = time;
-  f.x.assign(P.size(), {0, 0, 0});
-  f.v.assign(P.size(), {0, 0, 0});
+  const std::size_t n = P.size();
+  f.x.assign(n, {0, 0, 0});
+  f.v.assign(n, {0, 0, 0});
+  f.stress.assign(n, {0, 0, 0, 0, 0, 0});
   f.p = P.p;
-  f.phase.resize(P.size());
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  f.id = P.id;
+  f.body = P.body;
+  f.concentration = concentration;
+  f.phase.resize(n);
+  constexpr int row[6] = {0, 1, 2, 0, 1, 0}, col[6] = {0, 1, 2, 1, 2, 2};
+  for (std::size_t i = 0; i < n; ++i) {
     for (int a = 0; a < D; ++a) {
       f.x[i][a] = P.x[i][a];
       f.v[i][a] = P.v[i][a];
     }
+    if (i < P.stress.size())
+      for (int k = 0; k < 6; ++k)
+        if (row[k] < D && col[k] < D) f.stress[i][k] = P.stress[i](row[k], col[k]);
     f.phase[i] = static_cast<int>(P.phase[i]);
   }
   return f;
 }
 
+/// The structures' meshes where they stand at t = 0 (a box body as its box), for the renderer.
+std::vector<render::BodyMesh> structure_meshes(const scene::Scene& sc) {
+  std::vector<render::BodyMesh> out;
+  for (std::size_t k = 0; k < sc.bodies.size(); ++k) {
+    const auto& b = sc.bodies[k];
+    if (b.kind != scene::Body::Kind::Structure) continue;
+    out.push_back({static_cast<int>(k), b.mesh ? *b.mesh : geom::box_mesh(b.box)});
+  }
+  return out;
+}
+
 /// Renders each output frame while the run goes, when the scene has a `render:` block.
 class LiveRender {
 public:
-  LiveRender(const scene::RenderBlock& b, const fs::path& out, double dx) : block_(b) {
+  LiveRender(const scene::Scene& sc, const fs::path& out, double dx) : block_(sc.render) {
+    const auto& b = sc.render;
     if (!b.enabled) return;
     dir_ = b.dir.empty() ? fs::path("renders") / fs::absolute(out).filename() : b.dir;
     fs::create_directories(dir_);
@@ -93,14 +115,25 @@ public:
     style_.dx = dx;
     style_.value_min = b.range[0];
     style_.value_max = b.range[1];
+    drawing_.meshes = structure_meshes(sc);
+    drawing_.dx = dx;
+    drawing_.profiles = sc.profiles.enabled;
     renderer_ = std::make_unique<render::Renderer>(b.width, b.height);
   }
   template <int D>
-  void frame(const isph::Particles<D>& P, double time, int k) {
+  void frame(const isph::Simulation<D>& sim, int k) {
     if (!renderer_) return;
-    const auto f = to_frame(P, time);
-    if (k == 0) view_ = render::frame_view(f);
-    render::write_png(dir_ / fmt::format("frame_{:05d}.png", k), renderer_->draw(f, view_, style_));
+    const auto f = to_frame(sim.particles(), sim.time(), sim.soil_concentration());
+    if (k == 0) {
+      drawing_.first = f;
+      view_ = render::frame_view(f);
+      if (block_.region_given) view_.lo = block_.lo, view_.hi = block_.hi;
+      view_.azimuth_deg = block_.azimuth;
+      view_.elevation_deg = block_.elevation;
+      view_.zoom = block_.zoom;
+    }
+    render::write_png(dir_ / fmt::format("frame_{:05d}.png", k),
+                      drawing_.draw(*renderer_, f, view_, style_));
   }
   const fs::path& dir() const { return dir_; }
 
@@ -109,6 +142,7 @@ private:
   fs::path dir_;
   render::Style style_;
   render::View view_;
+  render::RunDrawing drawing_;
   std::unique_ptr<render::Renderer> renderer_;
 };
 
@@ -196,11 +230,12 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
     f << "# scene as run (overrides applied), from " << sc.file.string() << "\n"
       << sc.resolved_yaml;
   }
+  render::write_structure_meshes(out, structure_meshes(sc));
   isph::FrameWriter frames(out);
   isph::DiagnosticsLog diag(out / "diagnostics.csv");
-  frames.write(sim.particles(), 0.0);
-  LiveRender live(sc.render, out, cfg.dx);
-  live.frame(sim.particles(), 0.0, 0);
+  frames.write(sim.particles(), 0.0, sim.soil_concentration());
+  LiveRender live(sc, out, cfg.dx);
+  live.frame(sim, 0);
   ProfileLog profiles(sc.profiles, out, sim);
   MetricsLog<D> metrics(sc, out, sim);
   if (!quiet)
@@ -218,8 +253,8 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
       s = sim.step(next - sim.time());
       diag.row(s);
       if (sim.time() >= next * (1 - 1e-12)) {
-        frames.write(sim.particles(), sim.time());
-        live.frame(sim.particles(), sim.time(), frames.frames() - 1);
+        frames.write(sim.particles(), sim.time(), sim.soil_concentration());
+        live.frame(sim, frames.frames() - 1);
         profiles.frame(sim.particles(), sim.time());
         metrics.frame(sim.time());
         diag.flush();

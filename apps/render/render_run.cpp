@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
+#include <limits>
 #include <yaml-cpp/yaml.h>
 
 namespace render {
@@ -76,63 +77,141 @@ double run_dx(const fs::path& run_dir, const isph::FrameData& first) {
   return std::pow(volume / std::max<std::size_t>(first.x.size(), 1), 1.0 / dims);
 }
 
+RunDrawing run_drawing(const fs::path& run_dir, int profiles) {
+  RunDrawing d;
+  d.first = isph::read_frame(run_dir / "particles.h5", 0);
+  d.meshes = read_structure_meshes(run_dir);
+  d.dx = run_dx(run_dir, d.first);
+  d.profiles = profiles < 0 ? fs::is_directory(run_dir / "profiles") : profiles == 1;
+  return d;
+}
+
+Image RunDrawing::draw(Renderer& r, const isph::FrameData& f, const View& view,
+                       const Style& style) const {
+  std::vector<PosedMesh> posed;
+  for (const auto& m : meshes)
+    posed.push_back({m.body, &m.mesh, body_pose(first, f, m.body, !view.three_d)});
+  if (!profiles || view.three_d) return r.draw(f, view, style, posed);
+  // Bins of 2 dx: at dx a moving column leaves bins with a particle missing, and notches.
+  ProfileOverlay lines;
+  const double lo = view.lo[0], hi = view.hi[0];
+  lines.surface_and_bed = isph::height_profile(f, lo, hi, 2 * dx, dx);
+  lines.initial = isph::height_profile(first, lo, hi, 2 * dx, dx);
+  auto& now = lines.surface_and_bed;
+  for (std::size_t b = 0; b < now.surface.size(); ++b) // the surface of water, not of a dry bed
+    if (now.water[b] == 0) now.surface[b] = std::numeric_limits<double>::quiet_NaN();
+  lines.initial.surface.clear();
+  return r.draw(f, view, style, posed, &lines);
+}
+
+namespace {
+
+/// The largest field value over the selected frames of the runs (the top of the colour bar).
+double field_maximum(const std::vector<fs::path>& h5s, const std::vector<std::vector<int>>& frames,
+                     ColorBy color) {
+  double hi = 0.0;
+  for (std::size_t r = 0; r < h5s.size(); ++r)
+    for (int k : frames[r]) {
+      const auto f = isph::read_frame(h5s[r], k);
+      for (std::size_t i = 0; i < f.x.size(); ++i)
+        if (coloured_by_field(f.phase[i], color)) hi = std::max(hi, field_value(f, i, color));
+    }
+  return hi > 0 ? hi : 1.0;
+}
+
+/// The frame of `times` nearest to t.
+int nearest_frame(const std::vector<double>& times, double t) {
+  int best = 0;
+  for (int k = 1; k < static_cast<int>(times.size()); ++k)
+    if (std::abs(times[k] - t) < std::abs(times[best] - t)) best = k;
+  return best;
+}
+
+int make_movie(const fs::path& out) {
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
+    fmt::print(stderr, "isph render: --movie needs ffmpeg (apt-get install ffmpeg); the PNG "
+                       "frames are written\n");
+    return 1;
+  }
+  const auto cmd =
+      fmt::format("ffmpeg -loglevel error -y -framerate 20 -pattern_type glob -i '{}/*_*.png' -c:v "
+                  "libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '{}/movie.mp4'",
+                  out.string(), out.string());
+  if (std::system(cmd.c_str()) != 0) {
+    fmt::print(stderr, "isph render: ffmpeg failed making {}/movie.mp4\n", out.string());
+    return 1;
+  }
+  fmt::print(stderr, "isph render: movie -> {}/movie.mp4\n", out.string());
+  return 0;
+}
+
+} // namespace
+
 int render_run(const RenderOptions& opt) {
   Style style;
-  std::vector<int> selected;
-  std::vector<double> times;
-  const fs::path h5 = opt.run_dir / "particles.h5";
+  std::vector<fs::path> h5s;
+  std::vector<std::vector<double>> times;
+  std::vector<std::vector<int>> selected;
+  std::vector<RunDrawing> runs;
+  View view;
   try {
+    if (opt.run_dirs.empty()) throw std::invalid_argument("give a run directory");
     style.color = parse_color(opt.color);
     std::tie(style.width, style.height) = parse_size(opt.size);
-    times = isph::frame_times(h5);
-    selected = select_frames(opt.frames, static_cast<int>(times.size()));
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "isph render: {}\n", e.what());
-    return 2;
-  } catch (const std::runtime_error& e) {
+    for (const auto& dir : opt.run_dirs) {
+      h5s.push_back(dir / "particles.h5");
+      times.push_back(isph::frame_times(h5s.back()));
+    }
+    selected.push_back(select_frames(opt.frames, static_cast<int>(times[0].size())));
+    for (std::size_t r = 1; r < h5s.size(); ++r) {
+      selected.emplace_back();
+      for (int k : selected[0])
+        selected[r].push_back(nearest_frame(times[r], times[0][k]));
+    }
+    for (const auto& dir : opt.run_dirs)
+      runs.push_back(run_drawing(dir, opt.profiles));
+    view = frame_view(runs[0].first);
+    for (std::size_t r = 1; r < runs.size(); ++r) {
+      const View v = frame_view(runs[r].first);
+      for (int a = 0; a < 3; ++a) {
+        view.lo[a] = std::min(view.lo[a], v.lo[a]);
+        view.hi[a] = std::max(view.hi[a], v.hi[a]);
+      }
+    }
+    if (!opt.camera.empty()) apply_camera(view, opt.camera);
+    if (style.color == ColorBy::Concentration)
+      style.value_max = 1.0;
+    else if (style.color != ColorBy::Phase)
+      style.value_max = field_maximum(h5s, selected, style.color);
+  } catch (const std::exception& e) { // bad options, or not a run directory
     fmt::print(stderr, "isph render: {}\n", e.what());
     return 2;
   }
   try {
-    const fs::path out =
-        opt.out.empty() ? fs::path("renders") / fs::absolute(opt.run_dir).filename() : opt.out;
+    const bool montage = runs.size() > 1;
+    const fs::path out = !opt.out.empty() ? opt.out
+                         : montage        ? fs::path("renders") / "montage"
+                                   : fs::path("renders") / fs::absolute(opt.run_dirs[0]).filename();
     fs::create_directories(out);
-    const auto first = isph::read_frame(h5, 0);
-    const View view = frame_view(first);
-    style.dx = run_dx(opt.run_dir, first);
     style.walls = opt.walls;
-    if (style.color != ColorBy::Phase) { // one colour range for the whole sequence
-      double hi = 0.0;
-      for (int k : selected) {
-        const auto f = isph::read_frame(h5, k);
-        for (std::size_t i = 0; i < f.x.size(); ++i)
-          if (f.phase[i] == 0 || f.phase[i] == 2 || f.phase[i] == 4)
-            hi = std::max(hi, field_value(f, i, style.color));
-      }
-      style.value_max = hi > 0 ? hi : 1.0;
-    }
     Renderer r(style.width, style.height);
-    for (int k : selected) {
-      const auto f = isph::read_frame(h5, k);
-      write_png(out / fmt::format("frame_{:05d}.png", k), r.draw(f, view, style));
-    }
-    fmt::print(stderr, "isph render: {} frames -> {}\n", selected.size(), out.string());
-    if (opt.movie) {
-      if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) {
-        fmt::print(stderr, "isph render: --movie needs ffmpeg (apt-get install ffmpeg); the PNG "
-                           "frames are written\n");
-        return 1;
+    for (std::size_t s = 0; s < selected[0].size(); ++s) {
+      std::vector<Image> images;
+      std::vector<std::string> labels;
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        style.dx = runs[k].dx;
+        images.push_back(runs[k].draw(r, isph::read_frame(h5s[k], selected[k][s]), view, style));
+        labels.push_back(fs::absolute(opt.run_dirs[k]).filename().string());
       }
-      const auto cmd = fmt::format(
-          "ffmpeg -loglevel error -y -framerate 20 -pattern_type glob -i '{}/frame_*.png' -c:v "
-          "libx264 -pix_fmt yuv420p -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' '{}/movie.mp4'",
-          out.string(), out.string());
-      if (std::system(cmd.c_str()) != 0) {
-        fmt::print(stderr, "isph render: ffmpeg failed making {}/movie.mp4\n", out.string());
-        return 1;
-      }
-      fmt::print(stderr, "isph render: movie -> {}/movie.mp4\n", out.string());
+      const int frame = selected[0][s];
+      if (montage)
+        write_png(out / fmt::format("montage_{:05d}.png", frame), stack_images(images, labels));
+      else
+        write_png(out / fmt::format("frame_{:05d}.png", frame), images[0]);
     }
+    fmt::print(stderr, "isph render: {} {} -> {}\n", selected[0].size(),
+               montage ? "montages" : "frames", out.string());
+    if (opt.movie) return make_movie(out);
   } catch (const std::exception& e) {
     fmt::print(stderr, "isph render: {}\n", e.what());
     return 1;

@@ -1,5 +1,6 @@
 #define GL_GLEXT_PROTOTYPES
 #include "renderer.hpp"
+#include <Eigen/Geometry>
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
@@ -17,6 +18,8 @@ namespace {
 using RGB = std::array<std::uint8_t, 3>;
 
 const RGB ink{20, 20, 20};
+/// The profile lines: orange shows on the water's blue and on the colour maps' dark end.
+const RGB surface_line{235, 120, 20}, bed_line{0, 0, 0};
 
 /// Colours of the phases, in isph::Phase order: water, wall, soil, structure, elastic soil.
 constexpr int phase_count = 5;
@@ -88,10 +91,43 @@ ColorBy parse_color(const std::string& word) {
   if (word == "phase") return ColorBy::Phase;
   if (word == "velocity") return ColorBy::Velocity;
   if (word == "pressure") return ColorBy::Pressure;
+  if (word == "concentration") return ColorBy::Concentration;
+  if (word == "stress") return ColorBy::Stress;
   throw std::invalid_argument(fmt::format(
-      "colour '{}' is not available: choose phase, velocity or pressure (concentration and "
-      "stress come with the soil models)",
+      "colour '{}' is not available: choose phase, velocity, pressure, concentration or stress",
       word));
+}
+
+bool coloured_by_field(int phase, ColorBy c) {
+  const auto ph = static_cast<isph::Phase>(phase);
+  switch (c) {
+  case ColorBy::Velocity:
+  case ColorBy::Pressure:
+    return isph::is_fluid(ph);
+  case ColorBy::Concentration:
+    return ph == isph::Phase::Water || ph == isph::Phase::Soil;
+  case ColorBy::Stress:
+    return ph == isph::Phase::Solid;
+  case ColorBy::Phase:
+    break;
+  }
+  return false;
+}
+
+const char* field_title(ColorBy c) {
+  switch (c) {
+  case ColorBy::Velocity:
+    return "speed [m/s]";
+  case ColorBy::Pressure:
+    return "pressure [Pa]";
+  case ColorBy::Concentration:
+    return "soil fraction";
+  case ColorBy::Stress:
+    return "von Mises [Pa]";
+  case ColorBy::Phase:
+    break;
+  }
+  return "";
 }
 
 View frame_view(const isph::FrameData& f) {
@@ -108,12 +144,72 @@ View frame_view(const isph::FrameData& f) {
   return v;
 }
 
+void apply_camera(View& v, const std::string& spec) {
+  const auto numbers = [&](const std::string& part) {
+    std::vector<double> out;
+    std::size_t at = 0;
+    while (at <= part.size()) {
+      const auto comma = std::min(part.find(',', at), part.size());
+      const std::string word = part.substr(at, comma - at);
+      std::size_t used = 0;
+      double x = 0.0;
+      try {
+        x = std::stod(word, &used);
+      } catch (const std::logic_error&) {
+        used = std::string::npos;
+      }
+      if (used != word.size() || !std::isfinite(x))
+        throw std::invalid_argument(fmt::format("camera '{}': '{}' is not a number", spec, word));
+      out.push_back(x);
+      at = comma + 1;
+    }
+    return out;
+  };
+  const auto colon = spec.find(':');
+  if (colon != std::string::npos) {
+    const auto lo = numbers(spec.substr(0, colon)), hi = numbers(spec.substr(colon + 1));
+    const std::size_t dims = v.three_d ? 3 : 2;
+    if (lo.size() != hi.size() || (lo.size() != 2 && lo.size() != 3) || lo.size() < dims)
+      throw std::invalid_argument(
+          fmt::format("camera '{}': a region is lo:hi with {} numbers each (x,y{}:x,y{})", spec,
+                      dims, dims == 3 ? ",z" : "", dims == 3 ? ",z" : ""));
+    for (std::size_t a = 0; a < lo.size(); ++a) {
+      if (!(hi[a] > lo[a]))
+        throw std::invalid_argument(fmt::format("camera '{}': hi must exceed lo", spec));
+      v.lo[a] = lo[a];
+      v.hi[a] = hi[a];
+    }
+    return;
+  }
+  const auto turn = numbers(spec);
+  if (turn.size() < 2 || turn.size() > 3 || (turn.size() == 3 && !(turn[2] > 0)))
+    throw std::invalid_argument(
+        fmt::format("camera '{}': give azimuth,elevation[,zoom] in degrees (zoom > 0), or a region "
+                    "lo_x,lo_y:hi_x,hi_y",
+                    spec));
+  v.azimuth_deg = turn[0];
+  v.elevation_deg = turn[1];
+  if (turn.size() == 3) v.zoom = turn[2];
+}
+
 double field_value(const isph::FrameData& f, std::size_t i, ColorBy c) {
   switch (c) {
   case ColorBy::Velocity:
     return std::sqrt(f.v[i][0] * f.v[i][0] + f.v[i][1] * f.v[i][1] + f.v[i][2] * f.v[i][2]);
   case ColorBy::Pressure:
     return f.p[i];
+  case ColorBy::Concentration:
+    if (f.concentration.size() != f.x.size())
+      throw std::invalid_argument("the run has no concentration field (written before it was)");
+    return f.concentration[i];
+  case ColorBy::Stress: {
+    if (f.stress.size() != f.x.size())
+      throw std::invalid_argument("the run has no stress field (written before it was)");
+    const auto& s = f.stress[i]; // xx, yy, zz, xy, yz, xz
+    const double d = (s[0] - s[1]) * (s[0] - s[1]) + (s[1] - s[2]) * (s[1] - s[2]) +
+                     (s[2] - s[0]) * (s[2] - s[0]);
+    return std::sqrt(0.5 * d + 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+  }
   case ColorBy::Phase:
     break;
   }
@@ -159,7 +255,31 @@ std::string Renderer::gl_renderer() const {
   return s ? s : "";
 }
 
-Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& style) {
+namespace {
+
+/// Polylines of a height profile: the runs of bins where it is defined, as (x, height).
+void draw_profile_line(const isph::HeightProfile& h, const std::vector<double>& height,
+                       const RGB& colour, float width, double z) {
+  glLineWidth(width);
+  glColor3ub(colour[0], colour[1], colour[2]);
+  bool open = false;
+  for (std::size_t b = 0; b < height.size(); ++b) {
+    if (std::isnan(height[b])) {
+      if (open) glEnd();
+      open = false;
+      continue;
+    }
+    if (!open) glBegin(GL_LINE_STRIP);
+    open = true;
+    glVertex3d(h.x(b), height[b], z);
+  }
+  if (open) glEnd();
+}
+
+} // namespace
+
+Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& style,
+                     const std::vector<PosedMesh>& meshes, const ProfileOverlay* profiles) {
   auto& I = *impl_;
   if (style.width != I.width || style.height != I.height)
     throw std::runtime_error("renderer: style size differs from the context's");
@@ -186,6 +306,8 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   double point_scale;
+  // 3D: the unit vector from the scene towards the viewer, for the meshes' shading.
+  Eigen::Vector3d to_viewer = Eigen::Vector3d::UnitZ();
   if (!view.three_d) {
     // Orthographic, the box fitted to the plot area at equal scale on both axes.
     const double half_w = 0.5 * std::max(sx, sy * aspect), half_h = half_w / aspect;
@@ -194,24 +316,36 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     // Discs of 1.5 dx: a square lattice of them leaves no gap (needs > sqrt 2).
     point_scale = std::max(2.0, style.dx * plot_w / (2 * half_w) * 1.5);
   } else {
-    // Perspective from the front-right, above; y up in the image is the scene's z.
+    // Perspective from the azimuth and elevation; y up in the image is the scene's z.
     const double radius = 0.5 * std::sqrt(sx * sx + sy * sy + sz * sz);
-    const double fov = 35.0 * M_PI / 180.0, dist = radius / std::sin(0.5 * fov);
+    const double fov = 35.0 * M_PI / 180.0, dist = radius / std::sin(0.5 * fov) / view.zoom;
     const double near = std::max(1e-3, dist - 2 * radius), far = dist + 2 * radius;
     const double t = near * std::tan(0.5 * fov);
     glMatrixMode(GL_PROJECTION);
     glFrustum(-t * aspect, t * aspect, -t, t, near, far);
     glMatrixMode(GL_MODELVIEW);
     glTranslated(0, 0, -dist);
-    glRotated(-65, 1, 0, 0); // z up
-    glRotated(-30, 0, 0, 1);
+    glRotated(view.elevation_deg - 90.0, 1, 0, 0); // z up
+    glRotated(view.azimuth_deg, 0, 0, 1);
     glTranslated(-cx, -cy, -cz);
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd((view.elevation_deg - 90.0) * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
+         Eigen::AngleAxisd(view.azimuth_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))
+            .toRotationMatrix();
+    to_viewer = turn.transpose() * Eigen::Vector3d::UnitZ();
     point_scale = style.dx * plot_h / (2 * t / near) * 1.1;
   }
   glUniform1f(glGetUniformLocation(I.program, "point_scale"), static_cast<float>(point_scale));
   glUniform1i(glGetUniformLocation(I.program, "perspective"), view.three_d ? 1 : 0);
   glUniform1i(glGetUniformLocation(I.program, "shade"), view.three_d ? 1 : 0);
 
+  std::vector<char> meshed;
+  for (const auto& m : meshes)
+    if (m.body >= 0) {
+      if (meshed.size() <= std::size_t(m.body)) meshed.resize(m.body + 1, 0);
+      meshed[m.body] = 1;
+    }
+  const int structure = static_cast<int>(isph::Phase::Structure);
   std::vector<float> xyz;
   std::vector<std::uint8_t> rgb;
   xyz.reserve(3 * f.x.size());
@@ -220,8 +354,10 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   for (std::size_t i = 0; i < f.x.size(); ++i) {
     const int ph = std::clamp(f.phase[i], 0, phase_count - 1);
     if (ph == 1 && !style.walls) continue;
+    if (ph == structure && i < f.body.size() && f.body[i] < meshed.size() && meshed[f.body[i]])
+      continue;
     RGB c = phase_colours[ph];
-    if (style.color != ColorBy::Phase && (ph == 0 || ph == 2 || ph == 4))
+    if (coloured_by_field(ph, style.color))
       c = colormap(range > 0 ? (field_value(f, i, style.color) - style.value_min) / range : 0.0);
     for (int a = 0; a < 3; ++a) {
       xyz.push_back(static_cast<float>(f.x[i][a]));
@@ -237,6 +373,39 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(xyz.size() / 3));
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
+
+  // Structures: triangles at their pose; in 2D flat, in front of the particles, in 3D lit from
+  // the viewer.
+  glUseProgram(0);
+  glBegin(GL_TRIANGLES);
+  for (const auto& m : meshes) {
+    if (!m.mesh) continue;
+    for (const auto& face : m.mesh->faces) {
+      Eigen::Vector3d q[3];
+      for (int k = 0; k < 3; ++k) {
+        const auto& v = m.mesh->vertices[face[k]];
+        q[k] = m.pose.R * Eigen::Vector3d(v[0], v[1], v[2]) + m.pose.t;
+      }
+      double light = 1.0;
+      if (view.three_d) {
+        const Eigen::Vector3d n = (q[1] - q[0]).cross(q[2] - q[0]);
+        light = n.norm() > 0 ? 0.35 + 0.65 * std::abs(n.normalized().dot(to_viewer)) : 0.35;
+      }
+      const RGB& c = phase_colours[structure];
+      glColor3d(c[0] / 255.0 * light, c[1] / 255.0 * light, c[2] / 255.0 * light);
+      for (int k = 0; k < 3; ++k)
+        glVertex3d(q[k][0], q[k][1], view.three_d ? q[k][2] : 0.5);
+    }
+  }
+  glEnd();
+  if (profiles && !view.three_d) {
+    // The initial bed behind the current lines where they coincide.
+    draw_profile_line(profiles->initial, profiles->initial.bed, {120, 120, 120}, 1.5f, 0.7);
+    draw_profile_line(profiles->surface_and_bed, profiles->surface_and_bed.surface, surface_line,
+                      2.0f, 0.8);
+    draw_profile_line(profiles->surface_and_bed, profiles->surface_and_bed.bed, bed_line, 2.0f,
+                      0.8);
+  }
   glFinish();
 
   Image img;
@@ -258,8 +427,15 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
       draw_text(img, lx + 26, 42 + 30 * k, phase_names[k], 2, ink.data());
     }
   } else {
-    const char* title = style.color == ColorBy::Velocity ? "speed [m/s]" : "pressure [Pa]";
-    draw_text(img, lx, 20, title, 2, ink.data());
+    // The title on two rows where one does not fit the legend's band.
+    const std::string title = field_title(style.color);
+    const auto cut = title.rfind(' ');
+    if (text_width(title, 2) > legend_w - 20 && cut != std::string::npos) {
+      draw_text(img, lx, 4, title.substr(0, cut), 2, ink.data());
+      draw_text(img, lx, 24, title.substr(cut + 1), 2, ink.data());
+    } else {
+      draw_text(img, lx, 20, title, 2, ink.data());
+    }
     const int top = 50, bar_h = I.height - 100, bar_w = 24;
     for (int r = 0; r < bar_h; ++r)
       img.fill_rect(lx, top + r, bar_w, 1, colormap(1.0 - double(r) / (bar_h - 1)).data());
@@ -298,6 +474,25 @@ void write_png(const std::filesystem::path& file, const Image& img) {
     throw std::runtime_error(fmt::format("{}: cannot be written", file.string()));
   }
   std::filesystem::rename(tmp, file);
+}
+
+Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels) {
+  Image all;
+  for (const auto& im : images) {
+    all.width = std::max(all.width, im.width);
+    all.height += im.height;
+  }
+  all.rgb.assign(std::size_t(all.width) * all.height * 3, 255);
+  int top = 0;
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const Image& im = images[k];
+    for (int r = 0; r < im.height; ++r)
+      std::copy_n(im.rgb.begin() + 3 * std::size_t(r) * im.width, 3 * im.width,
+                  all.rgb.begin() + 3 * (std::size_t(top + r) * all.width));
+    if (k < labels.size()) draw_text(all, 12, top + im.height - 28, labels[k], 2, ink.data());
+    top += im.height;
+  }
+  return all;
 }
 
 } // namespace render

@@ -3,6 +3,8 @@
 /// Off-screen OSMesa renderer of particle frames: no X server, no DISPLAY.
 #include "font.hpp"
 #include "isph/frame_reader.hpp"
+#include "isph/profiles.hpp"
+#include "structures.hpp"
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -10,19 +12,48 @@
 
 namespace render {
 
-/// What colours the fluid: its phase, its speed |v| [m/s] or its pressure [Pa].
-enum class ColorBy { Phase, Velocity, Pressure };
+/// What colours the particles: their phase; or, over the phases it applies to, the speed |v|
+/// [m/s] and the pressure [Pa] (water and soil), the soil concentration c (water and soil) or the
+/// von Mises stress [Pa] (elastic soil); the other phases keep their phase colours.
+enum class ColorBy { Phase, Velocity, Pressure, Concentration, Stress };
 
-/// "phase" | "velocity" | "pressure"; throws std::invalid_argument naming the choices otherwise.
+/// "phase" | "velocity" | "pressure" | "concentration" | "stress"; throws std::invalid_argument
+/// naming the choices otherwise.
 ColorBy parse_color(const std::string& word);
 
-/// The region a camera frames: the bounding box of the first frame (so that every frame of a run
-/// is framed alike); 2D when every z is 0 (orthographic), else 3D (perspective).
+/// Whether a particle of phase `phase` (isph::Phase number) is coloured by the field of `c`.
+bool coloured_by_field(int phase, ColorBy c);
+
+/// The region a camera frames (the bounding box of the first frame by default, so that every
+/// frame of a run is framed alike); 2D when every z is 0 (orthographic, y up), else 3D
+/// (perspective, z up, seen from the azimuth and elevation, the box's bounding sphere filling the
+/// view at zoom 1).
 struct View {
   bool three_d = false;
   std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};
+  double azimuth_deg = -30.0;  ///< 3D: about z, from the -y side (0: looking along +y)
+  double elevation_deg = 25.0; ///< 3D: above the horizontal
+  double zoom = 1.0;           ///< 3D: > 1 closer
 };
 View frame_view(const isph::FrameData& f);
+
+/// A camera given as text: "lo_x,lo_y:hi_x,hi_y" (2D, or with z: a 3D box) frames that region;
+/// "azimuth,elevation[,zoom]" (degrees) turns the 3D camera. Applied to `v`; throws
+/// std::invalid_argument saying what is expected otherwise.
+void apply_camera(View& v, const std::string& spec);
+
+/// A structure's mesh where it stands in the frame drawn.
+struct PosedMesh {
+  int body = 0; ///< the scene body (its particles are not drawn)
+  const geom::TriangleMesh* mesh = nullptr;
+  Pose pose;
+};
+
+/// Lines drawn over a 2D image: the free surface and the bed of the frame, and the bed at t = 0
+/// (isph::height_profile()); empty profiles are not drawn.
+struct ProfileOverlay {
+  isph::HeightProfile surface_and_bed, initial;
+};
 
 struct Style {
   int width = 1280, height = 720;
@@ -32,7 +63,11 @@ struct Style {
   bool walls = true;                   ///< draw wall particles (grey)
 };
 
-/// The field value a particle is coloured by (speed or pressure); 0 for phase colouring.
+/// The units of the colour bar of `c`, e.g. "speed [m/s]".
+const char* field_title(ColorBy c);
+
+/// The field value a particle is coloured by; 0 for phase colouring. Throws
+/// std::invalid_argument when the frame lacks the field (runs written before it existed).
 double field_value(const isph::FrameData& f, std::size_t i, ColorBy c);
 
 class Renderer {
@@ -48,8 +83,11 @@ public:
   std::string gl_renderer() const;
 
   /// Draws one frame: particles as sprites (shaded spheres in 3D, flat discs in 2D) coloured per
-  /// `style`, the simulated time and a legend (colour bar with values and units, or phases).
-  Image draw(const isph::FrameData& f, const View& view, const Style& style);
+  /// `style`, the structures from their meshes where given (their particles then hidden: in 2D
+  /// the mesh seen along z, which is the section of the prisms 2D scenes use), the profile lines
+  /// (2D), the simulated time and a legend (colour bar with values and units, or phases).
+  Image draw(const isph::FrameData& f, const View& view, const Style& style,
+             const std::vector<PosedMesh>& meshes = {}, const ProfileOverlay* profiles = nullptr);
 
 private:
   struct Impl;
@@ -59,5 +97,8 @@ private:
 /// Writes `img` as an 8-bit RGB PNG (libpng, no time chunk: the same image gives the same bytes).
 /// Throws std::runtime_error naming the file when it cannot be written.
 void write_png(const std::filesystem::path& file, const Image& img);
+
+/// The images one above the other, each labelled at its bottom left, on the widest one's width.
+Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels);
 
 } // namespace render

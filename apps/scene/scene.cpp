@@ -450,10 +450,13 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (const auto t = root["render"]) {
     const std::string p = "render";
     auto& R = s.render;
-    r.keys(t, p, {"enabled", "color", "width", "height", "range", "dir"});
+    r.keys(t, p, {"enabled", "color", "width", "height", "range", "dir", "camera"});
     R.enabled = true;
     r.boolean(t, p, "enabled", R.enabled);
-    if (t["color"]) R.color = r.word(t["color"], "render.color", {"phase", "velocity", "pressure"});
+    if (t["color"])
+      R.color = r.word(t["color"], "render.color",
+                       {"phase", "velocity", "pressure", "concentration", "stress"});
+    if (R.color == "concentration") R.range = {0.0, 1.0};
     r.integer(t, p, "width", R.width);
     r.integer(t, p, "height", R.height);
     if (R.width < 64 || R.width > 8192) r.fail(t["width"], "render.width", "must lie in 64..8192");
@@ -463,10 +466,30 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       const auto v = r.vec(t["range"], "render.range", 2);
       R.range = {v[0], v[1]};
       if (!(v[1] > v[0])) r.fail(t["range"], "render.range", "needs [low, high] with high > low");
-    } else if (R.color != "phase" && R.enabled) {
+    } else if (R.color != "phase" && R.color != "concentration" && R.enabled) {
       r.fail(t, "render.range",
-             "needed with velocity or pressure colouring (the colour bar "
+             "needed with velocity, pressure or stress colouring (the colour bar "
              "of a running simulation cannot be fitted in advance)");
+    }
+    if (const auto cam = t["camera"]) {
+      const std::string q = "render.camera";
+      r.keys(cam, q, {"lo", "hi", "azimuth", "elevation", "zoom"});
+      if (cam["lo"] || cam["hi"]) {
+        const int dims = cam["lo"] && cam["lo"].IsSequence() && cam["lo"].size() == 3 ? 3 : 2;
+        if (!cam["lo"] || !cam["hi"]) r.fail(cam, q, "a region needs both lo and hi");
+        const auto lo = r.vec(cam["lo"], q + ".lo", dims);
+        const auto hi = r.vec(cam["hi"], q + ".hi", dims);
+        for (int a = 0; a < dims; ++a) {
+          if (!(hi[a] > lo[a])) r.fail(cam, q, "needs hi > lo on every axis");
+          R.lo[a] = lo[a];
+          R.hi[a] = hi[a];
+        }
+        R.region_given = true;
+      }
+      r.number(cam, q, "azimuth", R.azimuth);
+      r.number(cam, q, "elevation", R.elevation);
+      r.number(cam, q, "zoom", R.zoom);
+      if (!(R.zoom > 0)) r.fail(cam["zoom"], q + ".zoom", "must be positive");
     }
     if (t["dir"]) {
       if (!t["dir"].IsScalar()) r.fail(t["dir"], "render.dir", "expected a directory path");

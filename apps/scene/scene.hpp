@@ -49,10 +49,16 @@ geom::Point to_point(const isph::Vec<D>& x) {
 /// Frames rendered while the run goes (`render:` block); the renderer lives in apps/render.
 struct RenderBlock {
   bool enabled = false;
-  std::string color = "phase";           ///< phase | velocity | pressure
-  int width = 1280, height = 720;        ///< pixels
-  std::array<double, 2> range{0.0, 0.0}; ///< colour-bar range; required unless phase
-  std::filesystem::path dir;             ///< empty: renders/<output directory name>
+  std::string color = "phase";    ///< phase | velocity | pressure | concentration | stress
+  int width = 1280, height = 720; ///< pixels
+  std::array<double, 2> range{0.0,
+                              0.0}; ///< colour-bar range; required for velocity, pressure, stress
+  std::filesystem::path dir;        ///< empty: renders/<output directory name>
+  /// `camera:` the region framed (lo, hi: 2 or 3 numbers; absent: the first frame's bounding
+  /// box) and the 3D camera's azimuth and elevation [deg] and zoom.
+  bool region_given = false;
+  std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  double azimuth = -30.0, elevation = 25.0, zoom = 1.0;
 };
 
 /// Free-surface and bed profiles along x (`profiles:` block): a time series of the front, the

@@ -140,4 +140,19 @@ Box bounding_box(const TriangleMesh& m) {
   return b;
 }
 
+void write_obj(const std::filesystem::path& file, const TriangleMesh& m,
+               const std::string& comment) {
+  const auto tmp = std::filesystem::path(file.string() + ".tmp");
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << "# " << comment << "\n";
+    for (const auto& v : m.vertices)
+      out << fmt::format("v {:.17g} {:.17g} {:.17g}\n", v[0], v[1], v[2]);
+    for (const auto& f : m.faces)
+      out << fmt::format("f {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1);
+    if (!out) throw MeshError(fmt::format("{}: cannot be written", file.string()));
+  }
+  std::filesystem::rename(tmp, file);
+}
+
 } // namespace geom

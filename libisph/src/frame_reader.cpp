@@ -1,4 +1,5 @@
 #include "isph/frame_reader.hpp"
+#include <algorithm>
 #include <fmt/format.h>
 #include <hdf5.h>
 #include <stdexcept>
@@ -94,7 +95,21 @@ FrameData read_frame(const std::filesystem::path& file, int k) {
     d.p = read<double>(g, "pressure", H5T_NATIVE_DOUBLE, 1, where);
     d.phase = read<int>(g, "phase", H5T_NATIVE_INT, 1, where);
     const std::size_t n = x.size() / 3;
-    if (v.size() != 3 * n || d.p.size() != n || d.phase.size() != n)
+    auto present = [&](const char* set) { return H5Lexists(g, set, H5P_DEFAULT) > 0; };
+    if (present("id")) d.id = read<std::uint32_t>(g, "id", H5T_NATIVE_UINT32, 1, where);
+    if (present("body")) d.body = read<std::uint16_t>(g, "body", H5T_NATIVE_UINT16, 1, where);
+    if (present("concentration"))
+      d.concentration = read<double>(g, "concentration", H5T_NATIVE_DOUBLE, 1, where);
+    if (present("stress")) {
+      const auto s = read<double>(g, "stress", H5T_NATIVE_DOUBLE, 6, where);
+      d.stress.resize(s.size() / 6);
+      for (std::size_t i = 0; i < d.stress.size(); ++i)
+        std::copy_n(s.begin() + 6 * i, 6, d.stress[i].begin());
+    }
+    const auto length_ok = [n](std::size_t size) { return size == 0 || size == n; };
+    if (v.size() != 3 * n || d.p.size() != n || d.phase.size() != n || !length_ok(d.id.size()) ||
+        !length_ok(d.body.size()) || !length_ok(d.concentration.size()) ||
+        !length_ok(d.stress.size()))
       throw std::runtime_error(fmt::format("{}: datasets of different lengths", where));
     d.x.resize(n);
     d.v.resize(n);

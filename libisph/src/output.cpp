@@ -4,6 +4,7 @@
 #include <fstream>
 #include <hdf5.h>
 #include <stdexcept>
+#include <string_view>
 
 namespace isph {
 
@@ -46,18 +47,25 @@ FrameWriter::~FrameWriter() {
 }
 
 template <int D>
-void FrameWriter::write(const Particles<D>& p, double time) {
+void FrameWriter::write(const Particles<D>& p, double time,
+                        const std::vector<double>& concentration) {
   const std::size_t n = p.size();
   const hid_t g =
       H5Gcreate2(file_, frame_name(frames_.size()).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) throw std::runtime_error("HDF5: cannot create frame group");
   std::vector<double> xyz(3 * n, 0.0), uvw(3 * n, 0.0);
+  std::vector<double> stress(6 * n, 0.0);
   std::vector<int> phase(n);
+  // Voigt order of ParaView's Tensor6: xx, yy, zz, xy, yz, xz.
+  constexpr int row[6] = {0, 1, 2, 0, 1, 0}, col[6] = {0, 1, 2, 1, 2, 2};
   for (std::size_t i = 0; i < n; ++i) {
     for (int a = 0; a < D; ++a) {
       xyz[3 * i + a] = p.x[i][a];
       uvw[3 * i + a] = p.v[i][a];
     }
+    if (i < p.stress.size())
+      for (int k = 0; k < 6; ++k)
+        if (row[k] < D && col[k] < D) stress[6 * i + k] = p.stress[i](row[k], col[k]);
     phase[i] = static_cast<int>(p.phase[i]);
   }
   write_dataset(g, "position", H5T_NATIVE_DOUBLE, xyz.data(), n, 3);
@@ -67,6 +75,9 @@ void FrameWriter::write(const Particles<D>& p, double time) {
   write_dataset(g, "phase", H5T_NATIVE_INT, phase.data(), n, 1);
   write_dataset(g, "id", H5T_NATIVE_UINT32, p.id.data(), n, 1);
   write_dataset(g, "body", H5T_NATIVE_UINT16, p.body.data(), n, 1);
+  write_dataset(g, "stress", H5T_NATIVE_DOUBLE, stress.data(), n, 6);
+  const bool has_c = concentration.size() == n;
+  if (has_c) write_dataset(g, "concentration", H5T_NATIVE_DOUBLE, concentration.data(), n, 1);
   const hid_t scalar = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(g, "time", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
@@ -74,7 +85,7 @@ void FrameWriter::write(const Particles<D>& p, double time) {
   H5Sclose(scalar);
   H5Gclose(g);
   check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
-  frames_.push_back({time, n});
+  frames_.push_back({time, n, has_c});
   write_xdmf();
 }
 
@@ -105,10 +116,15 @@ void FrameWriter::write_xdmf() const {
                                    {"density", "Float", 8},
                                    {"phase", "Int", 4},
                                    {"id", "UInt", 4},
-                                   {"body", "UInt", 2}})
-      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}"
-                       "</Attribute>\n",
-                       set, item(set, type, prec, 1));
+                                   {"body", "UInt", 2},
+                                   {"concentration", "Float", 8}})
+      if (std::string_view(set) != "concentration" || frames_[k].concentration)
+        x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}"
+                         "</Attribute>\n",
+                         set, item(set, type, prec, 1));
+    x += fmt::format("    <Attribute Name=\"stress\" AttributeType=\"Tensor6\" Center=\"Node\">{}"
+                     "</Attribute>\n",
+                     item("stress", "Float", 8, 6));
     x += "   </Grid>\n";
   }
   x += "  </Grid>\n </Domain>\n</Xdmf>\n";
@@ -121,8 +137,8 @@ void FrameWriter::write_xdmf() const {
   fs::rename(tmp, dir_ / "particles.xmf");
 }
 
-template void FrameWriter::write<2>(const Particles<2>&, double);
-template void FrameWriter::write<3>(const Particles<3>&, double);
+template void FrameWriter::write<2>(const Particles<2>&, double, const std::vector<double>&);
+template void FrameWriter::write<3>(const Particles<3>&, double, const std::vector<double>&);
 
 DiagnosticsLog::DiagnosticsLog(const fs::path& file) {
   f_ = std::fopen(file.c_str(), "w");

@@ -15,23 +15,23 @@ double column_top(std::vector<double>& y, double gap) {
     ++k;
   return y[k];
 }
-} // namespace
 
-template <int D>
-HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, double bin, double dx,
-                             int up) {
+/// height_profile() over n particles, position(i, axis) and phase(i) given.
+template <class Position, class PhaseOf>
+HeightProfile profile_of(std::size_t count, Position position, PhaseOf phase, double x_lo,
+                         double x_hi, double bin, double dx, int up) {
   HeightProfile h;
   h.x_lo = x_lo;
   h.bin = bin;
   const std::size_t n = static_cast<std::size_t>(std::max(1.0, std::ceil((x_hi - x_lo) / bin)));
   std::vector<std::vector<double>> fluid(n), soil(n), water(n);
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!is_fluid(P.phase[i])) continue;
-    const double u = (P.x[i][0] - x_lo) / bin;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!is_fluid(phase(i))) continue;
+    const double u = (position(i, 0) - x_lo) / bin;
     if (!(u >= 0 && u < double(n))) continue;
     const auto b = static_cast<std::size_t>(u);
-    fluid[b].push_back(P.x[i][up]);
-    (P.phase[i] == Phase::Soil ? soil : water)[b].push_back(P.x[i][up]);
+    fluid[b].push_back(position(i, up));
+    (phase(i) == Phase::Soil ? soil : water)[b].push_back(position(i, up));
   }
   h.surface.resize(n);
   h.bed.resize(n);
@@ -46,6 +46,22 @@ HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, do
       h.water[b] += y <= h.surface[b];
   }
   return h;
+}
+} // namespace
+
+template <int D>
+HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, double bin, double dx,
+                             int up) {
+  return profile_of(
+      P.size(), [&](std::size_t i, int a) { return P.x[i][a]; },
+      [&](std::size_t i) { return P.phase[i]; }, x_lo, x_hi, bin, dx, up);
+}
+
+HeightProfile height_profile(const FrameData& f, double x_lo, double x_hi, double bin, double dx,
+                             int up) {
+  return profile_of(
+      f.x.size(), [&](std::size_t i, int a) { return f.x[i][a]; },
+      [&](std::size_t i) { return static_cast<Phase>(f.phase[i]); }, x_lo, x_hi, bin, dx, up);
 }
 
 double front_position(const HeightProfile& h, double dx) {

@@ -330,6 +330,18 @@ std::vector<Vec<D>> Simulation<D>::held_forces(const SphContext<D>& c,
 }
 
 template <int D>
+std::vector<double> Simulation<D>::soil_concentration() const {
+  const auto& P = particles_;
+  std::vector<double> c(P.size(), 0.0);
+  const bool mixed = interface_.present && interface_.soil_fraction.size() == P.size();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool soil = P.phase[i] == Phase::Soil || P.phase[i] == Phase::Solid;
+    c[i] = mixed && is_fluid(P.phase[i]) ? interface_.soil_fraction[i] : (soil ? 1.0 : 0.0);
+  }
+  return c;
+}
+
+template <int D>
 Vec<D> Simulation<D>::body_force(int body, bool water_only) {
   const SphContext<D> c = context();
   const auto& P = particles_;

@@ -24,6 +24,12 @@ struct TriangleMesh {
 /// when it is missing, empty, unreadable or holds no triangle.
 TriangleMesh load_mesh(const std::filesystem::path& file);
 
+/// Writes `m` as a Wavefront OBJ file (vertices in metres, one face per triangle), `comment` as
+/// its first line, through a temporary file renamed into place. Throws MeshError naming the file
+/// when it cannot be written.
+void write_obj(const std::filesystem::path& file, const TriangleMesh& m,
+               const std::string& comment);
+
 /// Placement of a mesh: x' = R (scale x) + translate, R = Rz(c) Ry(b) Rx(a) for rotate = [a, b, c]
 /// degrees about the origin of the file's coordinates.
 struct Transform {

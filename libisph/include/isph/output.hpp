@@ -22,9 +22,11 @@ public:
   FrameWriter& operator=(const FrameWriter&) = delete;
 
   /// Appends group /frame_NNNNN with datasets position, velocity (N x 3, z = 0 in 2D), pressure,
-  /// density, phase, id, body, and attribute `time`.
+  /// density, phase, id, body, stress (N x 6: xx, yy, zz, xy, yz, xz; the elastic soil's Cauchy
+  /// stress, zero elsewhere), concentration (when given: the soil fraction,
+  /// Simulation::soil_concentration()), and attribute `time`.
   template <int D>
-  void write(const Particles<D>& p, double time);
+  void write(const Particles<D>& p, double time, const std::vector<double>& concentration = {});
 
   int frames() const { return static_cast<int>(frames_.size()); }
 
@@ -33,6 +35,7 @@ private:
   struct Frame {
     double time;
     std::size_t count;
+    bool concentration;
   };
   std::filesystem::path dir_;
   long long file_ = -1; // hid_t

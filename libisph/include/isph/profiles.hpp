@@ -2,6 +2,7 @@
 /// \file profiles.hpp
 /// Free-surface and bed profiles of a run along the flume (x), and what they give: the wave front
 /// and the eroded area. Measurements of the particle store; no physics.
+#include "isph/frame_reader.hpp"
 #include "isph/particles.hpp"
 #include <vector>
 
@@ -24,6 +25,9 @@ struct HeightProfile {
 
 template <int D>
 HeightProfile height_profile(const Particles<D>& P, double x_lo, double x_hi, double bin, double dx,
+                             int up = 1);
+/// The same of a frame read back from a run (FrameData: phases as numbers of isph::Phase).
+HeightProfile height_profile(const FrameData& f, double x_lo, double x_hi, double bin, double dx,
                              int up = 1);
 
 /// The wave front: the right edge of the last bin whose water column (above the bed, or above the

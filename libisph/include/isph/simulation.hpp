@@ -50,6 +50,10 @@ public:
   /// summed from water_load() [N, or N/m in 2D]; with water_only, of the water alone (not the
   /// flowing soil's, which carries a structure standing on it).
   Vec<D> body_force(int body, bool water_only = false);
+  /// The soil volume fraction c of each particle (Eq. 22; store-indexed): Shepard's ratio of the
+  /// soil among its neighbours where water and soil meet (as of the last step), else 1 in the
+  /// soil (flowing or elastic) and 0 elsewhere.
+  std::vector<double> soil_concentration() const;
   /// The structures free to move (empty when the scene has none).
   const RigidBodies<D>& rigid_bodies() const { return rigid_; }
   Particles<D>& particles() { return particles_; }
