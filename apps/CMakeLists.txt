@@ -8,8 +8,8 @@ target_include_directories(isph_metrics PUBLIC isph)
 target_link_libraries(isph_metrics PUBLIC isph_scene isph_core PRIVATE fmt::fmt)
 
 add_executable(isph isph/main.cpp isph/run.cpp isph/seed.cpp isph/mesh_check_cmd.cpp
-                    compare/compare.cpp compare/line_plot.cpp)
-target_include_directories(isph PRIVATE isph compare)
+                    compare/compare.cpp compare/line_plot.cpp report/report.cpp)
+target_include_directories(isph PRIVATE isph compare report)
 target_link_libraries(isph PRIVATE isph_metrics)
 target_link_libraries(isph PRIVATE isph_scene isph_core isph_geom CLI11::CLI11 fmt::fmt)
 

@@ -8,6 +8,7 @@ add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp
   suspension_test.cpp
   scene_test.cpp)
 target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 gtest_discover_tests(unit_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(unit_tests TEST_FILTER "*Validation*" TEST_PREFIX "validation." PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
 
@@ -45,3 +46,6 @@ add_test(NAME cli.mesh_check_and_seed
 add_test(NAME cli.compare_designs
   COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_compare
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare.cmake)
+add_test(NAME cli.validation_report
+  COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_report
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.cmake)

@@ -5,6 +5,7 @@
 // deformation gradient of a linear motion, and the forces of a uniform stretch.
 #include "isph/elastic.hpp"
 #include "isph/operators.hpp"
+#include "support.hpp"
 #include <cmath>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -170,6 +171,10 @@ PlateResult oscillating_plate(double dx, double end) {
 /// theory, no swing more than 10 % below the one a period before, no clumping, over `periods`.
 void expect_plate(double dx, double end, int periods) {
   const auto r = oscillating_plate(dx, end);
+  testing_support::write_checks(
+      fmt::format("oscillating_plate_H{:g}dx", 0.02 / dx),
+      "oscillating elastic plate (Gray, Monaghan & Swift 2001), against thin-plate theory",
+      {{"first period [s]", 0.254, r.first_period}, {"mean period [s]", 0.254, r.period}});
   ASSERT_GE(r.periods, periods);
   EXPECT_NEAR(r.first_period / 0.254, 1.0, 0.10);
   EXPECT_NEAR(r.period / 0.254, 1.0, 0.10);

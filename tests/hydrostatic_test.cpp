@@ -8,7 +8,9 @@
 namespace {
 
 struct Hydrostatic {
-  double bottom_pressure_error; ///< |p(0) - rho g H| / (rho g H), p(0) from a fit of p(y)
+  double bottom_pressure;       ///< p(0) from a least-squares fit of p(y) [Pa]
+  double reference;             ///< rho g H [Pa]
+  double bottom_pressure_error; ///< |p(0) - rho g H| / (rho g H)
   double slope_error;           ///< |dp/dy + rho g| / (rho g)
   double max_speed_ratio;       ///< max |v| / sqrt(g H)
   double lowest_fluid_y;        ///< lowest fluid particle / dx (>= 0: none in the floor)
@@ -57,11 +59,18 @@ pressure: {{solver: {}, preconditioner: {}}}
   const double b = (n * syp - sy * sp) / (n * syy - sy * sy);
   const double a = (sp - b * sy) / n;
   const double rho = 1000.0;
-  return {std::abs(a - rho * g * H) / (rho * g * H), std::abs(b + rho * g) / (rho * g),
-          vmax / std::sqrt(g * H), ymin / dx, outside};
+  return {a,
+          rho * g * H,
+          std::abs(a - rho * g * H) / (rho * g * H),
+          std::abs(b + rho * g) / (rho * g),
+          vmax / std::sqrt(g * H),
+          ymin / dx,
+          outside};
 }
 
-void report(const char* name, const Hydrostatic& r) {
+void report(const char* name, const Hydrostatic& r, const std::string& file) {
+  testing_support::write_checks(file, std::string(name) + ": still water, p = rho g (H - y)",
+                                {{"bottom pressure [Pa]", r.reference, r.bottom_pressure}});
   fmt::print(
       "{}: bottom pressure error {:.3f} %, slope error {:.3f} %, max |v| / sqrt(gH) = {:.2e}, "
       "lowest particle at {:.3f} dx, outside {}\n",
@@ -75,13 +84,15 @@ void report(const char* name, const Hydrostatic& r) {
 }
 
 TEST(Hydrostatic, Tank2D) {
-  report("2D tank", run_tank<2>(0.5, 0.5, 0.01, 2.0, "cg"));
+  report("2D tank", run_tank<2>(0.5, 0.5, 0.01, 2.0, "cg"), "hydrostatic_tank_2d");
 }
 TEST(Hydrostatic, Tank2DAmg) {
-  report("2D tank, CG + BoomerAMG", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cg", "amg"));
+  report("2D tank, CG + BoomerAMG", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cg", "amg"),
+         "hydrostatic_tank_2d_amg");
 }
 TEST(Hydrostatic, Tank2DCholmod) {
-  report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod"));
+  report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod"),
+         "hydrostatic_tank_2d_cholmod");
 }
 /// Least-squares slope dp/dy over the particles of `phase` with lo < y < hi.
 template <int D>
@@ -146,7 +157,7 @@ time: {{end: 2.0, output_interval: 2}}
 TEST(HydrostaticValidation, Tank3DCoarse) {
   // H / dx = 30, as in 2D: the free-surface condition sits at the top particles, dx/2 below the
   // water surface, a first-order error of dx / 2H in the bottom pressure (3.3 % at H / dx = 15).
-  report("3D tank", run_tank<3>(0.3, 0.15, 0.01, 0.5, "cg"));
+  report("3D tank", run_tank<3>(0.3, 0.15, 0.01, 0.5, "cg"), "hydrostatic_tank_3d");
 }
 
 } // namespace

@@ -64,6 +64,8 @@ TEST(RigidBody, LightBoxFloatsAtHalfItsHeight) {
              "largest heave speed {:.3f} m/s, horizontal drift {:.1e} m, largest roll {:.1e} "
              "rad\n",
              draft, 0.5 * height, level, heave, body.centre(0)[0] - 0.4, roll);
+  testing_support::write_checks("floating_box", "a 500 kg/m^3 box floating in a tank (2D)",
+                                {{"draft [m]", 0.5 * height, draft}});
   EXPECT_NEAR(draft / (0.5 * height), 1.0, 0.03);
   EXPECT_NEAR(body.centre(0)[0], 0.4, 1e-3); // symmetric: no sideways drift
   EXPECT_LT(roll, 0.01);
@@ -97,6 +99,8 @@ time: {end: 0.5, output_interval: 0.5}
   const double thrust = 0.5 * rho_g * level * level;
   fmt::print("force on a fixed wall: {:.2f} N/m (rho g H^2 / 2 = {:.2f} with H = {:.4f} m)\n",
              force, thrust, level);
+  testing_support::write_checks("wall_thrust", "water's force on a fixed wall of a still tank (2D)",
+                                {{"force [N/m]", thrust, force}});
   EXPECT_NEAR(force / thrust, 1.0, 0.02);
 }
 
@@ -138,6 +142,8 @@ time: {end: 1.0, output_interval: 1.0}
   fmt::print("floating slab 3D: mean draft {:.4f} m (half its height {:.4f}), water line {:.4f} m, "
              "largest tilt {:.1e} rad\n",
              draft, 0.5 * height, level, tilt);
+  testing_support::write_checks("floating_box", "a 500 kg/m^3 box floating in a tank (2D)",
+                                {{"draft [m]", 0.5 * height, draft}});
   EXPECT_NEAR(draft / (0.5 * height), 1.0, 0.03);
   EXPECT_LT(tilt, 0.01);
 }

@@ -38,6 +38,24 @@ inline std::filesystem::path results_dir() {
   return d;
 }
 
+/// One measured quantity against its exact or published value, for the validation report.
+struct Check {
+  std::string quantity; ///< with its unit
+  double reference, measured;
+};
+
+/// Writes results_dir()/check_<name>.csv: what the case is and where its reference comes from,
+/// then quantity, reference, measured, relative error per row (`isph report` tabulates them).
+inline void write_checks(const std::string& name, const std::string& about,
+                         const std::vector<Check>& checks) {
+  std::ofstream csv(results_dir() / ("check_" + name + ".csv"));
+  csv << "# " << about << "\nquantity,reference,measured,error\n";
+  csv.precision(10);
+  for (const auto& c : checks)
+    csv << c.quantity << "," << c.reference << "," << c.measured << ","
+        << (c.measured - c.reference) / c.reference << "\n";
+}
+
 /// Reads a reference CSV of shared/validation (lines starting with '#' and the header skipped).
 inline std::vector<std::vector<double>> read_reference(const std::string& name) {
   std::ifstream in(std::string(ISPH_VALIDATION_DIR) + "/" + name);

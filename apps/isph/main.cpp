@@ -3,6 +3,7 @@
 #include "compare.hpp"
 #include "mesh_check_cmd.hpp"
 #include "render_run.hpp"
+#include "report.hpp"
 #include "run.hpp"
 #include "seed.hpp"
 #include <CLI/CLI.hpp>
@@ -71,6 +72,15 @@ int main(int argc, char** argv) {
   c->add_option("--threads", cmp.threads, "OpenMP threads (default: all cores)")
       ->check(CLI::PositiveNumber);
 
+  report::ReportOptions rep;
+  auto* rp = cli.add_subcommand(
+      "report", "Write the validation report (validation.md and plots) from the tests' CSVs");
+  rp->add_option("results", rep.results,
+                 "Directory of the validation CSVs "
+                 "(build/tests/validation-results)")
+      ->required();
+  rp->add_option("--out", rep.out, "Output directory (default docs)")->capture_default_str();
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -85,5 +95,6 @@ int main(int argc, char** argv) {
     return render::render_run(ren);
   }
   if (*c) return comparison::compare_designs(cmp);
+  if (*rp) return report::validation_report(rep);
   return app::InputError;
 }
