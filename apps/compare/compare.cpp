@@ -204,42 +204,42 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
   std::vector<const Run*> at;
   for (const auto& r : runs)
     if (r.dx == dx) at.push_back(&r);
+  // Each design's drawing (its first frame, meshes, bed lines) and last frame, read once.
+  std::vector<render::RunDrawing> drawings;
+  std::vector<isph::FrameData> last;
+  for (const Run* r : at) {
+    const fs::path h5 = r->dir / "particles.h5";
+    drawings.push_back(render::run_drawing(r->dir, 1)); // the bed lines show the scour
+    last.push_back(isph::read_frame(h5, static_cast<int>(isph::frame_times(h5).size()) - 1));
+  }
   // One frame for all: what is not wall in the designs' first and last frames, with a margin
   // (the walls' own extent would frame the raised end walls, not the flow).
   render::View view;
   view.lo = {1e300, 1e300, 1e300};
   view.hi = {-1e300, -1e300, -1e300};
-  for (const Run* r : at) {
-    const fs::path h5 = r->dir / "particles.h5";
-    const int frames = static_cast<int>(isph::frame_times(h5).size());
-    for (const int k : {0, frames - 1}) {
-      const auto f = isph::read_frame(h5, k);
-      view.three_d = view.three_d || render::frame_view(f).three_d;
-      for (std::size_t i = 0; i < f.x.size(); ++i)
-        if (f.phase[i] != static_cast<int>(isph::Phase::Wall))
+  for (std::size_t k = 0; k < at.size(); ++k)
+    for (const isph::FrameData* f : {&drawings[k].first, &last[k]}) {
+      view.three_d = view.three_d || render::frame_view(*f).three_d;
+      for (std::size_t i = 0; i < f->x.size(); ++i)
+        if (f->phase[i] != static_cast<int>(isph::Phase::Wall))
           for (int a = 0; a < 3; ++a) {
-            view.lo[a] = std::min(view.lo[a], f.x[i][a]);
-            view.hi[a] = std::max(view.hi[a], f.x[i][a]);
+            view.lo[a] = std::min(view.lo[a], f->x[i][a]);
+            view.hi[a] = std::max(view.hi[a], f->x[i][a]);
           }
     }
-  }
   for (int a = 0; a < 3; ++a) {
     const double margin = 0.05 * (view.hi[a] - view.lo[a]) + 4 * dx;
     view.lo[a] -= margin, view.hi[a] += margin;
   }
+  render::Style style;
+  style.width = w;
+  style.height = h;
+  style.dx = dx;
   std::vector<render::Image> images;
   std::vector<std::string> labels;
-  for (const Run* r : at) {
-    const fs::path h5 = r->dir / "particles.h5";
-    const auto times = isph::frame_times(h5);
-    const auto drawing = render::run_drawing(r->dir, 1); // the bed lines show the scour
-    render::Style style;
-    style.width = w;
-    style.height = h;
-    style.dx = dx;
-    images.push_back(drawing.draw(
-        renderer, isph::read_frame(h5, static_cast<int>(times.size()) - 1), view, style));
-    labels.push_back(r->design);
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    images.push_back(drawings[k].draw(renderer, last[k], view, style));
+    labels.push_back(at[k]->design);
   }
   const render::Image all = render::stack_images(images, labels);
   render::write_png(out / "final_states.png", all);

@@ -76,15 +76,12 @@ isph::FrameData to_frame(const isph::Particles<D>& P, double time,
   f.body = P.body;
   f.concentration = concentration;
   f.phase.resize(n);
-  constexpr int row[6] = {0, 1, 2, 0, 1, 0}, col[6] = {0, 1, 2, 1, 2, 2};
   for (std::size_t i = 0; i < n; ++i) {
     for (int a = 0; a < D; ++a) {
       f.x[i][a] = P.x[i][a];
       f.v[i][a] = P.v[i][a];
     }
-    if (i < P.stress.size())
-      for (int k = 0; k < 6; ++k)
-        if (row[k] < D && col[k] < D) f.stress[i][k] = P.stress[i](row[k], col[k]);
+    if (i < P.stress.size()) f.stress[i] = isph::voigt<D>(P.stress[i]);
     f.phase[i] = static_cast<int>(P.phase[i]);
   }
   return f;

@@ -1,10 +1,10 @@
 #include "isph/output.hpp"
+#include <algorithm>
 #include <fmt/format.h>
 #include <fmt/os.h>
 #include <fstream>
 #include <hdf5.h>
 #include <stdexcept>
-#include <string_view>
 
 namespace isph {
 
@@ -56,16 +56,15 @@ void FrameWriter::write(const Particles<D>& p, double time,
   std::vector<double> xyz(3 * n, 0.0), uvw(3 * n, 0.0);
   std::vector<double> stress(6 * n, 0.0);
   std::vector<int> phase(n);
-  // Voigt order of ParaView's Tensor6: xx, yy, zz, xy, yz, xz.
-  constexpr int row[6] = {0, 1, 2, 0, 1, 0}, col[6] = {0, 1, 2, 1, 2, 2};
   for (std::size_t i = 0; i < n; ++i) {
     for (int a = 0; a < D; ++a) {
       xyz[3 * i + a] = p.x[i][a];
       uvw[3 * i + a] = p.v[i][a];
     }
-    if (i < p.stress.size())
-      for (int k = 0; k < 6; ++k)
-        if (row[k] < D && col[k] < D) stress[6 * i + k] = p.stress[i](row[k], col[k]);
+    if (i < p.stress.size()) {
+      const auto s = voigt<D>(p.stress[i]);
+      std::copy(s.begin(), s.end(), stress.begin() + 6 * i);
+    }
     phase[i] = static_cast<int>(p.phase[i]);
   }
   write_dataset(g, "position", H5T_NATIVE_DOUBLE, xyz.data(), n, 3);
@@ -116,12 +115,14 @@ void FrameWriter::write_xdmf() const {
                                    {"density", "Float", 8},
                                    {"phase", "Int", 4},
                                    {"id", "UInt", 4},
-                                   {"body", "UInt", 2},
-                                   {"concentration", "Float", 8}})
-      if (std::string_view(set) != "concentration" || frames_[k].concentration)
-        x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}"
-                         "</Attribute>\n",
-                         set, item(set, type, prec, 1));
+                                   {"body", "UInt", 2}})
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}"
+                       "</Attribute>\n",
+                       set, item(set, type, prec, 1));
+    if (frames_[k].concentration)
+      x += fmt::format("    <Attribute Name=\"concentration\" AttributeType=\"Scalar\" "
+                       "Center=\"Node\">{}</Attribute>\n",
+                       item("concentration", "Float", 8, 1));
     x += fmt::format("    <Attribute Name=\"stress\" AttributeType=\"Tensor6\" Center=\"Node\">{}"
                      "</Attribute>\n",
                      item("stress", "Float", 8, 6));

@@ -6,12 +6,24 @@
 /// place.
 #include "isph/particles.hpp"
 #include "isph/simulation.hpp"
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace isph {
+
+/// A stress tensor in the Voigt order of ParaView's Tensor6 (xx, yy, zz, xy, yz, xz), the layout of
+/// the `stress` dataset and of FrameData::stress; the missing components are 0 in 2D.
+template <int D>
+std::array<double, 6> voigt(const Mat<D>& s) {
+  constexpr int row[6] = {0, 1, 2, 0, 1, 0}, col[6] = {0, 1, 2, 1, 2, 2};
+  std::array<double, 6> out{};
+  for (int k = 0; k < 6; ++k)
+    if (row[k] < D && col[k] < D) out[k] = s(row[k], col[k]);
+  return out;
+}
 
 class FrameWriter {
 public:
