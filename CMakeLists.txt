@@ -12,12 +12,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ISPH_BUILD_TESTS "Build the test suite" ON)
 option(ISPH_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(ISPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ISPH_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(ISPH_NATIVE)
   # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings in its intrinsics
   # under Eigen, and 256-bit vectors are as fast for these memory-bound loops.
   add_compile_options(-march=native -mno-avx512f)
+endif()
+if(ISPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ISPH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang, or run scripts/fuzz.sh")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(ISPH_SANITIZE ON)
 endif()
 if(ISPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

@@ -15,6 +15,7 @@ add_library(isph_core
   src/rigid.cpp
   src/contact.cpp
   src/simulation.cpp
+  src/state_archive.cpp
   src/suspension.cpp
   src/viscosity.cpp)
 target_include_directories(isph_core PUBLIC include)

@@ -29,7 +29,7 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
 # Physics tests: whole simulations against exact or published answers.
 add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp bingham_test.cpp dam_break_test.cpp
-  louvain_test.cpp elastic_layer_test.cpp rigid_test.cpp metrics_test.cpp)
+  louvain_test.cpp elastic_layer_test.cpp rigid_test.cpp metrics_test.cpp checkpoint_test.cpp)
 target_link_libraries(physics_tests PRIVATE isph_metrics isph_scene isph_core fmt::fmt GTest::gtest_main)
 target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   ISPH_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
@@ -49,3 +49,34 @@ add_test(NAME cli.compare_designs
 add_test(NAME cli.validation_report
   COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_report
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.cmake)
+# Checkpoint and restart: runs stopped by SIGTERM and SIGKILL, continued, equal the whole run.
+add_test(NAME cli.restart_water
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.sh $<TARGET_FILE:isph>
+          ${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_restart_water
+          --set dx=0.004 --set time.end=0.2)
+add_test(NAME cli.restart_soil_structure
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.sh $<TARGET_FILE:isph>
+          ${PROJECT_SOURCE_DIR}/assets/scenes/seawall_on_soil_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_restart_soil
+          --set dx=0.02 --set time.end=0.6)
+add_test(NAME soak.kill_stress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_stress.sh $<TARGET_FILE:isph> 30)
+set_tests_properties(soak.kill_stress PROPERTIES LABELS soak)
+
+# libFuzzer targets (scripts/fuzz.sh builds them with clang and runs them, label fuzz): the scene
+# parser and the mesh loader, each for ISPH_FUZZ_SECONDS, from the seeds in assets/.
+if(ISPH_FUZZ)
+  set(ISPH_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz test runs")
+  add_executable(scene_fuzz fuzz/scene_fuzz.cpp)
+  target_link_libraries(scene_fuzz PRIVATE isph_scene)
+  add_executable(mesh_fuzz fuzz/mesh_fuzz.cpp)
+  target_link_libraries(mesh_fuzz PRIVATE isph_geom)
+  foreach(t scene mesh)
+    target_link_options(${t}_fuzz PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz.${t}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh $<TARGET_FILE:${t}_fuzz> ${t}
+              ${ISPH_FUZZ_SECONDS} ${PROJECT_SOURCE_DIR}/assets ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${t})
+    set_tests_properties(fuzz.${t} PROPERTIES LABELS fuzz
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  endforeach()
+endif()
+add_test(NAME soak.long_runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:isph> ${CMAKE_CURRENT_BINARY_DIR}/soak)
+set_tests_properties(soak.long_runs PROPERTIES LABELS soak TIMEOUT 7200)

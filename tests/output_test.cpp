@@ -70,3 +70,57 @@ TEST(Output, ProfileOfAFrameIsTheStores) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Output, ResumedAfterACheckpointKeepsItsFramesAndRows) {
+  isph::Particles<2> P;
+  for (int k = 0; k < 4; ++k)
+    P.add({0.1 * k, 0.0}, {0.0, 0.0}, 1.0, 1000.0, isph::Phase::Water);
+  const fs::path dir = fs::temp_directory_path() / "isph_output_resume_test";
+  fs::remove_all(dir);
+  std::uint64_t kept_bytes = 0;
+  {
+    isph::FrameWriter w(dir);
+    isph::DiagnosticsLog d(dir / "diagnostics.csv");
+    for (int k = 0; k < 4; ++k) {
+      isph::StepStats s;
+      s.step = k + 1;
+      d.row(s);
+      d.flush();
+      if (k == 1) kept_bytes = d.bytes(); // the checkpoint after two frames
+      P.x[0][0] = k;
+      w.write(P, 0.1 * k);
+    }
+  }
+  ASSERT_EQ(isph::frame_times(dir / "particles.h5").size(), 4u);
+  {
+    isph::FrameWriter w(dir, 2); // frames 2 and 3 came after the checkpoint
+    isph::DiagnosticsLog d(dir / "diagnostics.csv", kept_bytes);
+    EXPECT_EQ(w.frames(), 2);
+    P.x[0][0] = 42.0;
+    w.write(P, 0.25);
+    isph::StepStats s;
+    s.step = 7;
+    d.row(s);
+  }
+  const auto times = isph::frame_times(dir / "particles.h5");
+  ASSERT_EQ(times.size(), 3u);
+  EXPECT_DOUBLE_EQ(times[2], 0.25);
+  EXPECT_DOUBLE_EQ(isph::read_frame(dir / "particles.h5", 2).x[0][0], 42.0);
+  EXPECT_DOUBLE_EQ(isph::read_frame(dir / "particles.h5", 1).x[0][0], 1.0);
+  std::ifstream xmf(dir / "particles.xmf");
+  const std::string text{std::istreambuf_iterator<char>(xmf), {}};
+  EXPECT_EQ(text.find("frame_00003"), std::string::npos);
+  EXPECT_NE(text.find("<Time Value=\"0.25\"/>"), std::string::npos);
+  std::ifstream csv(dir / "diagnostics.csv");
+  std::vector<std::string> steps;
+  for (std::string line; std::getline(csv, line);)
+    steps.push_back(line.substr(0, line.find(',')));
+  EXPECT_EQ(steps, (std::vector<std::string>{"step", "1", "2", "7"}));
+  EXPECT_THROW(isph::FrameWriter(dir, 9), std::runtime_error); // frames it does not have
+  EXPECT_THROW(isph::DiagnosticsLog(dir / "diagnostics.csv", 1u << 20), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+} // namespace

@@ -54,6 +54,28 @@ TEST(Scene, ImpossibleValuesRejected) {
   EXPECT_NE(error_of("dimension: [2\n").find("not valid YAML"), std::string::npos);
 }
 
+TEST(Scene, OutOfRangeValuesRejectedBeforeAnyWork) {
+  const auto has = [](const std::string& e, const char* what) {
+    return e.find(what) != std::string::npos;
+  };
+  EXPECT_TRUE(has(error_of(good, {"materials.soil.friction_angle=90"}), "friction_angle"))
+      << "90 deg";
+  EXPECT_TRUE(has(error_of(good, {"materials.soil.density=0"}), "materials.soil.density"));
+  EXPECT_TRUE(has(error_of(good, {"materials.structure.density=-2800"}), "structure.density"));
+  EXPECT_TRUE(has(error_of(good, {"dx=2"}), "larger than the domain"));
+  // 0.5 m x 0.3 m at 1e-6 m: 1.5e11 nodes; the bound is the bodies' extent without `domain`.
+  const auto tiny = error_of(good, {"dx=1e-6"});
+  EXPECT_TRUE(has(tiny, "4e9 particles")) << tiny;
+  EXPECT_EQ(error_of(good, {"dx=2e-4"}), ""); // 3.8e6 nodes: fine
+  // Gravity allows at most time.force sqrt(h / g) = 0.05 sqrt(0.01 / 9.81) = 1.6e-3 s here.
+  const auto floor = error_of(good, {"time.dt_min=2e-3", "time.dt_max=0.02"});
+  EXPECT_TRUE(has(floor, "time.dt_min")) << floor;
+  EXPECT_TRUE(has(floor, "every step would stop the run")) << floor;
+  EXPECT_EQ(error_of(good, {"time.dt_min=1e-3", "time.dt_max=0.02"}), "");
+  const auto out = error_of(good, {"time.dt_min=1e-3", "time.output_interval=1.5e-3"});
+  EXPECT_TRUE(has(out, "time.output_interval")) << out;
+}
+
 TEST(Scene, OverridesApplyAndAreNamed) {
   auto s = scene::parse_scene(
       good, "s.yaml", {"time.end=2", "bodies.1.velocity=[1, 0]", "pressure.solver=cholmod"});

@@ -15,8 +15,19 @@ int main(int argc, char** argv) {
   app::RunOptions run;
   auto* r = cli.add_subcommand(
       "run", "Run a scene and write particles.h5, particles.xmf, diagnostics.csv");
-  r->add_option("scene", run.scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
-  r->add_option("--out", run.out, "Output directory (default runs/<scene name>)");
+  auto* scene_opt =
+      r->add_option("scene", run.scene, "Scene file (YAML)")->check(CLI::ExistingFile);
+  auto* out_opt = r->add_option("--out", run.out, "Output directory (default runs/<scene name>)");
+  r->add_option("--restart", run.restart,
+                "Continue the run in this directory from its checkpoint.isph (bit for bit with "
+                "the same --threads); --end-time takes a finished run further")
+      ->check(CLI::ExistingDirectory)
+      ->excludes(scene_opt)
+      ->excludes(out_opt);
+  r->callback([&] {
+    if (run.scene.empty() && run.restart.empty())
+      throw CLI::RequiredError("a scene file (or --restart DIR)");
+  });
   r->add_option("--end-time", run.end_time, "Simulated end time [s], overrides time.end")
       ->check(CLI::PositiveNumber);
   r->add_option("--set", run.overrides, "Override a scene value: key.path=value (repeatable)");

@@ -37,8 +37,17 @@ std::vector<std::vector<double>> read_metrics(const fs::path& file) {
 }
 
 template <int D>
-MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim)
+MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim,
+                          isph::StateReader* resume)
     : sim_(&sim), dir_(out) {
+  std::uint64_t resume_bytes = 0;
+  if (resume) {
+    resume->expect("metrics");
+    resume->value(resume_bytes);
+    resume->value(max_force_);
+    resume->value(max_pressure_);
+    resume->array(last_);
+  }
   const auto& mb = sc.metrics;
   for (std::size_t k = 0; k < sc.bodies.size() && body_ < 0; ++k)
     if (sc.bodies[k].kind == scene::Body::Kind::Structure &&
@@ -63,6 +72,14 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Sim
   x_hi_ = mb.behind_given ? mb.behind[1] : sim.domain().hi[0];
   initial_ = isph::height_profile(P, x_lo_, x_hi_, sim.config().dx, sim.config().dx,
                                   sim.config().vertical_axis());
+  if (resume) {
+    const double max_force = max_force_, max_pressure = max_pressure_;
+    landward0_ = measure()[6]; // of the initial state (it moves the maxima: restored after)
+    max_force_ = max_force, max_pressure_ = max_pressure;
+    isph::truncate_log(out / "metrics.csv", resume_bytes);
+    csv_.open(out / "metrics.csv", std::ios::app);
+    return;
+  }
   landward0_ = measure()[6];
   csv_.open(out / "metrics.csv");
   csv_ << fmt::format("# structure '{}'; scour and overtopping over x in [{:.4g}, {:.4g}] m "
@@ -112,6 +129,15 @@ void MetricsLog<D>::frame(double time) {
   last_ = measure();
   csv_ << fmt::format("{:.6g},{:.6g}\n", time, fmt::join(last_, ","));
   csv_.flush();
+}
+
+template <int D>
+void MetricsLog<D>::save(isph::StateWriter& w) const {
+  w.section("metrics");
+  w.value<std::uint64_t>(body_ < 0 ? 0 : fs::file_size(dir_ / "metrics.csv"));
+  w.value(max_force_);
+  w.value(max_pressure_);
+  w.array(last_);
 }
 
 template <int D>

@@ -5,8 +5,10 @@
 /// profile, the structure's displacement and rotation, the largest water force and pressure on
 /// it, and the water that went over it. Measurements of the particle store and the simulation's
 /// bodies; no physics.
+#include "isph/output.hpp"
 #include "isph/profiles.hpp"
 #include "isph/simulation.hpp"
+#include "isph/state_archive.hpp"
 #include "scene.hpp"
 #include <filesystem>
 #include <fstream>
@@ -30,12 +32,16 @@ std::vector<std::vector<double>> read_metrics(const std::filesystem::path& file)
 template <int D>
 class MetricsLog {
 public:
-  /// Off (writes nothing) when the scene has no structure body.
-  MetricsLog(const scene::Scene& sc, const std::filesystem::path& out, isph::Simulation<D>& sim);
+  /// Off (writes nothing) when the scene has no structure body. `sim` at t = 0; `resume` (else
+  /// null): a checkpoint's reader at this log's state (what save() wrote).
+  MetricsLog(const scene::Scene& sc, const std::filesystem::path& out, isph::Simulation<D>& sim,
+             isph::StateReader* resume = nullptr);
   void frame(double time);
   /// Writes metrics_summary.csv (the last frame's scour, displacement, rotation and overtopping;
   /// the largest force and pressure over the run).
   void finish();
+  /// metrics.csv's length and the largest force and pressure so far, for a checkpoint.
+  void save(isph::StateWriter& w) const;
 
 private:
   std::vector<double> measure();

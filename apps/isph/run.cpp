@@ -2,12 +2,14 @@
 #include "isph/output.hpp"
 #include "isph/profiles.hpp"
 #include "isph/simulation.hpp"
+#include "isph/state_archive.hpp"
 #include "metrics.hpp"
 #include "render_run.hpp"
 #include "scene.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fmt/format.h>
 #include <fstream>
 #include <omp.h>
@@ -19,6 +21,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// The checkpoint's layout version (the "isph run" section); bump when the layout changes.
+constexpr int checkpoint_version = 1;
+
+volatile std::sig_atomic_t stop_signal = 0;
+extern "C" void on_stop_signal(int sig) {
+  stop_signal = sig;
+}
+
 std::string clock_text(double s) {
   if (!std::isfinite(s) || s < 0) return "--:--";
   const long t = std::lround(s);
@@ -29,7 +39,9 @@ std::string clock_text(double s) {
 /// Progress on a terminal (one rewritten line) or plain log lines every 10 s otherwise.
 class Progress {
 public:
-  Progress(double end, bool quiet) : end_(end), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
+  /// `begin`: the simulated time this process starts from (a restarted run's checkpoint).
+  Progress(double begin, double end, bool quiet)
+      : begin_(begin), end_(end), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
 
   void update(const isph::StepStats& s, bool force = false) {
     if (quiet_) return;
@@ -38,7 +50,7 @@ public:
     if (!force && since < (tty_ ? 0.25 : 10.0)) return;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = (s.step - last_step_) / std::max(since, 1e-9);
-    const double eta = s.time > 0 ? elapsed * (end_ - s.time) / s.time : -1;
+    const double eta = s.time > begin_ ? elapsed * (end_ - s.time) / (s.time - begin_) : -1;
     const auto line =
         fmt::format("t = {:.4f} / {:.4g} s  step {}  dt {:.2e} s  {:.1f} steps/s  "
                     "PPE {} it  ETA {}",
@@ -55,7 +67,7 @@ public:
   }
 
 private:
-  double end_;
+  double begin_, end_;
   bool quiet_, tty_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
   long last_step_ = 0;
@@ -117,18 +129,22 @@ public:
     drawing_.profiles = sc.profiles.enabled;
     renderer_ = std::make_unique<render::Renderer>(b.width, b.height);
   }
+  /// Takes the run's first frame (what the structures' poses and the initial bed are measured
+  /// from) and the view.
+  template <int D>
+  void begin(const isph::Simulation<D>& sim) {
+    if (!renderer_) return;
+    drawing_.first = to_frame(sim.particles(), sim.time(), sim.soil_concentration());
+    view_ = render::frame_view(drawing_.first);
+    if (block_.region_given) view_.lo = block_.lo, view_.hi = block_.hi;
+    view_.azimuth_deg = block_.azimuth;
+    view_.elevation_deg = block_.elevation;
+    view_.zoom = block_.zoom;
+  }
   template <int D>
   void frame(const isph::Simulation<D>& sim, int k) {
     if (!renderer_) return;
     const auto f = to_frame(sim.particles(), sim.time(), sim.soil_concentration());
-    if (k == 0) {
-      drawing_.first = f;
-      view_ = render::frame_view(f);
-      if (block_.region_given) view_.lo = block_.lo, view_.hi = block_.hi;
-      view_.azimuth_deg = block_.azimuth;
-      view_.elevation_deg = block_.elevation;
-      view_.zoom = block_.zoom;
-    }
     render::write_png(dir_ / fmt::format("frame_{:05d}.png", k),
                       drawing_.draw(*renderer_, f, view_, style_));
   }
@@ -160,14 +176,22 @@ void write_atomically(const fs::path& file, const std::string& a) {
 /// t_<time>.csv (x, free surface, bed, initial bed) at the listed times.
 class ProfileLog {
 public:
+  /// `sim` at t = 0; `resume` (else null): a checkpoint's reader at this log's state.
   template <int D>
-  ProfileLog(const scene::ProfilesBlock& b, const fs::path& out, const isph::Simulation<D>& sim)
+  ProfileLog(const scene::ProfilesBlock& b, const fs::path& out, const isph::Simulation<D>& sim,
+             isph::StateReader* resume)
       : block_(b), dx_(sim.config().dx), bin_(b.bin > 0 ? b.bin : sim.config().dx),
         x_lo_(sim.domain().lo[0]), x_hi_(sim.domain().hi[0]), up_(sim.config().vertical_axis()) {
+    const std::uint64_t resume_bytes = resume ? resume->value<std::uint64_t>() : 0;
     if (!b.enabled) return;
     dir_ = out / "profiles";
     fs::create_directories(dir_);
     initial_ = isph::height_profile(sim.particles(), x_lo_, x_hi_, bin_, dx_, up_);
+    if (resume) {
+      isph::truncate_log(dir_ / "series.csv", resume_bytes);
+      series_.open(dir_ / "series.csv", std::ios::app);
+      return;
+    }
     series_.open(dir_ / "series.csv");
     series_ << "# front: right edge of the last bin (width " << bin_
             << " m) with water at least dx deep; areas per unit width [m^2] against the bed at "
@@ -205,6 +229,11 @@ public:
     }
   }
 
+  /// The series' length, for a checkpoint (the reader of the resuming constructor reads it).
+  void save(isph::StateWriter& w) const {
+    w.value<std::uint64_t>(block_.enabled ? fs::file_size(dir_ / "series.csv") : 0);
+  }
+
 private:
   scene::ProfilesBlock block_;
   double dx_, bin_, x_lo_, x_hi_;
@@ -214,68 +243,185 @@ private:
   std::ofstream series_;
 };
 
+/// The run's outputs and its checkpoint, DIR/checkpoint.isph: the scene as run, the outputs'
+/// lengths (frames, log bytes), the metrics so far and the simulation's state.
 template <int D>
-int run_dim(scene::Scene& sc, const fs::path& out, bool quiet) {
+class RunOutputs {
+public:
+  /// `sim` at t = 0; `resume` (else null): the checkpoint's reader, after the scene.
+  RunOutputs(scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim,
+             isph::StateReader* resume)
+      : sc_(sc), out_(out), sim_(sim) {
+    fs::create_directories(out);
+    write_atomically(out / "scene.yaml", "# scene as run (overrides applied), from " +
+                                             sc.file.string() + "\n" + sc.resolved_yaml);
+    if (resume) {
+      resume->expect("outputs");
+      resume->value(next_frame_);
+      const int kept = resume->value<int>();
+      frames_ = std::make_unique<isph::FrameWriter>(out, kept);
+      diag_ = std::make_unique<isph::DiagnosticsLog>(out / "diagnostics.csv",
+                                                     resume->value<std::uint64_t>());
+    } else {
+      render::write_structure_meshes(out, structure_meshes(sc));
+      frames_ = std::make_unique<isph::FrameWriter>(out);
+      diag_ = std::make_unique<isph::DiagnosticsLog>(out / "diagnostics.csv");
+    }
+    live_ = std::make_unique<LiveRender>(sc, out, sim.config().dx);
+    live_->begin(sim);
+    profiles_ = std::make_unique<ProfileLog>(sc.profiles, out, sim, resume);
+    metrics_ = std::make_unique<MetricsLog<D>>(sc, out, sim, resume);
+    if (resume) return;
+    frames_->write(sim.particles(), 0.0, sim.soil_concentration());
+    live_->frame(sim, 0);
+  }
+
+  /// The time of the next output frame.
+  double next_output() const {
+    return std::min(sim_.config().time.end, next_frame_ * sim_.config().time.output_interval);
+  }
+  /// Logs a step, and writes a frame when it landed on an output time.
+  void step(const isph::StepStats& s) {
+    diag_->row(s);
+    if (sim_.time() < next_output() * (1 - 1e-12)) return;
+    frames_->write(sim_.particles(), sim_.time(), sim_.soil_concentration());
+    live_->frame(sim_, frames_->frames() - 1);
+    profiles_->frame(sim_.particles(), sim_.time());
+    metrics_->frame(sim_.time());
+    diag_->flush();
+    ++next_frame_;
+  }
+  void checkpoint() {
+    diag_->flush();
+    isph::StateWriter w;
+    w.section("isph run");
+    w.value(checkpoint_version);
+    w.text(fs::absolute(sc_.file).string());
+    w.text(sc_.resolved_yaml);
+    w.value(omp_get_max_threads());
+    w.section("outputs");
+    w.value(next_frame_);
+    w.value(frames_->frames());
+    w.value(diag_->bytes());
+    profiles_->save(w);
+    metrics_->save(w);
+    sim_.save(w);
+    isph::write_state_file(out_ / "checkpoint.isph", w.bytes());
+    checkpoint_time_ = sim_.time();
+  }
+  void finish() { metrics_->finish(); }
+  void flush() { diag_->flush(); }
+  int frames() const { return frames_->frames(); }
+  double last_frame_time() const {
+    return (frames_->frames() - 1) * sim_.config().time.output_interval;
+  }
+  /// The simulated time of the last checkpoint written (< 0: none by this process).
+  double checkpoint_time() const { return checkpoint_time_; }
+  const fs::path& images() const { return live_->dir(); }
+
+private:
+  scene::Scene& sc_;
+  fs::path out_;
+  isph::Simulation<D>& sim_;
+  long next_frame_ = 1;
+  double checkpoint_time_ = -1.0;
+  std::unique_ptr<isph::FrameWriter> frames_;
+  std::unique_ptr<isph::DiagnosticsLog> diag_;
+  std::unique_ptr<LiveRender> live_;
+  std::unique_ptr<ProfileLog> profiles_;
+  std::unique_ptr<MetricsLog<D>> metrics_;
+};
+
+/// SIGINT and SIGTERM set stop_signal while a run steps (the loop then checkpoints and stops).
+class StopSignals {
+public:
+  StopSignals() {
+    stop_signal = 0;
+    int_ = std::signal(SIGINT, on_stop_signal);
+    term_ = std::signal(SIGTERM, on_stop_signal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, int_);
+    std::signal(SIGTERM, term_);
+  }
+
+private:
+  void (*int_)(int), (*term_)(int);
+};
+
+template <int D>
+int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader* resume) {
   auto particles = scene::seed_particles<D>(sc);
   for (const auto& w : sc.warnings)
-    if (!quiet) fmt::print(stderr, "isph: warning: {}\n", w);
+    if (!quiet && !resume) fmt::print(stderr, "isph: warning: {}\n", w);
   isph::Simulation<D> sim(sc.config, std::move(particles));
   const auto& cfg = sim.config();
-  fs::create_directories(out);
-  {
-    std::ofstream f(out / "scene.yaml");
-    f << "# scene as run (overrides applied), from " << sc.file.string() << "\n"
-      << sc.resolved_yaml;
-  }
-  render::write_structure_meshes(out, structure_meshes(sc));
-  isph::FrameWriter frames(out);
-  isph::DiagnosticsLog diag(out / "diagnostics.csv");
-  frames.write(sim.particles(), 0.0, sim.soil_concentration());
-  LiveRender live(sc, out, cfg.dx);
-  live.frame(sim, 0);
-  ProfileLog profiles(sc.profiles, out, sim);
-  MetricsLog<D> metrics(sc, out, sim);
+  RunOutputs<D> outputs(sc, out, sim, resume);
+  if (resume) sim.restore(*resume);
+  if (resume && !resume->done())
+    throw isph::StateError(resume->fmt("longer than the state it holds (another version?)"));
   if (!quiet)
-    fmt::print(stderr, "isph: {}D, {} particles, dx = {} m, h = {} m, end {} s, {} threads -> {}\n",
-               D, sim.particles().size(), cfg.dx, cfg.h(), cfg.time.end, omp_get_max_threads(),
-               out.string());
-  Progress progress(cfg.time.end, quiet);
-  const double end = cfg.time.end, interval = cfg.time.output_interval;
-  long frame = 1;
+    fmt::print(stderr,
+               "isph: {}D, {} particles, dx = {} m, h = {} m, {} {} s, end {} s, {} "
+               "threads -> {}\n",
+               D, sim.particles().size(), cfg.dx, cfg.h(), resume ? "from" : "start", sim.time(),
+               cfg.time.end, omp_get_max_threads(), out.string());
+  Progress progress(sim.time(), cfg.time.end, quiet);
+  const auto& every = sc.checkpoint;
   isph::StepStats s;
   const auto t0 = std::chrono::steady_clock::now();
+  auto last_checkpoint = t0;
+  const StopSignals signals;
   try {
-    while (sim.time() < end * (1 - 1e-12)) {
-      const double next = std::min(end, frame * interval);
-      s = sim.step(next - sim.time());
-      diag.row(s);
-      if (sim.time() >= next * (1 - 1e-12)) {
-        frames.write(sim.particles(), sim.time(), sim.soil_concentration());
-        live.frame(sim, frames.frames() - 1);
-        profiles.frame(sim.particles(), sim.time());
-        metrics.frame(sim.time());
-        diag.flush();
-        ++frame;
-      }
+    while (sim.time() < cfg.time.end * (1 - 1e-12)) {
+      s = sim.step(outputs.next_output() - sim.time());
+      outputs.step(s);
       progress.update(s);
+      const auto now = std::chrono::steady_clock::now();
+      if (stop_signal) {
+        outputs.checkpoint();
+        progress.done();
+        fmt::print(stderr,
+                   "isph: stopped by signal {} at t = {:.6g} s; checkpoint written; continue "
+                   "with: isph run --restart {}\n",
+                   static_cast<int>(stop_signal), sim.time(), out.string());
+        return Interrupted;
+      }
+      if ((every.every_steps > 0 && sim.steps() % every.every_steps == 0) ||
+          (every.every_minutes > 0 &&
+           std::chrono::duration<double>(now - last_checkpoint).count() >=
+               60.0 * every.every_minutes)) {
+        outputs.checkpoint();
+        last_checkpoint = now;
+      }
     }
   } catch (const isph::BlowUp& e) {
     progress.done();
-    diag.flush();
-    std::ofstream(out / "blowup.txt") << e.what() << "\n";
+    outputs.flush();
+    const double ck = outputs.checkpoint_time();
+    const std::string restart =
+        ck >= 0 || resume
+            ? fmt::format("the last checkpoint ({}) is kept: after changing what the diagnosis "
+                          "suggests, continue with isph run --restart {} --set key=value",
+                          ck >= 0 ? fmt::format("t = {:.6g} s", ck) : "the one restarted from",
+                          out.string())
+            : std::string("no checkpoint was written (checkpoint.every_steps sets one)");
+    write_atomically(out / "blowup.txt", fmt::format("{}\n{}\n", e.what(), restart));
     fmt::print(stderr,
-               "isph: run stopped: {}\nisph: the last good frame (t = {:.6g} s) is kept in {}\n",
-               e.what(), (frames.frames() - 1) * interval, out.string());
+               "isph: run stopped: {}\nisph: the last good frame (t = {:.6g} s) is kept in {}; "
+               "{}\n",
+               e.what(), outputs.last_frame_time(), out.string(), restart);
     return BlowUpCode;
   }
   progress.update(s, true);
   progress.done();
-  metrics.finish();
+  outputs.finish();
+  outputs.checkpoint(); // a finished run can be taken further: --restart DIR --end-time T
   if (!quiet)
     fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall{}\n", sim.steps(),
-               frames.frames(),
+               outputs.frames(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-               live.dir().empty() ? "" : "; images in " + live.dir().string());
+               outputs.images().empty() ? "" : "; images in " + outputs.images().string());
   return Ok;
 }
 
@@ -286,20 +432,50 @@ int run(const RunOptions& opt) {
   scene::Scene sc;
   auto overrides = opt.overrides;
   if (opt.end_time >= 0) overrides.push_back(fmt::format("time.end={}", opt.end_time));
+  const bool restart = !opt.restart.empty();
+  const fs::path out = restart           ? opt.restart
+                       : opt.out.empty() ? fs::path("runs") / opt.scene.stem()
+                                         : opt.out;
+  std::string saved;
+  std::unique_ptr<isph::StateReader> resume;
   try {
-    sc = scene::load_scene(opt.scene, overrides);
+    if (restart) {
+      const fs::path file = out / "checkpoint.isph";
+      saved = isph::read_state_file(file);
+      resume = std::make_unique<isph::StateReader>(saved, file.string());
+      resume->expect("isph run");
+      if (resume->value<int>() != checkpoint_version)
+        throw isph::StateError(resume->fmt("written by another version of isph"));
+      const std::string scene_file = resume->text(), yaml = resume->text();
+      const int threads = resume->value<int>();
+      if (threads != omp_get_max_threads() && !opt.quiet)
+        fmt::print(stderr,
+                   "isph: warning: the checkpoint was written with {} threads, this run has {}: "
+                   "it goes on, but not bit for bit as the run would have (--threads {})\n",
+                   threads, omp_get_max_threads(), threads);
+      sc = scene::parse_scene(yaml, scene_file, overrides);
+      sc.file = scene_file;
+    } else {
+      sc = scene::load_scene(opt.scene, overrides);
+    }
   } catch (const scene::SceneError& e) {
     fmt::print(stderr, "isph: {}\n", e.what());
     return InputError;
+  } catch (const isph::StateError& e) {
+    fmt::print(stderr, "isph: cannot restart: {}\n", e.what());
+    return InputError;
   }
-  const fs::path out = opt.out.empty() ? fs::path("runs") / opt.scene.stem() : opt.out;
   try {
-    return sc.config.dim == 2 ? run_dim<2>(sc, out, opt.quiet) : run_dim<3>(sc, out, opt.quiet);
+    return sc.config.dim == 2 ? run_dim<2>(sc, out, opt.quiet, resume.get())
+                              : run_dim<3>(sc, out, opt.quiet, resume.get());
   } catch (const scene::SceneError& e) {
     fmt::print(stderr, "isph: {}\n", e.what());
     return InputError;
   } catch (const isph::ConfigError& e) {
-    fmt::print(stderr, "isph: {}: {}\n", opt.scene.string(), e.what());
+    fmt::print(stderr, "isph: {}: {}\n", sc.file.string(), e.what());
+    return InputError;
+  } catch (const isph::StateError& e) {
+    fmt::print(stderr, "isph: cannot restart: {}\n", e.what());
     return InputError;
   } catch (const std::exception& e) {
     fmt::print(stderr, "isph: {}\n", e.what());

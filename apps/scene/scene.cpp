@@ -251,10 +251,10 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   s.file = name;
   auto& c = s.config;
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
-  r.keys(root, "", {"dimension",  "dx",         "h_over_dx",  "kernel",   "gravity",
-                    "domain",     "materials",  "bodies",     "time",     "pressure",
-                    "turbulence", "viscosity",  "suspension", "shifting", "coupling",
-                    "contact",    "neighbours", "render",     "profiles", "metrics"});
+  r.keys(root, "", {"dimension",  "dx",       "h_over_dx", "kernel",   "gravity",    "domain",
+                    "materials",  "bodies",   "time",      "pressure", "turbulence", "viscosity",
+                    "suspension", "shifting", "coupling",  "contact",  "neighbours", "render",
+                    "profiles",   "metrics",  "checkpoint"});
   if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
   r.integer(root, "", "dimension", c.dim);
   if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
@@ -520,6 +520,17 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       }
     }
   }
+  if (const auto t = root["checkpoint"]) {
+    const std::string p = "checkpoint";
+    auto& B = s.checkpoint;
+    r.keys(t, p, {"every_steps", "every_minutes"});
+    r.integer(t, p, "every_steps", B.every_steps);
+    r.number(t, p, "every_minutes", B.every_minutes);
+    if (B.every_steps < 0)
+      r.fail(t["every_steps"], "checkpoint.every_steps", "must not be negative (0: off)");
+    if (!(B.every_minutes >= 0))
+      r.fail(t["every_minutes"], "checkpoint.every_minutes", "must not be negative (0: off)");
+  }
   if (const auto t = root["metrics"]) {
     const std::string p = "metrics";
     r.keys(t, p, {"structure", "behind"});
@@ -604,7 +615,19 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       }))
     r.fail(bodies, "bodies", "no body of kind water or soil: nothing would move");
   try {
-    isph::validate(c);
+    // Without a `domain` the seeding makes it the bodies' bounds with margins: check the bounds.
+    isph::SimulationConfig bounded = c;
+    if (!s.domain_given) {
+      for (int a = 0; a < c.dim; ++a) {
+        bounded.domain_lo[a] = 1e300, bounded.domain_hi[a] = -1e300;
+        for (const auto& b : s.bodies) {
+          const auto box = b.mesh ? geom::bounding_box(*b.mesh) : b.box;
+          bounded.domain_lo[a] = std::min(bounded.domain_lo[a], box.lo[a]);
+          bounded.domain_hi[a] = std::max(bounded.domain_hi[a], box.hi[a]);
+        }
+      }
+    }
+    isph::validate(bounded);
   } catch (const isph::ConfigError& e) {
     throw SceneError(fmt::format("{}: {}", name, e.what()));
   }

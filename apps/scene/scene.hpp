@@ -69,6 +69,14 @@ struct ProfilesBlock {
   double bin = 0.0;          ///< bin width along x [m]; 0: dx
 };
 
+/// When `isph run` writes DIR/checkpoint.isph (`checkpoint:` block; also at the end of the run
+/// and on SIGINT/SIGTERM): every `every_steps` steps (0: not by steps) and every `every_minutes`
+/// minutes of wall time (0: not by time).
+struct CheckpointBlock {
+  int every_steps = 0;
+  double every_minutes = 30.0;
+};
+
 /// What DIR/metrics.csv measures (`metrics:` block, apps/isph/metrics.hpp).
 struct MetricsBlock {
   std::string structure;              ///< the structure body judged; empty: the first one
@@ -79,6 +87,7 @@ struct MetricsBlock {
 struct Scene {
   std::filesystem::path file;
   RenderBlock render;
+  CheckpointBlock checkpoint;
   ProfilesBlock profiles;
   MetricsBlock metrics;
   isph::SimulationConfig config;

@@ -1,5 +1,6 @@
 #include "isph/config.hpp"
 #include "isph/types.hpp"
+#include <cmath>
 #include <fmt/format.h>
 
 namespace isph {
@@ -11,16 +12,23 @@ void validate(const SimulationConfig& c) {
   if (c.dim != 2 && c.dim != 3) fail("dimension", "must be 2 or 3");
   if (!(c.dx > 0)) fail("dx", "must be positive");
   if (!(c.h_over_dx >= 0.8 && c.h_over_dx <= 2.0)) fail("h_over_dx", "must lie in [0.8, 2]");
+  double nodes = 1.0; // lattice nodes over the domain: a bound on the particle count
   for (int a = 0; a < c.dim; ++a) {
     const double L = c.domain_hi[a] - c.domain_lo[a];
     if (!(L > 0)) fail("domain", fmt::format("hi must exceed lo along axis {}", a));
     if (c.dx > L)
       fail("dx", fmt::format("{} m is larger than the domain ({} m along axis {})", c.dx, L, a));
+    nodes *= L / c.dx;
     if (c.periodic[a] && L < 2.0 * 3.0 * c.h())
       fail("domain.periodic",
            fmt::format("a periodic axis must be at least two kernel supports long ({} m)",
                        6.0 * c.h()));
   }
+  // Particle ids are 32-bit; a domain of more lattice nodes than that is a typo in dx or domain.
+  if (nodes > 4.0e9)
+    fail("dx", fmt::format("{} m makes a lattice of {:.3g} nodes over the domain, more than the "
+                           "4e9 particles isph can number: coarsen dx or shrink `domain`",
+                           c.dx, nodes));
   if (!(c.water.density > 0)) fail("materials.water.density", "must be positive");
   if (!(c.water.viscosity >= 0)) fail("materials.water.viscosity", "must not be negative");
   const auto& so = c.soil;
@@ -60,6 +68,19 @@ void validate(const SimulationConfig& c) {
   if (!(t.viscous > 0 && t.viscous <= 0.5)) fail("time.viscous", "must lie in (0, 0.5]");
   if (!(t.force > 0 && t.force <= 1)) fail("time.force", "must lie in (0, 1]");
   if (!(t.dt_max > t.dt_min && t.dt_min > 0)) fail("time.dt_max", "must exceed time.dt_min > 0");
+  // Steps that could never be as long as the floor: every one would stop the run.
+  const double g = std::sqrt(c.gravity[0] * c.gravity[0] + c.gravity[1] * c.gravity[1] +
+                             c.gravity[2] * c.gravity[2]);
+  if (g > 0 && t.dt_min > t.force * std::sqrt(c.h() / g))
+    fail("time.dt_min",
+         fmt::format("{:.3g} s exceeds the longest step gravity allows at h = {:.3g} m "
+                     "(time.force sqrt(h / |g|) = {:.3g} s): every step would stop the run",
+                     t.dt_min, c.h(), t.force * std::sqrt(c.h() / g)));
+  if (t.output_interval < 2.0 * t.dt_min)
+    fail("time.output_interval",
+         fmt::format("{:.3g} s is less than two steps of time.dt_min ({:.3g} s): the steps that "
+                     "land on the output times would stop the run",
+                     t.output_interval, t.dt_min));
   const auto& s = c.shifting;
   if (!(s.coefficient >= 0)) fail("shifting.coefficient", "must not be negative");
   if (!(s.tensile >= 0)) fail("shifting.tensile", "must not be negative");

@@ -252,6 +252,25 @@ void ElasticSolid<D>::commit(Particles<D>& P) const {
 }
 
 template <int D>
+void ElasticSolid<D>::save(StateWriter& w) const {
+  w.section("elastic solid");
+  w.array(x_);
+  w.array(v_);
+  w.array(load_);
+}
+
+template <int D>
+void ElasticSolid<D>::restore(StateReader& r) {
+  r.expect("elastic solid");
+  const std::size_t n = x_.size();
+  r.array(x_, n, "the elastic soil's positions");
+  r.array(v_, n, "the elastic soil's velocities");
+  r.array(load_);
+  if (!load_.empty() && load_.size() != solid_count_)
+    throw StateError(r.fmt("the elastic soil's load does not fit the scene's soil"));
+}
+
+template <int D>
 int ElasticSolid<D>::advance(Particles<D>& P, const Vec<D>& gravity, double dt) {
   if (empty()) return 0;
   gather(P);

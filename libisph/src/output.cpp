@@ -42,6 +42,42 @@ FrameWriter::FrameWriter(const fs::path& dir) : dir_(dir) {
   write_xdmf();
 }
 
+FrameWriter::FrameWriter(const fs::path& dir, int keep) : dir_(dir) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const fs::path path = dir_ / "particles.h5";
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0)
+    throw std::runtime_error(fmt::format("cannot open {} to resume it", path.string()));
+  for (int k = 0; k < keep; ++k) {
+    const auto name = frame_name(k);
+    const hid_t g = H5Gopen2(file_, name.c_str(), H5P_DEFAULT);
+    hsize_t dims[2] = {0, 0};
+    double time = 0.0;
+    bool ok = false, has_c = false;
+    if (g >= 0) {
+      const hid_t set = H5Dopen2(g, "position", H5P_DEFAULT);
+      const hid_t space = set < 0 ? -1 : H5Dget_space(set);
+      const hid_t attr = H5Aopen(g, "time", H5P_DEFAULT);
+      ok = space >= 0 && H5Sget_simple_extent_dims(space, dims, nullptr) == 2 && attr >= 0 &&
+           H5Aread(attr, H5T_NATIVE_DOUBLE, &time) >= 0;
+      has_c = H5Lexists(g, "concentration", H5P_DEFAULT) > 0;
+      if (attr >= 0) H5Aclose(attr);
+      if (space >= 0) H5Sclose(space);
+      if (set >= 0) H5Dclose(set);
+      H5Gclose(g);
+    }
+    if (!ok)
+      throw std::runtime_error(
+          fmt::format("{} lacks frame {} (or it is unreadable), which the checkpoint follows",
+                      path.string(), k));
+    frames_.push_back({time, static_cast<std::size_t>(dims[0]), has_c});
+  }
+  for (std::size_t k = keep; H5Lexists(file_, frame_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
+    check(H5Ldelete(file_, frame_name(k).c_str(), H5P_DEFAULT), "a frame after the checkpoint");
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+  write_xdmf();
+}
+
 FrameWriter::~FrameWriter() {
   if (file_ >= 0) H5Fclose(file_);
 }
@@ -141,34 +177,58 @@ void FrameWriter::write_xdmf() const {
 template void FrameWriter::write<2>(const Particles<2>&, double, const std::vector<double>&);
 template void FrameWriter::write<3>(const Particles<3>&, double, const std::vector<double>&);
 
+DiagnosticsLog::DiagnosticsLog(const fs::path& file, std::uint64_t keep_bytes)
+    : bytes_(keep_bytes) {
+  truncate_log(file, keep_bytes);
+  f_ = std::fopen(file.c_str(), "ab");
+  if (!f_) throw std::runtime_error(fmt::format("cannot append to {}", file.string()));
+}
+
+void truncate_log(const fs::path& file, std::uint64_t bytes) {
+  std::error_code e;
+  const auto size = fs::file_size(file, e);
+  if (e || size < bytes)
+    throw std::runtime_error(
+        fmt::format("{} is {} than the checkpoint says it was ({} bytes)", file.string(),
+                    e ? "missing or unreadable, not longer" : "shorter", bytes));
+  fs::resize_file(file, bytes);
+}
+
 DiagnosticsLog::DiagnosticsLog(const fs::path& file) {
   f_ = std::fopen(file.c_str(), "w");
   if (!f_) throw std::runtime_error(fmt::format("cannot create {}", file.string()));
-  std::fputs("step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
-             "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
-             "ppe_solve_seconds,other_seconds,viscous_iterations,viscous_seconds,soil_mass,"
-             "soil_particles,solid_substeps,coupling_iterations,coupling_residual\n",
-             f_);
+  pending_ = ("step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
+              "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
+              "ppe_solve_seconds,other_seconds,viscous_iterations,viscous_seconds,soil_mass,"
+              "soil_particles,solid_substeps,coupling_iterations,coupling_residual\n");
+  flush();
 }
 
 DiagnosticsLog::~DiagnosticsLog() {
-  if (f_) std::fclose(f_);
+  if (!f_) return;
+  std::fwrite(pending_.data(), 1, pending_.size(), f_);
+  std::fclose(f_);
 }
 
 void DiagnosticsLog::row(const StepStats& s) {
-  fmt::print(f_,
-             "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.12g},{:.4g},{:.4g},{:.4g},{:.4g},{:"
-             ".4g},{},"
-             "{:.4g},{:.12g},{},{},{},{:.3e}\n",
-             s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
-             s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
-             s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds, s.viscous.iterations,
-             s.viscous.seconds, s.soil_mass, s.soil_particles, s.solid_substeps,
-             s.coupling_iterations, s.coupling_residual);
+  fmt::format_to(
+      std::back_inserter(pending_),
+      "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.12g},{:.4g},{:.4g},{:.4g},{:.4g},{:"
+      ".4g},{},"
+      "{:.4g},{:.12g},{},{},{},{:.3e}\n",
+      s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
+      s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
+      s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds, s.viscous.iterations,
+      s.viscous.seconds, s.soil_mass, s.soil_particles, s.solid_substeps, s.coupling_iterations,
+      s.coupling_residual);
 }
 
 void DiagnosticsLog::flush() {
+  if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), f_) != pending_.size())
+    throw std::runtime_error("cannot write diagnostics.csv (disk full?)");
   std::fflush(f_);
+  bytes_ += pending_.size();
+  pending_.clear();
 }
 
 } // namespace isph

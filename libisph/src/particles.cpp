@@ -15,19 +15,7 @@ void apply(std::vector<T>& field, const std::vector<std::uint32_t>& order) {
 
 template <int D>
 void Particles<D>::permute(const std::vector<std::uint32_t>& order) {
-  apply(x, order);
-  apply(v, order);
-  apply(p, order);
-  apply(rho, order);
-  apply(rho0, order);
-  apply(m, order);
-  apply(mu, order);
-  apply(mu_t, order);
-  apply(phase, order);
-  apply(surface, order);
-  apply(id, order);
-  apply(body, order);
-  apply(stress, order);
+  for_each_field([&](auto& field) { apply(field, order); });
 }
 
 template struct Particles<2>;

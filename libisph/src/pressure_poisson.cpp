@@ -289,10 +289,17 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
         if (bn <= 1e-14 * I.b_scale || bn == 0.0) {
           I.p.setZero();
         } else {
-          const auto r =
-              hypre_amg_cg(I.A, I.b, I.p, std::min(0.5, settings_.tolerance * I.b_scale / bn),
-                           settings_.max_iterations);
-          st.iterations += r.iterations;
+          // CG's recursive residual can drift from the true one on the stiffest systems (water
+          // thrown against a wall): hypre then reports convergence at a true residual tens of
+          // times the tolerance. Restarted from where it stopped, it finishes the job.
+          const double target = settings_.tolerance * I.b_scale;
+          for (int pass = 0, used = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
+            const auto r = hypre_amg_cg(I.A, I.b, I.p, std::min(0.5, target / bn),
+                                        settings_.max_iterations - used);
+            used += r.iterations;
+            st.iterations += r.iterations;
+            if ((I.b - I.A * I.p).norm() <= target) break;
+          }
         }
       } else if (settings_.preconditioner == Preconditioner::IncompleteCholesky) {
         Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper,

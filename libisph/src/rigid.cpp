@@ -119,6 +119,23 @@ void RigidBodies<D>::set_drag(const std::vector<double>& drag) {
 }
 
 template <int D>
+void RigidBodies<D>::save(StateWriter& w) const {
+  w.section("rigid bodies");
+  w.value<std::uint64_t>(bodies_.size());
+  for (const Body& b : bodies_)
+    for_each_motion(b, [&](const auto& m) { w.value(m); });
+}
+
+template <int D>
+void RigidBodies<D>::restore(StateReader& r) {
+  r.expect("rigid bodies");
+  if (r.value<std::uint64_t>() != bodies_.size())
+    throw StateError(r.fmt("the number of free bodies differs from the scene's"));
+  for (Body& b : bodies_)
+    for_each_motion(b, [&](auto& m) { r.value(m); });
+}
+
+template <int D>
 void RigidBodies<D>::predict(const Vec<D>& gravity, double dt) {
   start_ = bodies_;
   for (auto& b : bodies_)

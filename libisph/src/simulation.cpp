@@ -138,6 +138,38 @@ void Simulation<D>::update_neighbours() {
 }
 
 template <int D>
+void Simulation<D>::save(StateWriter& w) const {
+  w.section("simulation");
+  w.value(D);
+  w.value<std::uint64_t>(particles_.size());
+  w.value(time_), w.value(steps_), w.value(rebuilds_), w.value(rebuilds_since_reorder_);
+  particles_.for_each_field([&](const auto& field) { w.array(field); });
+  w.array(neighbours_.built_at());
+  solid_.save(w);
+  rigid_.save(w);
+}
+
+template <int D>
+void Simulation<D>::restore(StateReader& r) {
+  r.expect("simulation");
+  if (r.value<int>() != D) throw StateError(r.fmt("saved from a run of another dimension"));
+  const std::size_t n = particles_.size();
+  if (r.value<std::uint64_t>() != n)
+    throw StateError(r.fmt(fmt::format("saved with another particle count than the scene's {}: "
+                                       "not a checkpoint of this scene",
+                                       n)));
+  r.value(time_), r.value(steps_), r.value(rebuilds_), r.value(rebuilds_since_reorder_);
+  particles_.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
+  std::vector<Vec<D>> built;
+  r.array(built, n, "the neighbour lists' positions");
+  // The lists as they were (their candidates depend on where they were built, which decides when
+  // the next rebuild and the next Morton reordering come).
+  neighbours_.build(built, domain_, kernel_.support() + cfg_.neighbours.skin_over_h * kernel_.h());
+  solid_.restore(r);
+  rigid_.restore(r);
+}
+
+template <int D>
 double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const {
   const auto& P = particles_;
   double vmax = 0.0, amax = 0.0, numax = 0.0;
@@ -444,6 +476,25 @@ void Simulation<D>::check_health(const StepStats& s) const {
     return fmt::format("particle id {} at ({}) with |v| = {:.3g} m/s", P.id[i], pos, P.v[i].norm());
   };
   const auto context = fmt::format("step {}, t = {:.6g} s, dt = {:.3g} s", s.step, s.time, s.dt);
+  // The state first: a NaN makes the solvers fail too, and is the cause to report.
+  std::size_t nan = 0, escaped = 0, first_nan = 0, first_escaped = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid && rigid_.body_of(i) < 0) continue;
+    if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i])) {
+      if (nan++ == 0) first_nan = i;
+    } else if (!domain_.contains(P.x[i]) && escaped++ == 0) {
+      first_escaped = i;
+    }
+  }
+  if (nan > 0)
+    throw BlowUp(fmt::format("{}: NaN or Inf in {} particle(s), the first {}; lower time.cfl or "
+                             "check the scene",
+                             context, nan, where(first_nan)));
+  if (escaped > 0)
+    throw BlowUp(
+        fmt::format("{}: {} particle(s) left the domain, the first {}; enlarge `domain` or check "
+                    "that walls enclose the fluid (wall layers must cover the kernel support)",
+                    context, escaped, where(first_escaped)));
   if (s.dt < cfg_.time.dt_min)
     throw BlowUp(
         fmt::format("{}: time step fell below time.dt_min = {:.3g} s (max |v| = {:.3g} m/s); "
@@ -466,17 +517,6 @@ void Simulation<D>::check_health(const StepStats& s) const {
         "{:.3g} m/s after {} iterations); try a smaller coupling.cfl or a larger "
         "coupling.max_iterations",
         context, s.coupling_residual, s.coupling_iterations));
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid && rigid_.body_of(i) < 0) continue;
-    if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i]))
-      throw BlowUp(fmt::format("{}: NaN or Inf at {}; lower time.cfl or check the scene", context,
-                               where(i)));
-    if (!domain_.contains(P.x[i]))
-      throw BlowUp(
-          fmt::format("{}: {} left the domain; enlarge `domain` or check that walls enclose "
-                      "the fluid (wall layers must cover the kernel support)",
-                      context, where(i)));
-  }
 }
 
 template class Simulation<2>;

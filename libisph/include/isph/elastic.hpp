@@ -19,6 +19,7 @@
 #include "isph/kernel.hpp"
 #include "isph/particles.hpp"
 #include "isph/sph.hpp"
+#include "isph/state_archive.hpp"
 #include <vector>
 
 namespace isph {
@@ -89,6 +90,11 @@ public:
   /// guess of predict()); any fluid's weight counts only through it.
   void prestress_geostatic(const Particles<D>& P, const Vec<D>& gravity, double dx,
                            const std::vector<Vec<D>>& load);
+
+  /// What changes as the solid moves (positions, velocities, the last load) for a checkpoint;
+  /// restore() into a solid built from the same scene (its reference configuration).
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
 
   /// The sub-step limit at the current velocities.
   double time_step() const;

@@ -26,6 +26,9 @@ public:
   static std::vector<std::uint32_t> morton_order(const std::vector<Vec<D>>& x,
                                                  const Domain<D>& domain, double cell);
 
+  /// The positions the lists were built from (a checkpoint rebuilds them from these).
+  const std::vector<Vec<D>>& built_at() const { return x_at_build_; }
+
   const std::uint32_t* begin(std::size_t i) const { return j_.data() + offset_[i]; }
   const std::uint32_t* end(std::size_t i) const { return j_.data() + offset_[i + 1]; }
   std::size_t count(std::size_t i) const { return offset_[i + 1] - offset_[i]; }

@@ -7,6 +7,7 @@
 #include "isph/particles.hpp"
 #include "isph/simulation.hpp"
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -29,6 +30,10 @@ class FrameWriter {
 public:
   /// Creates (truncating) DIR/particles.h5 and DIR/particles.xmf.
   explicit FrameWriter(const std::filesystem::path& dir);
+  /// Resumes DIR/particles.h5 after its first `keep` frames (a run restarted from a checkpoint):
+  /// later frames are deleted, the next write() is frame `keep`. std::runtime_error when the file
+  /// cannot be opened or lacks one of those frames.
+  FrameWriter(const std::filesystem::path& dir, int keep);
   ~FrameWriter();
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
@@ -59,14 +64,26 @@ private:
 class DiagnosticsLog {
 public:
   explicit DiagnosticsLog(const std::filesystem::path& file);
+  /// Resumes `file` after its first `keep_bytes` bytes (what bytes() said at a checkpoint).
+  DiagnosticsLog(const std::filesystem::path& file, std::uint64_t keep_bytes);
   ~DiagnosticsLog();
   DiagnosticsLog(const DiagnosticsLog&) = delete;
   DiagnosticsLog& operator=(const DiagnosticsLog&) = delete;
+  /// Rows are kept in memory and written whole by flush() (at each frame), so that a killed run
+  /// leaves no partial row.
   void row(const StepStats& s);
   void flush();
+  /// The file's length after flush().
+  std::uint64_t bytes() const { return bytes_; }
 
 private:
   std::FILE* f_ = nullptr;
+  std::string pending_;
+  std::uint64_t bytes_ = 0;
 };
+
+/// Cuts `file` back to its first `bytes` bytes (a log resumed from a checkpoint loses the rows
+/// written after it); std::runtime_error when it is missing or shorter.
+void truncate_log(const std::filesystem::path& file, std::uint64_t bytes);
 
 } // namespace isph

@@ -49,6 +49,18 @@ struct Particles {
 
   /// Reorders every field so that new slot k holds old slot order[k].
   void permute(const std::vector<std::uint32_t>& order);
+
+  /// Calls f on every per-particle array, in one fixed order (the one list of the fields, for
+  /// permute() and checkpoints).
+  template <class F>
+  void for_each_field(F&& f) {
+    f(x), f(v), f(p), f(rho), f(rho0), f(m), f(mu), f(mu_t), f(phase), f(surface), f(id), f(body),
+        f(stress);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    const_cast<Particles*>(this)->for_each_field([&](const auto& field) { f(field); });
+  }
 };
 
 /// The store's slot of every permanent id (indexed by id), for the models that address

@@ -8,6 +8,7 @@
 /// x_n under gravity and their last load, respond() again under a given load, velocity() gives the
 /// particle velocities V + omega x r the projection sees, commit() writes them to the store.
 #include "isph/particles.hpp"
+#include "isph/state_archive.hpp"
 #include "isph/types.hpp"
 #include <vector>
 
@@ -50,6 +51,11 @@ public:
   std::vector<std::size_t> slots() const;
   void commit(Particles<D>& P) const;
 
+  /// The bodies' motion (pose, velocities, last load, drag) for a checkpoint; restore() into
+  /// bodies built from the same scene.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
+
 private:
   /// 2D: the rotation is an angle and the inertia a scalar (its (0, 0) entry); 3D: a matrix.
   struct Body {
@@ -63,6 +69,11 @@ private:
     Vec<D> force = Vec<D>::Zero(), torque = Vec<D>::Zero(); ///< the last load
     double drag = 0.0, spin_drag = 0.0;                     ///< set_drag(): sum c, sum c |r|^2
   };
+  /// Calls f on each of a body's members that change as it moves (save(), restore()).
+  template <class B, class F>
+  static void for_each_motion(B& b, F&& f) {
+    f(b.c), f(b.V), f(b.R), f(b.omega), f(b.force), f(b.torque), f(b.drag), f(b.spin_drag);
+  }
   void advance(Body& b, const Vec<D>& gravity, double dt) const;
   Vec<D> particle_velocity(const Body& b, const Vec<D>& r) const;
 

@@ -64,6 +64,13 @@ public:
     return {particles_, neighbours_,  kernel_,
             domain_,    lattice_sum_, interface_.present ? &interface_ : nullptr};
   }
+  /// Everything that changes as the run goes (the particles in their current order, time, step
+  /// and rebuild counters, where the neighbour lists were built, the elastic soil, the free
+  /// bodies), for a checkpoint. restore() into a Simulation built from the same scene puts it
+  /// where save() was: the steps that follow are bit for bit those of the run saved (with the
+  /// same thread count). StateError when the state does not fit this scene.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
   /// Brings the neighbour lists up to date with the current positions, renumbering the particles
   /// along the Morton curve every `neighbours.reorder_every` rebuilds.
   void update_neighbours();
