@@ -225,6 +225,14 @@ TEST(Geom, BadFilesGiveTheirOwnMessage) {
                                   "property list uchar int vertex_indices\nend_header\n"
                                   "0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
   EXPECT_NE(load_error(d / "bad_index.ply"), "");
+  // Found by fuzzing (tests/fuzz/mesh_fuzz.cpp): a property before any element made CGAL's
+  // reader index an empty list (undefined behaviour).
+  write_text(d / "orphan_property.ply", "ply\nformat ascii 1.0\nproperty float y\n"
+                                        "element face 1\nproperty list uchar int vertex_indices\n"
+                                        "end_header\n3 0 1 2\n");
+  EXPECT_NE(load_error(d / "orphan_property.ply").find("orphan_property.ply:3: a PLY 'property'"),
+            std::string::npos)
+      << load_error(d / "orphan_property.ply");
   write_text(d / "points.obj", "v 0 0 0\nv 1 0 0\n");
   EXPECT_NE(load_error(d / "points.obj"), "");
 }

@@ -142,7 +142,9 @@ time: {end: 1.0, output_interval: 1.0}
   fmt::print("floating slab 3D: mean draft {:.4f} m (half its height {:.4f}), water line {:.4f} m, "
              "largest tilt {:.1e} rad\n",
              draft, 0.5 * height, level, tilt);
-  testing_support::write_checks("floating_box", "a 500 kg/m^3 box floating in a tank (2D)",
+  testing_support::write_checks("floating_slab_3d",
+                                "a 500 kg/m^3 slab 0.2 x 0.2 x 0.1 m floating in a tank (3D, dx = "
+                                "0.02)",
                                 {{"draft [m]", 0.5 * height, draft}});
   EXPECT_NEAR(draft / (0.5 * height), 1.0, 0.03);
   EXPECT_LT(tilt, 0.01);

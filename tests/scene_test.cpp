@@ -54,6 +54,18 @@ TEST(Scene, ImpossibleValuesRejected) {
   EXPECT_NE(error_of("dimension: [2\n").find("not valid YAML"), std::string::npos);
 }
 
+TEST(Scene, KeysAndValuesOfAnyShapeAreSceneErrors) {
+  // Found by fuzzing (tests/fuzz/scene_fuzz.cpp): a key that is a list ended the process with
+  // yaml-cpp's conversion exception.
+  const auto e = error_of(std::string(good) + "? [a, b]\n: 1\n");
+  EXPECT_NE(e.find("s.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("a key must be a plain name"), std::string::npos) << e;
+  EXPECT_NE(error_of(std::string(good) + "turbulence: {cs: {a: 1}}\n"), "");
+  const auto twice = error_of(std::string(good) + "dx: 0.02\n");
+  EXPECT_NE(twice.find("key 'dx': given twice"), std::string::npos) << twice;
+  EXPECT_NE(error_of("dimension: 2\ndx: 0.01\nbodies: {a: 1}\ntime: {end: 1}\n"), "");
+}
+
 TEST(Scene, OutOfRangeValuesRejectedBeforeAnyWork) {
   const auto has = [](const std::string& e, const char* what) {
     return e.find(what) != std::string::npos;

@@ -35,8 +35,12 @@ public:
   void keys(const YAML::Node& n, const std::string& path,
             std::initializer_list<const char*> allowed) const {
     if (!n.IsMap()) fail(n, path, "expected a mapping of keys to values");
+    std::set<std::string> seen;
     for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) fail(kv.first, path, "a key must be a plain name");
       const auto k = kv.first.as<std::string>();
+      // yaml-cpp keeps the first of two equal keys: the second would be ignored without a word.
+      if (!seen.insert(k).second) fail(kv.first, join(path, k), "given twice");
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; })) {
         std::string list;
         for (const char* a : allowed)
@@ -669,7 +673,13 @@ Scene parse_scene(const std::string& text, const std::string& name,
   std::set<std::string> overridden;
   for (const auto& o : overrides)
     overridden.insert(apply_override(root, o));
-  return read(root, name, overridden, std::filesystem::path(name).parent_path());
+  try {
+    return read(root, name, overridden, std::filesystem::path(name).parent_path());
+  } catch (const YAML::Exception& e) {
+    // A value of a shape the reader did not check for (found by fuzzing: no such input may end
+    // the process); the reader's own checks give the clearer messages.
+    throw SceneError(fmt::format("{}:{}:{}: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
 }
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {

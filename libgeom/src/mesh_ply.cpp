@@ -3,14 +3,41 @@
 #include "mesh_ply.hpp"
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/PLY.h>
+#include <fmt/format.h>
 #include <fstream>
+#include <sstream>
 
 namespace geom {
+
+namespace {
+
+/// Checks the header's structure that CGAL 5.5's reader takes for granted: a `property` line
+/// before any `element` line makes it index an empty list (found by fuzzing, tests/fuzz). Leaves
+/// `in` where it was.
+void check_ply_header(std::istream& in, const std::string& name) {
+  const auto start = in.tellg();
+  std::string line;
+  bool element = false;
+  for (int n = 1; std::getline(in, line) && n <= 10000; ++n) {
+    std::istringstream words(line); // the first word, as CGAL reads it
+    std::string word;
+    words >> word;
+    if (word == "end_header") break;
+    if (word == "element") element = true;
+    if (word == "property" && !element)
+      throw MeshError(fmt::format("{}:{}: a PLY 'property' before any 'element' line", name, n));
+  }
+  in.clear();
+  in.seekg(start);
+}
+
+} // namespace
 
 TriangleMesh read_ply(const std::filesystem::path& file) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   const std::string name = file.string();
   std::ifstream in(file, std::ios::binary);
+  check_ply_header(in, name);
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   if (!CGAL::IO::read_PLY(in, points, polygons, CGAL::parameters::verbose(false)))

@@ -24,8 +24,9 @@ void fill_line(const Solid& solid, const std::vector<double>& cross, Point base,
 
 std::vector<Point> mesh_nodes(const TriangleMesh& m, double dx, int dim, double z0, double shell) {
   const Box b = bounding_box(m);
-  const auto [i0, i1] = node_range(b.lo[0], b.hi[0], dx);
-  const auto [j0, j1] = node_range(b.lo[1], b.hi[1], dx);
+  // Plain variables, not structured bindings: OpenMP regions below use them (clang 14 cannot).
+  const auto is = node_range(b.lo[0], b.hi[0], dx), js = node_range(b.lo[1], b.hi[1], dx);
+  const long i0 = is.first, i1 = is.second, j0 = js.first, j1 = js.second;
   // One scan line per row (2D, along x) or per column (3D, along z); lines are filled in parallel
   // and concatenated in order, so the result does not depend on the thread count.
   const long ni = i1 - i0 + 1, nj = j1 - j0 + 1;
