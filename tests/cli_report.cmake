@@ -28,3 +28,12 @@ execute_process(COMMAND ${ISPH} report ${OUT}/empty --out ${OUT}/bad RESULT_VARI
 if(NOT rc EQUAL 2 OR NOT err MATCHES "holds none of the validation CSVs")
   message(FATAL_ERROR "empty results: expected exit code 2 and a message, got ${rc}: ${err}")
 endif()
+# A CSV of another layout is a message and exit 1, not a crash (a dam-break table without its
+# 'error' column crashed the report once).
+file(WRITE ${OUT}/odd/dam_break_measured.csv "T,Z,tau,H\n0,1,0,1\n")
+file(WRITE ${OUT}/odd/dam_break_vs_martin_moyce.csv "quantity,T_or_tau,experiment,simulation\nfront,1,1,1\n")
+execute_process(COMMAND ${ISPH} report ${OUT}/odd --out ${OUT}/odd_docs RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "no column 'error'")
+  message(FATAL_ERROR "odd CSV: expected exit code 1 naming the column, got ${rc}: ${err}")
+endif()

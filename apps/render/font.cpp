@@ -67,9 +67,11 @@ constexpr Glyph glyphs[] = {
     {'T', {"#####", "  #  ", "  #  ", "  #  ", "  #  ", "  #  ", "  #  "}},
 };
 
+/// The glyph of c; capitals, which the font lacks, as their small letters.
 const Glyph* find(char c) {
   for (const auto& g : glyphs)
     if (g.c == c) return &g;
+  if (c >= 'A' && c <= 'Z') return find(static_cast<char>(c - 'A' + 'a'));
   return nullptr;
 }
 

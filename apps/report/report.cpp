@@ -18,14 +18,27 @@ namespace {
 
 /// A CSV with a header row after any '#' lines: the '#' lines and the columns by name.
 struct Table {
+  std::string file;
   std::string comment;
   std::map<std::string, std::vector<std::string>> column;
+  /// The cells of column `name`; std::runtime_error naming the file when it has none.
+  const std::vector<std::string>& text(const std::string& name) const {
+    const auto it = column.find(name);
+    if (it == column.end())
+      throw std::runtime_error(
+          fmt::format("{}: no column '{}' (a CSV of another layout?)", file, name));
+    return it->second;
+  }
   std::vector<double> numbers(const std::string& name) const {
     std::vector<double> out;
-    const auto it = column.find(name);
-    if (it == column.end()) return out;
-    for (const auto& s : it->second)
-      out.push_back(s.empty() ? NAN : std::stod(s));
+    for (const auto& s : text(name)) {
+      try {
+        out.push_back(s.empty() ? NAN : std::stod(s));
+      } catch (const std::logic_error&) {
+        throw std::runtime_error(
+            fmt::format("{}: column '{}': '{}' is not a number", file, name, s));
+      }
+    }
     return out;
   }
 };
@@ -44,6 +57,7 @@ std::vector<std::string> split(const std::string& line) {
 bool read_table(const fs::path& file, Table& t) {
   std::ifstream in(file);
   if (!in) return false;
+  t.file = file.string();
   std::string line;
   std::vector<std::string> names;
   while (std::getline(in, line)) {
@@ -117,7 +131,7 @@ Section dam_break_case(const fs::path& dir, const fs::path& out) {
   s.markdown = fmt::format("### Dry dam break against Martin & Moyce (1952)\n\n{}; the experiment "
                            "from `shared/validation/martin_moyce_1952_*.csv`.\n\n",
                            curve.comment);
-  const auto& quantity = points.column["quantity"];
+  const auto& quantity = points.text("quantity");
   const auto at = points.numbers("T_or_tau"), exp = points.numbers("experiment"),
              sim = points.numbers("simulation"), err = points.numbers("error");
   for (const auto& [name, x, y, label, q] :
@@ -174,7 +188,7 @@ Section scalar_checks(const fs::path& dir) {
   for (const auto& f : files) {
     Table t;
     if (!read_table(f, t)) continue;
-    const auto& q = t.column["quantity"];
+    const auto& q = t.text("quantity");
     const auto ref = t.numbers("reference"), got = t.numbers("measured"), err = t.numbers("error");
     for (std::size_t k = 0; k < q.size(); ++k)
       s.markdown += fmt::format("| {} | {} | {:.6g} | {:.6g} | {:+.2f} % |\n", t.comment, q[k],
