@@ -1,21 +1,22 @@
 #!/usr/bin/env bash
 # Soak (label soak, run by hand; tens of minutes on 2 cores):
-#   tests/soak.sh ISPH OUT [END]
+#   tests/soak.sh ISPH OUT [END [CASES [isph run options...]]]
 # The 2D Louvain case and the free seawall on soil to END (default 5 s): the particle count and the
 # fluid and soil mass must stay exactly what they were (every step of diagnostics.csv), the kinetic
 # energy bounded by the potential energy the water had, and the memory flat (resident size sampled
 # every 5 s; the last sample within 10 % of the one at a fifth of the run). Prints the figures.
 set -euo pipefail
-isph=$1 out=$2 end=${3:-5}
+isph=$1 out=$2 end=${3:-5} cases=${4:-louvain_2d seawall_on_soil_2d}
+shift $(($# < 4 ? $# : 4))
 scenes=$(dirname "$0")/../assets/scenes
 mkdir -p "$out"
 status=0
-for case in louvain_2d seawall_on_soil_2d; do
+for case in $cases; do
   dir=$out/$case
   rm -rf "$dir"
   start=$(date +%s)
   "$isph" run "$scenes/$case.yaml" --out "$dir" --end-time "$end" --quiet \
-    --set render.enabled=false --set checkpoint.every_minutes=5 &
+    --set render.enabled=false --set checkpoint.every_minutes=5 "$@" &
   pid=$!
   : >"$dir.rss"
   while kill -0 "$pid" 2>/dev/null; do
