@@ -62,6 +62,12 @@ TEST(ElasticSoilValidation, LayerStaysInGeostaticEquilibrium) {
              "{:.2e}), max |v| {:.2e} m/s\n",
              mid, -0.5 * rho * g * Hs, slope, rho * g, sxx_ratio, nu / (1 - nu), worst_settlement,
              settle_from_zero, vmax);
+  testing_support::write_checks(
+      "elastic_layer_geostatic",
+      "elastic layer at geostatic stress, sigma_yy = -rho g (Hs - y), K0 = nu / (1 - nu)",
+      {{"sigma_yy at mid-depth [Pa]", -0.5 * rho * g * Hs, mid},
+       {"d sigma_yy / dy [Pa/m]", rho * g, slope},
+       {"sigma_xx / sigma_yy", nu / (1 - nu), sxx_ratio}});
   EXPECT_NEAR(mid / (-0.5 * rho * g * Hs), 1.0, 0.03);
   EXPECT_NEAR(slope / (rho * g), 1.0, 0.03);
   EXPECT_NEAR(sxx_ratio, nu / (1 - nu), 0.03);
