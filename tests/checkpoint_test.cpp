@@ -143,16 +143,13 @@ std::size_t first_water(const isph::Particles<2>& P) {
 
 TEST(BlowUpWatch, NaNStopsTheRunNamingTheParticle) {
   auto sim = from_scene<2>("dam_break_2d.yaml", {"dx=0.004"});
-  std::uint32_t id = 0;
-  const auto m = blow_up(*sim, [&](isph::Particles<2>& P) {
-    const std::size_t i = first_water(P);
-    id = P.id[i];
-    P.v[i][0] = std::numeric_limits<double>::quiet_NaN();
+  const auto m = blow_up(*sim, [](isph::Particles<2>& P) {
+    P.v[first_water(P)][0] = std::numeric_limits<double>::quiet_NaN();
   });
   EXPECT_NE(m.find("NaN or Inf"), std::string::npos) << m;
   EXPECT_NE(m.find("step 1, t = "), std::string::npos) << m;
   EXPECT_NE(m.find("lower time.cfl"), std::string::npos) << m;
-  (void)id; // the NaN spreads to the neighbours within the step: any of them may be named
+  // The NaN spreads to the neighbours within the step: any of them may be named.
   EXPECT_NE(m.find("particle id "), std::string::npos) << m;
 }
 
