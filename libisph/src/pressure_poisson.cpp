@@ -283,6 +283,7 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
   const int unknowns = static_cast<int>(I.b.size());
   const auto t1 = std::chrono::steady_clock::now();
   if (unknowns > 0) {
+    double true_residual = -1.0; // |b - A p| where a solver path already computed it
     switch (settings_.solver) {
     case LinearSolver::CG:
       // AMG's coarsest level is solved directly and breaks down on the singular matrix of a
@@ -291,6 +292,7 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
         const double bn = I.b.norm();
         if (bn <= 1e-14 * I.b_scale || bn == 0.0) {
           I.p.setZero();
+          true_residual = bn;
         } else {
           // CG's recursive residual can drift from the true one on the stiffest systems (water
           // thrown against a wall): hypre then reports convergence at a true residual tens of
@@ -301,7 +303,8 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
                                         settings_.max_iterations - used);
             used += r.iterations;
             st.iterations += r.iterations;
-            if ((I.b - I.A * I.p).norm() <= target) break;
+            true_residual = (I.b - I.A * I.p).norm();
+            if (true_residual <= target) break;
           }
         }
       } else if (settings_.preconditioner == Preconditioner::IncompleteCholesky) {
@@ -347,7 +350,7 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
       break;
     }
     }
-    const double r = (I.b - I.A * I.p).norm();
+    const double r = true_residual >= 0.0 ? true_residual : (I.b - I.A * I.p).norm();
     st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
   }
   st.solve_seconds += seconds_since(t1);
