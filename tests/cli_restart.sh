@@ -86,6 +86,23 @@ check_readable "$out/kill"
 "$isph" run --restart "$out/kill" --threads 2 --quiet || fail "restart after SIGKILL failed"
 check_same "$out/whole" "$out/kill"
 
+# A finished run taken further with half its output interval (--set time.output_interval): the new
+# frames come after the old ones at multiples of the new interval, up to the new end. (The frame
+# count times the new interval lay behind the restored time: the run stepped backwards.)
+frame_times() { grep -o '<Time Value="[^"]*"' "$1/particles.xmf" | cut -d'"' -f2; }
+cp -r "$out/whole" "$out/further"
+read -r dt end < <(frame_times "$out/further" | awk 'NR == 2 { d = $1 } { t = $1 } END { print d, t }')
+new_end=$(awk -v t="$end" -v d="$dt" 'BEGIN { printf "%.10g", t + 2 * d }')
+"$isph" run --restart "$out/further" --threads 2 --quiet --end-time "$new_end" \
+  --set time.output_interval="$(awk -v d="$dt" 'BEGIN { printf "%.10g", d / 2 }')" ||
+  fail "restart with another output interval failed"
+check_readable "$out/further"
+frame_times "$out/further" | awk -v n="$total" -v t="$end" -v d="$dt" '
+  NR <= n { next }
+  { k++; if (($1 - t) - k * d / 2 > 1e-3 * d || ($1 - t) - k * d / 2 < -1e-3 * d) bad = 1 }
+  END { exit !(k == 4 && !bad) }' ||
+  fail "restart with half the output interval: new frame times $(frame_times "$out/further" | tail -n +$((total + 1)) | tr '\n' ' ')(expected 4 after $end s, $dt / 2 apart)"
+
 # A damaged checkpoint is refused with a clear message and exit code 2.
 printf 'x' | dd of="$out/kill/checkpoint.isph" bs=1 seek=100 conv=notrunc status=none
 rc=0 && msg=$("$isph" run --restart "$out/kill" --quiet 2>&1) || rc=$?

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 
-TEST(Metrics, ScourAndOvertoppingOfAKnownBedChange) {
-  const char* yaml = R"(
+namespace {
+const char* const kScene = R"(
 dimension: 2
 dx: 0.01
 domain: {lo: [-0.05, -0.05], hi: [1.05, 0.5]}
@@ -19,9 +19,12 @@ bodies:
 metrics: {structure: wall, behind: [0.5, 1.0]}
 time: {end: 0.1, output_interval: 0.1}
 )";
-  auto sc = scene::parse_scene(yaml, "metrics-scene");
+} // namespace
+
+TEST(Metrics, ScourAndOvertoppingOfAKnownBedChange) {
+  auto sc = scene::parse_scene(kScene, "metrics-scene");
   isph::Simulation<2> sim(sc.config, scene::seed_particles<2>(sc));
-  const auto dir = std::filesystem::temp_directory_path() / "isph_metrics_test";
+  const auto dir = std::filesystem::temp_directory_path() / "isph_metrics_test_known";
   std::filesystem::create_directories(dir);
   app::MetricsLog<2> log(sc, dir, sim);
   auto& P = sim.particles();
@@ -48,5 +51,31 @@ time: {end: 0.1, output_interval: 0.1}
   EXPECT_NEAR(row[2], 0.2 * dx, 1e-12);     // scour area: 0.2 m by one layer
   EXPECT_EQ(row[3], 0.0);                   // a fixed wall does not move
   EXPECT_NEAR(row[7], 10 * dx * dx, 1e-12); // overtopping: ten particles' areas
+  std::filesystem::remove_all(dir);
+}
+
+// A water lens opened inside the bed (what a slab lifting off the soil does): the soil above it is
+// raised by 3 dx over x in [0.6, 0.8), none leaves its column. The bed's top, read at the lens,
+// would drop by the 0.03 m above it; the soil lost is none.
+TEST(Metrics, ALensInsideTheBedIsNoScour) {
+  auto sc = scene::parse_scene(kScene, "metrics-scene");
+  isph::Simulation<2> sim(sc.config, scene::seed_particles<2>(sc));
+  const auto dir = std::filesystem::temp_directory_path() / "isph_metrics_test_lens";
+  std::filesystem::create_directories(dir);
+  app::MetricsLog<2> log(sc, dir, sim);
+  auto& P = sim.particles();
+  const double dx = 0.01;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == isph::Phase::Soil && P.x[i][0] > 0.6 && P.x[i][0] < 0.8 && P.x[i][1] > 0.02)
+      P.x[i][1] += 3 * dx;
+  sim.update_neighbours();
+  const auto h0 = isph::height_profile(P, 0.5, 1.0, dx, dx);
+  log.frame(0.1);
+  const auto row = app::read_metrics(dir / "metrics.csv").back();
+  EXPECT_EQ(row[1], 0.0); // scour depth
+  EXPECT_EQ(row[2], 0.0); // scour area
+  // The column's top does drop at the lens (what the metric must not read as scour).
+  const auto b = static_cast<std::size_t>((0.7 - 0.5) / dx);
+  EXPECT_NEAR(h0.bed[b], 0.02, 1e-12);
   std::filesystem::remove_all(dir);
 }

@@ -53,6 +53,14 @@ TEST(Profiles, SurfaceBedFrontAndErosion) {
   EXPECT_NEAR(change.eroded, 0.02 * 0.2, 1e-9);
   EXPECT_NEAR(change.deposited, 0.0, 1e-12);
   EXPECT_NEAR(change.max_depth, 0.02, 1e-9);
+  // The soil lost from the columns: two of their six layers where the bed dropped by 0.02 m.
+  const auto loss = isph::soil_loss(h0, h1);
+  EXPECT_NEAR(loss.eroded, 0.02 * 0.2, 1e-9);
+  EXPECT_NEAR(loss.deposited, 0.0, 1e-12);
+  EXPECT_NEAR(loss.max_depth, 0.02, 1e-9);
+  // Soil put back on top elsewhere is deposition: the scoured bed against the flat one.
+  EXPECT_NEAR(isph::soil_loss(h1, h0).deposited, 0.02 * 0.2, 1e-9);
+  EXPECT_NEAR(isph::soil_loss(h1, h0).eroded, 0.0, 1e-12);
 }
 
 // In 3D with z up (gravity along z) the heights are z, the across-flume y pooled: a bed 0.06 m
@@ -67,6 +75,17 @@ TEST(Profiles, HeightsAlongTheVerticalAxisIn3D) {
   const auto h = isph::height_profile(P, 0.0, 0.5, dx, dx, 2);
   for (std::size_t b = 0; b < h.bed.size(); ++b)
     EXPECT_NEAR(h.bed[b], 0.06, 1e-9) << h.x(b);
+  // The top layer taken off one half of the width over x < 0.25: the soil lost is the width's
+  // mean, 0.01 m over half of it, where the pooled column's top has not moved.
+  isph::Particles<3> Q;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (!(P.x[i][0] < 0.25 && P.x[i][1] > 0.0 && P.x[i][2] > 0.05))
+      Q.add(P.x[i], {0, 0, 0}, 1.0, 1540.0, isph::Phase::Soil);
+  const auto h1 = isph::height_profile(Q, 0.0, 0.5, dx, dx, 2);
+  const auto loss = isph::soil_loss(h, h1);
+  EXPECT_NEAR(loss.max_depth, 0.005, 1e-9);
+  EXPECT_NEAR(loss.eroded, 0.005 * 0.25, 1e-9);
+  EXPECT_NEAR(isph::bed_change(h, h1).eroded, 0.0, 1e-12);
 }
 
 } // namespace

@@ -94,7 +94,7 @@ template <int D>
 std::vector<double> MetricsLog<D>::measure() {
   const auto& P = sim_->particles();
   const double dx = sim_->config().dx;
-  const auto change = isph::bed_change(
+  const auto change = isph::soil_loss(
       initial_, isph::height_profile(P, x_lo_, x_hi_, dx, dx, sim_->config().vertical_axis()));
   double displacement = 0.0, rotation = 0.0;
   if (rigid_ >= 0) {

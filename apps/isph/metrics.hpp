@@ -1,10 +1,10 @@
 #pragma once
 /// \file metrics.hpp
 /// What a design is judged by (`DIR/metrics.csv`, one row per output frame, and
-/// `DIR/metrics_summary.csv`, one row at the end): the scour behind the structure from the bed
-/// profile, the structure's displacement and rotation, the largest water force and pressure on
-/// it, and the water that went over it. Measurements of the particle store and the simulation's
-/// bodies; no physics.
+/// `DIR/metrics_summary.csv`, one row at the end): the scour behind the structure (the soil
+/// lost from each column since t = 0, isph::soil_loss), the structure's displacement and rotation,
+/// the largest water force and pressure on it, and the water that went over it. Measurements of the
+/// particle store and the simulation's bodies; no physics.
 #include "isph/output.hpp"
 #include "isph/profiles.hpp"
 #include "isph/simulation.hpp"

@@ -276,6 +276,15 @@ public:
     live_->frame(sim, 0);
   }
 
+  /// After the simulation's state is restored: a restart whose time.output_interval was changed
+  /// (--set) goes on with the first multiple of the new interval not yet due, instead of the
+  /// frame count's (which could lie behind the restored time).
+  void resumed() {
+    const double t = sim_.time(), interval = sim_.config().time.output_interval;
+    const auto due = [&](long k) { return t >= k * interval * (1 - 1e-12); }; // as step()
+    if (due(next_frame_) || !due(next_frame_ - 1))
+      next_frame_ = static_cast<long>(std::floor(t / (interval * (1 - 1e-12)))) + 1;
+  }
   /// The time of the next output frame.
   double next_output() const {
     return std::min(sim_.config().time.end, next_frame_ * sim_.config().time.output_interval);
@@ -312,9 +321,7 @@ public:
   void finish() { metrics_->finish(); }
   void flush() { diag_->flush(); }
   int frames() const { return frames_->frames(); }
-  double last_frame_time() const {
-    return (frames_->frames() - 1) * sim_.config().time.output_interval;
-  }
+  double last_frame_time() const { return frames_->last_time(); }
   /// The simulated time of the last checkpoint written (< 0: none by this process).
   double checkpoint_time() const { return checkpoint_time_; }
   const fs::path& images() const { return live_->dir(); }
@@ -357,7 +364,10 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
   isph::Simulation<D> sim(sc.config, std::move(particles));
   const auto& cfg = sim.config();
   RunOutputs<D> outputs(sc, out, sim, resume);
-  if (resume) sim.restore(*resume);
+  if (resume) {
+    sim.restore(*resume);
+    outputs.resumed();
+  }
   if (resume && !resume->done())
     throw isph::StateError(resume->fmt("longer than the state it holds (another version?)"));
   if (!quiet)

@@ -4,7 +4,7 @@
 # (initial_stress: geostatic); the step is limited to coupling.cfl h / c_p (c_p = 29.6 m/s here).
 dimension: 2
 dx: 0.01
-domain: {lo: [-0.05, -0.05], hi: [1.05, 1.0]}
+domain: {lo: [-0.05, -0.05], hi: [1.05, 1.6]}   # high: the surge runs up the far wall above 0.9 m
 materials:
   water: {density: 1000, viscosity: 1.0e-3}
   soil: {model: elastic, density: 1540, youngs_modulus: 1.0e6, poisson_ratio: 0.3,

@@ -36,8 +36,10 @@ HeightProfile profile_of(std::size_t count, Position position, PhaseOf phase, do
   h.surface.resize(n);
   h.bed.resize(n);
   h.water.assign(n, 0);
+  h.soil.resize(n);
   h.base.assign(n, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t b = 0; b < n; ++b) {
+    h.soil[b] = static_cast<int>(soil[b].size());
     if (!fluid[b].empty())
       h.base[b] = *std::min_element(fluid[b].begin(), fluid[b].end()) - 0.5 * dx;
     h.surface[b] = column_top(fluid[b], 2 * dx) + 0.5 * dx;
@@ -73,19 +75,36 @@ double front_position(const HeightProfile& h, double dx) {
   return h.x_lo;
 }
 
-BedChange bed_change(const HeightProfile& initial, const HeightProfile& now) {
+namespace {
+/// Eroded and deposited area and largest depth of the drops drop(b) over bins 0..n-1 of width bin
+/// (NaN: the bin is left out).
+template <class Drop>
+BedChange change_of(std::size_t n, double bin, Drop drop) {
   BedChange c;
-  const std::size_t n = std::min(initial.bed.size(), now.bed.size());
   for (std::size_t b = 0; b < n; ++b) {
-    if (std::isnan(initial.bed[b]) || std::isnan(now.bed[b])) continue;
-    const double d = initial.bed[b] - now.bed[b];
+    const double d = drop(b);
+    if (std::isnan(d)) continue;
     if (d > 0)
-      c.eroded += d * now.bin;
+      c.eroded += d * bin;
     else
-      c.deposited -= d * now.bin;
+      c.deposited -= d * bin;
     c.max_depth = std::max(c.max_depth, d);
   }
   return c;
+}
+} // namespace
+
+BedChange bed_change(const HeightProfile& initial, const HeightProfile& now) {
+  return change_of(std::min(initial.bed.size(), now.bed.size()), now.bin,
+                   [&](std::size_t b) { return initial.bed[b] - now.bed[b]; });
+}
+
+BedChange soil_loss(const HeightProfile& initial, const HeightProfile& now) {
+  return change_of(std::min(initial.soil.size(), now.soil.size()), now.bin, [&](std::size_t b) {
+    if (initial.soil[b] == 0) return std::numeric_limits<double>::quiet_NaN();
+    const double thickness = initial.bed[b] - initial.base[b];
+    return thickness * (initial.soil[b] - now.soil[b]) / initial.soil[b];
+  });
 }
 
 template HeightProfile height_profile<2>(const Particles<2>&, double, double, double, double, int);

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <stdexcept>
 
 namespace isph {
 
@@ -214,6 +215,10 @@ double Simulation<D>::contact_dt() const {
 
 template <int D>
 StepStats Simulation<D>::step(double dt_cap) {
+  if (!(dt_cap > 0.0))
+    throw std::invalid_argument(fmt::format("Simulation::step: dt_cap = {:g} s at t = {:g} s; a "
+                                            "step must go forward in time",
+                                            dt_cap, time_));
   const auto t0 = std::chrono::steady_clock::now();
   StepStats s;
   auto& P = particles_;

@@ -46,6 +46,8 @@ public:
   void write(const Particles<D>& p, double time, const std::vector<double>& concentration = {});
 
   int frames() const { return static_cast<int>(frames_.size()); }
+  /// The time of the last frame written or kept (0 before any).
+  double last_time() const { return frames_.empty() ? 0.0 : frames_.back().time; }
 
 private:
   void write_xdmf() const;

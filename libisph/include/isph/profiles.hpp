@@ -19,6 +19,7 @@ struct HeightProfile {
   std::vector<double> bed;     ///< top of the soil (the water-soil interface, or the dry bed) [m]
   std::vector<double> base;    ///< bottom of the lowest fluid particle [m]
   std::vector<int> water;      ///< water particles in the bin's column
+  std::vector<int> soil;       ///< soil particles in the bin's column, above a gap or not
 
   double x(std::size_t b) const { return x_lo + (b + 0.5) * bin; }
 };
@@ -42,5 +43,13 @@ struct BedChange {
   double max_depth = 0.0; ///< largest bed0 - bed [m]
 };
 BedChange bed_change(const HeightProfile& initial, const HeightProfile& now);
+
+/// Soil lost from each bin's column as a depth [m]: its initial soil thickness (bed0 - base0)
+/// times the fraction of its soil particles gone; negative where soil was deposited. Unlike
+/// bed_change(), a water lens opened inside the bed (under a slab lifting off it) is no scour:
+/// the column's soil is all still there, where the bed's top, read at the lens, would drop by the
+/// whole depth above it. The same integrals and largest depth as bed_change(), over the bins that
+/// held soil at first.
+BedChange soil_loss(const HeightProfile& initial, const HeightProfile& now);
 
 } // namespace isph

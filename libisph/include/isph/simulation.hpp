@@ -40,7 +40,8 @@ public:
   Simulation(const SimulationConfig& cfg, Particles<D> particles);
 
   /// Advances one step with dt no larger than dt_cap (used to land on output times).
-  /// Throws BlowUp with a diagnosis when the state becomes unphysical.
+  /// Throws BlowUp with a diagnosis when the state becomes unphysical; std::invalid_argument
+  /// when dt_cap is not positive (a step backwards in time).
   StepStats step(double dt_cap = 1e300);
 
   double time() const { return time_; }
