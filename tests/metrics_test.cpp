@@ -19,16 +19,35 @@ bodies:
 metrics: {structure: wall, behind: [0.5, 1.0]}
 time: {end: 0.1, output_interval: 0.1}
 )";
+constexpr double dx = 0.01;
+
+std::filesystem::path fresh_dir() {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (std::string("isph_metrics_test_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// The scene above at t = 0 with its metrics log in a directory of the test's own.
+class Metrics : public ::testing::Test {
+protected:
+  ~Metrics() override { std::filesystem::remove_all(dir); }
+  /// The metrics of the particles as the test left them (neighbours rebuilt).
+  std::vector<double> measure() {
+    sim.update_neighbours();
+    log.frame(0.1);
+    return app::read_metrics(dir / "metrics.csv").back();
+  }
+  scene::Scene sc = scene::parse_scene(kScene, "metrics-scene");
+  isph::Simulation<2> sim{sc.config, scene::seed_particles<2>(sc)};
+  std::filesystem::path dir = fresh_dir();
+  app::MetricsLog<2> log{sc, dir, sim};
+};
 } // namespace
 
-TEST(Metrics, ScourAndOvertoppingOfAKnownBedChange) {
-  auto sc = scene::parse_scene(kScene, "metrics-scene");
-  isph::Simulation<2> sim(sc.config, scene::seed_particles<2>(sc));
-  const auto dir = std::filesystem::temp_directory_path() / "isph_metrics_test_known";
-  std::filesystem::create_directories(dir);
-  app::MetricsLog<2> log(sc, dir, sim);
+TEST_F(Metrics, ScourAndOvertoppingOfAKnownBedChange) {
   auto& P = sim.particles();
-  const double dx = 0.01;
   int moved = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     // The top soil layer over x in [0.6, 0.8) goes (to far below the window's columns' reach).
@@ -43,39 +62,49 @@ TEST(Metrics, ScourAndOvertoppingOfAKnownBedChange) {
     }
   }
   ASSERT_EQ(moved, 10);
-  sim.update_neighbours();
-  log.frame(0.1);
-  const auto row = app::read_metrics(dir / "metrics.csv").back();
+  const auto row = measure();
   ASSERT_EQ(row.size(), 8u);                // time and the seven metrics
   EXPECT_NEAR(row[1], dx, 1e-12);           // scour depth: one layer
   EXPECT_NEAR(row[2], 0.2 * dx, 1e-12);     // scour area: 0.2 m by one layer
   EXPECT_EQ(row[3], 0.0);                   // a fixed wall does not move
   EXPECT_NEAR(row[7], 10 * dx * dx, 1e-12); // overtopping: ten particles' areas
-  std::filesystem::remove_all(dir);
 }
 
 // A water lens opened inside the bed (what a slab lifting off the soil does): the soil above it is
 // raised by 3 dx over x in [0.6, 0.8), none leaves its column. The bed's top, read at the lens,
 // would drop by the 0.03 m above it; the soil lost is none.
-TEST(Metrics, ALensInsideTheBedIsNoScour) {
-  auto sc = scene::parse_scene(kScene, "metrics-scene");
-  isph::Simulation<2> sim(sc.config, scene::seed_particles<2>(sc));
-  const auto dir = std::filesystem::temp_directory_path() / "isph_metrics_test_lens";
-  std::filesystem::create_directories(dir);
-  app::MetricsLog<2> log(sc, dir, sim);
+TEST_F(Metrics, ALensInsideTheBedIsNoScour) {
   auto& P = sim.particles();
-  const double dx = 0.01;
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.phase[i] == isph::Phase::Soil && P.x[i][0] > 0.6 && P.x[i][0] < 0.8 && P.x[i][1] > 0.02)
       P.x[i][1] += 3 * dx;
-  sim.update_neighbours();
   const auto h0 = isph::height_profile(P, 0.5, 1.0, dx, dx);
-  log.frame(0.1);
-  const auto row = app::read_metrics(dir / "metrics.csv").back();
+  const auto row = measure();
   EXPECT_EQ(row[1], 0.0); // scour depth
   EXPECT_EQ(row[2], 0.0); // scour area
   // The column's top does drop at the lens (what the metric must not read as scour).
   const auto b = static_cast<std::size_t>((0.7 - 0.5) / dx);
   EXPECT_NEAR(h0.bed[b], 0.02, 1e-12);
+}
+
+// The window starting on a lattice column (x = 0.505 m, the bed's columns at 0.005 + k dx): every
+// soil particle nudged by 1e-9 m, one column left, the next right. Nothing left any column; with
+// bins whose edges lay on the columns, half the bins gained a column and half lost one.
+TEST(MetricsBins, ColumnsOnTheWindowsEdgesAreNoScour) {
+  std::string yaml = kScene;
+  yaml.replace(yaml.find("behind: [0.5, 1.0]"), 18, "behind: [0.505, 1.0]");
+  auto sc = scene::parse_scene(yaml, "metrics-scene");
+  isph::Simulation<2> sim(sc.config, scene::seed_particles<2>(sc));
+  const auto dir = fresh_dir();
+  app::MetricsLog<2> log(sc, dir, sim);
+  auto& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == isph::Phase::Soil)
+      P.x[i][0] += static_cast<long>(std::floor(P.x[i][0] / dx)) % 2 ? 1e-9 : -1e-9;
+  sim.update_neighbours();
+  log.frame(0.1);
+  const auto row = app::read_metrics(dir / "metrics.csv").back();
+  EXPECT_EQ(row[1], 0.0); // scour depth
+  EXPECT_EQ(row[2], 0.0); // scour area
   std::filesystem::remove_all(dir);
 }

@@ -10,6 +10,23 @@ namespace app {
 
 namespace fs = std::filesystem;
 
+namespace {
+/// Where the scour's bins of width dx start, near x_lo: so that the bed's particle columns lie at
+/// bins' centres. On a lattice whose columns lie on the bins' edges (the 3D flume at dx = 0.02
+/// with the window from x = 1.35 m), a shift of 1e-15 m moved a whole column of soil particles
+/// into the next bin, and the soil lost (isph::soil_loss) read a layer of scour where none was.
+/// x_lo where the columns are nearer the centres than the edges already.
+template <int D>
+double bins_origin(const isph::Particles<D>& P, double x_lo, double x_hi, double dx) {
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.phase[i] != isph::Phase::Soil || P.x[i][0] < x_lo || P.x[i][0] >= x_hi) continue;
+    const double u = (P.x[i][0] - x_lo) / dx, off = u - std::floor(u) - 0.5; // in [-0.5, 0.5)
+    return std::abs(off) > 0.25 ? x_lo + off * dx : x_lo;
+  }
+  return x_lo;
+}
+} // namespace
+
 std::vector<std::vector<double>> read_metrics(const fs::path& file) {
   std::ifstream f(file);
   if (!f) throw std::runtime_error(fmt::format("{}: cannot be read", file.string()));
@@ -70,7 +87,8 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Sim
   centre0_ /= n;
   x_lo_ = mb.behind_given ? mb.behind[0] : back;
   x_hi_ = mb.behind_given ? mb.behind[1] : sim.domain().hi[0];
-  initial_ = isph::height_profile(P, x_lo_, x_hi_, sim.config().dx, sim.config().dx,
+  bins_lo_ = bins_origin(P, x_lo_, x_hi_, sim.config().dx);
+  initial_ = isph::height_profile(P, bins_lo_, x_hi_, sim.config().dx, sim.config().dx,
                                   sim.config().vertical_axis());
   if (resume) {
     const double max_force = max_force_, max_pressure = max_pressure_;
@@ -95,7 +113,7 @@ std::vector<double> MetricsLog<D>::measure() {
   const auto& P = sim_->particles();
   const double dx = sim_->config().dx;
   const auto change = isph::soil_loss(
-      initial_, isph::height_profile(P, x_lo_, x_hi_, dx, dx, sim_->config().vertical_axis()));
+      initial_, isph::height_profile(P, bins_lo_, x_hi_, dx, dx, sim_->config().vertical_axis()));
   double displacement = 0.0, rotation = 0.0;
   if (rigid_ >= 0) {
     const auto& R = sim_->rigid_bodies();

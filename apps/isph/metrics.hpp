@@ -51,6 +51,7 @@ private:
   int body_ = -1;  ///< the structure's scene body
   int rigid_ = -1; ///< its index among the free bodies, -1 when fixed
   double x_lo_ = 0.0, x_hi_ = 0.0;
+  double bins_lo_ = 0.0; ///< where the scour's bins start (bins_origin)
   isph::HeightProfile initial_;
   isph::Vec<D> centre0_;
   double landward0_ = 0.0;
