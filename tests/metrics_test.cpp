@@ -29,9 +29,11 @@ std::filesystem::path fresh_dir() {
   return dir;
 }
 
-/// The scene above at t = 0 with its metrics log in a directory of the test's own.
+/// The scene above (or `yaml`) at t = 0 with its metrics log in a directory of the test's own.
 class Metrics : public ::testing::Test {
 protected:
+  explicit Metrics(const std::string& yaml = kScene)
+      : sc(scene::parse_scene(yaml, "metrics-scene")) {}
   ~Metrics() override { std::filesystem::remove_all(dir); }
   /// The metrics of the particles as the test left them (neighbours rebuilt).
   std::vector<double> measure() {
@@ -39,7 +41,7 @@ protected:
     log.frame(0.1);
     return app::read_metrics(dir / "metrics.csv").back();
   }
-  scene::Scene sc = scene::parse_scene(kScene, "metrics-scene");
+  scene::Scene sc;
   isph::Simulation<2> sim{sc.config, scene::seed_particles<2>(sc)};
   std::filesystem::path dir = fresh_dir();
   app::MetricsLog<2> log{sc, dir, sim};
@@ -90,21 +92,21 @@ TEST_F(Metrics, ALensInsideTheBedIsNoScour) {
 // The window starting on a lattice column (x = 0.505 m, the bed's columns at 0.005 + k dx): every
 // soil particle nudged by 1e-9 m, one column left, the next right. Nothing left any column; with
 // bins whose edges lay on the columns, half the bins gained a column and half lost one.
-TEST(MetricsBins, ColumnsOnTheWindowsEdgesAreNoScour) {
+std::string window_on_a_column() {
   std::string yaml = kScene;
-  yaml.replace(yaml.find("behind: [0.5, 1.0]"), 18, "behind: [0.505, 1.0]");
-  auto sc = scene::parse_scene(yaml, "metrics-scene");
-  isph::Simulation<2> sim(sc.config, scene::seed_particles<2>(sc));
-  const auto dir = fresh_dir();
-  app::MetricsLog<2> log(sc, dir, sim);
+  return yaml.replace(yaml.find("behind: [0.5, 1.0]"), 18, "behind: [0.505, 1.0]");
+}
+class MetricsBins : public Metrics {
+protected:
+  MetricsBins() : Metrics(window_on_a_column()) {}
+};
+
+TEST_F(MetricsBins, ColumnsOnTheWindowsEdgesAreNoScour) {
   auto& P = sim.particles();
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.phase[i] == isph::Phase::Soil)
       P.x[i][0] += static_cast<long>(std::floor(P.x[i][0] / dx)) % 2 ? 1e-9 : -1e-9;
-  sim.update_neighbours();
-  log.frame(0.1);
-  const auto row = app::read_metrics(dir / "metrics.csv").back();
+  const auto row = measure();
   EXPECT_EQ(row[1], 0.0); // scour depth
   EXPECT_EQ(row[2], 0.0); // scour area
-  std::filesystem::remove_all(dir);
 }

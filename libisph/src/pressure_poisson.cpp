@@ -105,9 +105,10 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // (sucking) pressure; it is held at p = 0 instead, and released when its extrapolated pressure
   // turns positive. The set carries over between steps in `surface` (so usually one pass).
   // At most four solves; a set still changing after the fourth is the next step's start.
-  // (Measured: a fifth solve after the last update, so that set and pressure agree, made the dry
-  // dam break stop where the surge meets the far wall, t = 0.237 s at a/40: dt fell to 3.5e-6 s
-  // and the PPE failed; with four it runs to its end, front and height as before.)
+  // (Measured, with the AMG restart of solve_system: a fifth solve after the last update, so that
+  // set and pressure agree, stops the dry dam break at t = 0.438 s at a/40 and the fast-inflow
+  // seawall at 1.26 s, and lets the free seawall on the elastic hump run to its end, which stops
+  // at 0.327 s with four; open, README "Weak".)
   for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
     if (!I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
