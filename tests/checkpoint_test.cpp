@@ -13,14 +13,6 @@
 namespace {
 
 template <int D>
-std::unique_ptr<isph::Simulation<D>> from_scene(const std::string& name,
-                                                const std::vector<std::string>& overrides) {
-  auto sc = scene::load_scene(std::string(ISPH_SCENES_DIR) + "/" + name, overrides);
-  auto p = scene::seed_particles<D>(sc);
-  return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
-}
-
-template <int D>
 std::string state_of(const isph::Simulation<D>& sim) {
   isph::StateWriter w;
   sim.save(w);
@@ -32,14 +24,14 @@ std::string state_of(const isph::Simulation<D>& sim) {
 template <int D>
 void expect_bit_for_bit(const std::string& scene, const std::vector<std::string>& overrides,
                         int stop, int end) {
-  auto a = from_scene<D>(scene, overrides);
+  auto a = testing_support::scene_simulation<D>(scene, overrides);
   while (a->steps() < stop)
     a->step();
   const std::string saved = state_of(*a);
   while (a->steps() < end)
     a->step();
 
-  auto b = from_scene<D>(scene, overrides);
+  auto b = testing_support::scene_simulation<D>(scene, overrides);
   isph::StateReader r(saved, "saved state");
   b->restore(r);
   EXPECT_TRUE(r.done());
@@ -72,10 +64,10 @@ TEST(Checkpoint, ElasticSoilRunRestoredGoesOnBitForBit) {
 }
 
 TEST(Checkpoint, StateOfAnotherSceneOrTruncatedIsRefused) {
-  auto water = from_scene<2>("dam_break_2d.yaml", {"dx=0.004"});
+  auto water = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
   water->step();
   const std::string saved = state_of(*water);
-  auto other = from_scene<2>("seawall_on_soil_2d.yaml", {"dx=0.02"});
+  auto other = testing_support::scene_simulation<2>("seawall_on_soil_2d.yaml", {"dx=0.02"});
   isph::StateReader r(saved, "ck");
   try {
     other->restore(r);
@@ -85,7 +77,7 @@ TEST(Checkpoint, StateOfAnotherSceneOrTruncatedIsRefused) {
   }
   const std::string cut = saved.substr(0, saved.size() / 2);
   isph::StateReader half(cut, "ck");
-  auto same = from_scene<2>("dam_break_2d.yaml", {"dx=0.004"});
+  auto same = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
   EXPECT_THROW(same->restore(half), isph::StateError);
 }
 
@@ -142,7 +134,7 @@ std::size_t first_water(const isph::Particles<2>& P) {
 }
 
 TEST(BlowUpWatch, NaNStopsTheRunNamingTheParticle) {
-  auto sim = from_scene<2>("dam_break_2d.yaml", {"dx=0.004"});
+  auto sim = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
   const auto m = blow_up(*sim, [](isph::Particles<2>& P) {
     P.v[first_water(P)][0] = std::numeric_limits<double>::quiet_NaN();
   });
@@ -154,7 +146,7 @@ TEST(BlowUpWatch, NaNStopsTheRunNamingTheParticle) {
 }
 
 TEST(BlowUpWatch, ParticleLeavingTheDomainIsNamed) {
-  auto sim = from_scene<2>("dam_break_2d.yaml", {"dx=0.004"});
+  auto sim = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
   std::uint32_t id = 0;
   const auto m = blow_up(*sim, [&](isph::Particles<2>& P) {
     const std::size_t i = first_water(P);
@@ -167,8 +159,9 @@ TEST(BlowUpWatch, ParticleLeavingTheDomainIsNamed) {
 }
 
 TEST(BlowUpWatch, PressureSolverNotConverging) {
-  auto sim = from_scene<2>("dam_break_2d.yaml", {"dx=0.004", "pressure.preconditioner=jacobi",
-                                                 "pressure.max_iterations=2"});
+  auto sim = testing_support::scene_simulation<2>(
+      "dam_break_2d.yaml",
+      {"dx=0.004", "pressure.preconditioner=jacobi", "pressure.max_iterations=2"});
   const auto m = blow_up(*sim, [](isph::Particles<2>&) {});
   EXPECT_NE(m.find("pressure Poisson equation not converging"), std::string::npos) << m;
   EXPECT_NE(m.find("pressure.solver: cholmod"), std::string::npos) << m;
@@ -177,7 +170,8 @@ TEST(BlowUpWatch, PressureSolverNotConverging) {
 TEST(BlowUpWatch, TimeStepBelowItsFloor) {
   // Gravity allows 0.05 sqrt(h / g) = 1.0e-3 s, above the floor; the surge's speed soon
   // brings the CFL step 0.2 h / |v| under it.
-  auto sim = from_scene<2>("dam_break_2d.yaml", {"dx=0.004", "time.dt_min=9e-4"});
+  auto sim =
+      testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004", "time.dt_min=9e-4"});
   const auto m = blow_up(*sim, [](isph::Particles<2>&) {});
   EXPECT_NE(m.find("time step fell below time.dt_min"), std::string::npos) << m;
 }

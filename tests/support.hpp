@@ -20,6 +20,17 @@ make_simulation(const std::string& yaml, const std::vector<std::string>& overrid
   return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
 }
 
+#ifdef ISPH_SCENES_DIR
+/// A simulation of the scene file `name` of assets/scenes, with `--set` style overrides.
+template <int D>
+std::unique_ptr<isph::Simulation<D>> scene_simulation(const std::string& name,
+                                                      const std::vector<std::string>& overrides) {
+  auto sc = scene::load_scene(std::string(ISPH_SCENES_DIR) + "/" + name, overrides);
+  auto p = scene::seed_particles<D>(sc);
+  return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
+}
+#endif
+
 /// Steps to time `end`, calling `each` after every step.
 template <int D>
 void run_until(isph::Simulation<D>& sim, double end,

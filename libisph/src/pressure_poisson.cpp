@@ -75,7 +75,7 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, co
 
 template <int D>
 PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
-                                        double dt, bool update_active_set) {
+                                        double dt, ActiveSet mode) {
   auto& P = c.particles;
   auto& I = *impl_;
   const std::size_t n = P.size();
@@ -102,49 +102,67 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   }
 
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
-  // (sucking) pressure; it is held at p = 0 instead, and released when its extrapolated pressure
-  // turns positive. The set carries over between steps in `surface` (so usually one pass).
-  // At most four solves; a set still changing after the fourth is the next step's start.
-  // (Measured, with the AMG restart of solve_system: a fifth solve after the last update, so that
-  // set and pressure agree, stops the dry dam break at t = 0.438 s at a/40 and the fast-inflow
-  // seawall at 1.26 s, and lets the free seawall on the elastic hump run to its end, which stops
-  // at 0.327 s with four; open, README "Weak".)
+  // (sucking) pressure; it is held at p = 0 instead. The set carries over between steps in
+  // `surface` (so usually one pass). Within a solve it only grows after the first pass (walls are
+  // released only there): an update that may also release cycles, and did (the floor under a
+  // dam-break toe flipped between 73 and 180 held walls, pass after pass, with -7 MPa on the walls
+  // about to be held, which the corrector then applied: the free seawall on the elastic hump blew
+  // up at t = 0.043 s with coupling.cfl = 0.5). Growing, the set settles in a few passes; the
+  // last solve is always that of the final set, so that pressure and set agree.
+  constexpr int max_solves = 6;
   for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
     if (!I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
     solve_system(P, st);
-    if (I.closed || !update_active_set) break; // closed: no water line
-    bool changed = false;
-#pragma omp parallel for schedule(static) reduction(|| : changed)
-    for (std::size_t w = 0; w < n; ++w) {
-      if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
-      if (!P.surface[w]) {
-        if (P.p[w] < 0.0) {
-          P.surface[w] = 1;
-          changed = true;
-        }
-        continue;
-      }
-      // Released with hysteresis (its extrapolated pressure must exceed the hydrostatic pressure of
-      // half a smoothing length), so that walls at the water line do not flicker wet and dry.
-      double num = 0.0, den = 0.0, accel = 0.0;
-      c.for_each_pair(w, [&](const Pair<D>& q) {
-        if (!is_fluid(P.phase[q.j])) return;
-        const double cwf = laplacian_coefficient(c, w, q);
-        num += cwf * (P.p[q.j] + wall_target(c, v_star, I.normal[w], w, q, dt));
-        den += cwf;
-        accel = std::max(accel, P.rho0[q.j] * (v_star[q.j] - P.v[q.j]).norm() / dt);
-      });
-      if (den > 0.0 && num > 0.5 * c.kernel.h() * accel * den) {
-        P.surface[w] = 0;
-        changed = true;
-      }
-    }
-    if (!changed) break;
+    if (I.closed || mode == ActiveSet::Keep || pass + 1 == max_solves)
+      break; // closed: no water line
+    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0)) break;
     st.active_set_changed = true;
-    if (pass == 3) break;
   }
   return st;
+}
+
+template <int D>
+bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
+                                           const std::vector<Vec<D>>& v_star,
+                                           const std::vector<std::uint8_t>& faces_fluid, double dt,
+                                           bool release) {
+  auto& P = c.particles;
+  const auto& I = *impl_;
+  const std::size_t n = P.size();
+  bool changed = false;
+#pragma omp parallel for schedule(static) reduction(|| : changed)
+  for (std::size_t w = 0; w < n; ++w) {
+    if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
+    if (!P.surface[w]) {
+      if (P.p[w] < 0.0) {
+        P.surface[w] = 1;
+        changed = true;
+      }
+      continue;
+    }
+    if (!release) continue;
+    // Released with hysteresis (its extrapolated pressure must exceed the hydrostatic pressure of
+    // half a smoothing length), so that walls at the water line do not flicker wet and dry. The
+    // fluid's pressures are the solution's, before pressure.clamp_negative: water in tension next
+    // to a held wall would extrapolate a positive pressure from the clamped zeros and the wall's
+    // own hydrostatic rise, and the released wall would then solve at tens of kPa of suction
+    // (measured: 150 walls of the reservoir's floor and side released and held again every step).
+    double num = 0.0, den = 0.0, accel = 0.0;
+    c.for_each_pair(w, [&](const Pair<D>& q) {
+      if (!is_fluid(P.phase[q.j])) return;
+      const double cwf = laplacian_coefficient(c, w, q);
+      const double p_f = I.index[q.j] >= 0 ? I.p[I.index[q.j]] : 0.0;
+      num += cwf * (p_f + wall_target(c, v_star, I.normal[w], w, q, dt));
+      den += cwf;
+      accel = std::max(accel, P.rho0[q.j] * (v_star[q.j] - P.v[q.j]).norm() / dt);
+    });
+    if (den > 0.0 && num > 0.5 * c.kernel.h() * accel * den) {
+      P.surface[w] = 0;
+      changed = true;
+    }
+  }
+  return changed;
 }
 
 template <int D>

@@ -424,7 +424,9 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
       v_star[moving[q]] = x.template segment<D>(q * D);
     // The walls held at p = 0 may change in the first iterations (the soil's surface rows wet or
     // dry), which restarts the quasi-Newton history; then they are kept, so that it converges.
-    const PressureStats st = ppe_.solve(c, v_star, dt, k < 3);
+    // (Releases only in the first iteration settled the elastic layer under water 16 % short and
+    // blew up the heavy box landing on the floor: the set must follow the moving soil and body.)
+    const PressureStats st = ppe_.solve(c, v_star, dt, k < 3 ? ActiveSet::Update : ActiveSet::Keep);
     s.ppe.iterations += st.iterations;
     s.ppe.assemble_seconds += st.assemble_seconds;
     s.ppe.solve_seconds += st.solve_seconds;

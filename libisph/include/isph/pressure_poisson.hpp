@@ -18,6 +18,12 @@ struct PressureStats {
   bool active_set_changed = false; ///< walls were held at p = 0 or released during the solve
 };
 
+/// What a solve may do to the walls held at p = 0 (PressurePoisson::solve).
+enum class ActiveSet {
+  Update, ///< release walls whose pressure turned positive, then hold those that turn negative
+  Keep,   ///< leave the set as it is (the coupling's last iterations end with one system)
+};
+
 /// Solves, at the predicted positions x*,
 ///   div((1/rho) grad p)_i = div(v*)_i / dt + gamma (rho0 - rho*_i) / (rho0 dt^2)   (Eq. 18)
 /// for every fluid particle not on the free surface (free-surface particles: p = 0, Dirichlet).
@@ -38,10 +44,8 @@ public:
   explicit PressurePoisson(const PressureSettings& s);
   ~PressurePoisson();
 
-  /// With `update_active_set` false the walls held at p = 0 stay as they are (the coupling
-  /// iterations of elastic soil and water end with one system).
   PressureStats solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt,
-                      bool update_active_set = true);
+                      ActiveSet mode = ActiveSet::Update);
   /// The fluid particles (store-indexed, nonzero) whose negative pressure is kept when
   /// pressure.clamp_negative clamps the others; null or empty: none. The caller keeps it alive
   /// and current.
@@ -51,6 +55,11 @@ private:
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                 const std::vector<Vec<D>>& v_ext, const std::vector<std::uint8_t>& faces_fluid,
                 double dt, PressureStats& st);
+  /// One update of the walls held at p = 0 from the pressure just solved: holds the walls whose
+  /// pressure is negative and, with `release`, releases held walls whose extrapolated pressure is
+  /// clearly positive. Returns whether the set changed.
+  bool update_held_walls(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                         const std::vector<std::uint8_t>& faces_fluid, double dt, bool release);
   /// Water cut off from every free surface (trapped between a structure and the floor, say) makes
   /// an island of the system with only Neumann conditions: singular, and its right-hand side in
   /// general inconsistent, which breaks the solvers. One fluid particle of each such island is
