@@ -9,6 +9,7 @@
 // held again at -30 kPa, and 80 J/m of kinetic energy appeared at t = 0.17 s. Not tested here: the
 // water's energy still rises by up to 100 J/m at 0.16-0.2 s in some runs of it, README "Weak".)
 #include "support.hpp"
+#include <cstdio>
 #include <gtest/gtest.h>
 
 // The free seawall on the elastic hump (the seed paper's model 2) with the elastic soil's step
@@ -33,6 +34,8 @@ TEST(ActiveSet, HeldWallsCarryNoPressureAndTheDamBreakToeStaysOnTheFloor) {
     }
     steps_with_held_walls += held > 0;
   });
+  std::printf("steps with held walls %d, held walls with pressure %d, fastest water %.3f m/s\n",
+              steps_with_held_walls, loaded_held_walls, fastest);
   EXPECT_EQ(loaded_held_walls, 0);
   EXPECT_GT(steps_with_held_walls, 100); // the set is in use (walls at the water line)
   // The surge's toe: sqrt(2 g H) = 2.4 m/s bounds the front's speed (H = 0.3 m); at t = 0.045 s

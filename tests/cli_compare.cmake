@@ -36,6 +36,7 @@ foreach(f comparison.csv comparison.md final_states.png plots/scour_area.png plo
 endforeach()
 file(READ ${OUT}/cmp/comparison.md md)
 foreach(pattern "## dx = 0.04 m" "## dx = 0.05 m" "\\| narrow \\|" "\\| wide \\|"
+                "max_force \\[N/m\\]" "overtopping_volume \\[m\\^2/m\\]"
                 "Least scour behind the structure" "- dx = 0.04 m: (narrow < wide|wide < narrow)")
   if(NOT md MATCHES "${pattern}")
     message(FATAL_ERROR "comparison.md lacks '${pattern}':\n${md}")
@@ -70,4 +71,28 @@ execute_process(COMMAND ${ISPH} compare ${OUT} --out ${OUT}/bad2 RESULT_VARIABLE
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "not a finished run with metrics")
   message(FATAL_ERROR "unfinished run directory: expected exit code 2, got ${rc}: ${err}")
+endif()
+# A 3D design (the narrow one across a 0.24 m wide flume): its volumes in m^3, and a 2D and a 3D
+# run are not compared.
+file(WRITE ${OUT}/narrow3d.yaml "dimension: 3
+dx: 0.06
+domain: {lo: [-0.3, -0.3, -0.3], hi: [1.9, 0.54, 0.9]}
+bodies:
+  - {name: block, kind: structure, motion: free, box: {lo: [0.72, 0, 0.12], hi: [0.84, 0.24, 0.36]}}
+  - {name: flume, kind: container, inner: {lo: [0, 0, 0], hi: [1.6, 0.24, 0.6]}, open_top: true}
+  - {name: bed, kind: soil, box: {lo: [0, 0, 0], hi: [1.6, 0.24, 0.12]}}
+  - {name: water, kind: water, box: {lo: [0, 0, 0.12], hi: [0.4, 0.24, 0.52]}}
+gravity: [0, 0, -9.81]
+time: {end: 0.06, output_interval: 0.06}
+")
+execute_process(COMMAND ${ISPH} compare ${OUT}/narrow3d.yaml --out ${OUT}/cmp3d RESULT_VARIABLE rc
+                ERROR_VARIABLE err)
+file(READ ${OUT}/cmp3d/comparison.md md)
+if(NOT rc EQUAL 0 OR NOT md MATCHES "max_force \\[N\\]" OR NOT md MATCHES "overtopping_volume \\[m\\^3\\]")
+  message(FATAL_ERROR "3D comparison: exit code ${rc}, ${err}\n${md}")
+endif()
+execute_process(COMMAND ${ISPH} compare ${OUT}/cmp/dx_0.04/narrow ${OUT}/cmp3d/dx_0.06/narrow3d
+                        --out ${OUT}/bad3 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "is 2D and .* is 3D: compare designs of one dimension")
+  message(FATAL_ERROR "2D against 3D: expected exit code 2 and a message, got ${rc}: ${err}")
 endif()

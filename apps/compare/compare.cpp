@@ -21,6 +21,7 @@ namespace {
 struct Run {
   std::string design;
   double dx = 0.0;
+  int dim = 2;
   fs::path dir;
   std::vector<double> summary;                ///< metric_names() order
   std::vector<std::vector<double>> over_time; ///< rows of metrics.csv: time, metrics...
@@ -57,8 +58,10 @@ std::vector<Run> gather(const CompareOptions& opt) {
         throw Failure(fmt::format("{}: not a finished run with metrics (no metrics_summary.csv; "
                                   "the scene needs a structure body and must run to its end)",
                                   in.string()));
-      Run r{in.filename().string(), 0.0, in, {}, {}};
-      r.dx = render::run_dx(in, isph::read_frame(in / "particles.h5", 0));
+      Run r{in.filename().string(), 0.0, 2, in, {}, {}};
+      const isph::FrameData first = isph::read_frame(in / "particles.h5", 0);
+      r.dx = render::run_dx(in, first);
+      r.dim = render::frame_view(first).three_d ? 3 : 2;
       runs.push_back(std::move(r));
       continue;
     }
@@ -68,7 +71,12 @@ std::vector<Run> gather(const CompareOptions& opt) {
     const std::vector<double> resolutions =
         opt.dx.empty() ? std::vector<double>{scene.config.dx} : opt.dx;
     for (const double dx : resolutions) {
-      Run r{in.stem().string(), dx, opt.out / fmt::format("dx_{:g}", dx) / in.stem(), {}, {}};
+      Run r{in.stem().string(),
+            dx,
+            scene.config.dim,
+            opt.out / fmt::format("dx_{:g}", dx) / in.stem(),
+            {},
+            {}};
       if (!fs::exists(r.dir / "metrics_summary.csv")) {
         fmt::print(stderr, "isph compare: running {} at dx = {:g} m -> {}\n", in.string(), dx,
                    r.dir.string());
@@ -95,9 +103,10 @@ std::vector<Run> gather(const CompareOptions& opt) {
   return runs;
 }
 
-const std::vector<std::string>& units() {
-  static const std::vector<std::string> u{"m", "m^2", "m", "rad", "N", "Pa", "m^2"};
-  return u;
+/// The metrics' units (metric_names() order): per unit width in 2D (the scour area is the
+/// cross-section's in both), the overtopping a volume in 3D.
+std::vector<std::string> units(int dim) {
+  return {"m", "m^2", "m", "rad", dim == 3 ? "N" : "N/m", "Pa", dim == 3 ? "m^3" : "m^2/m"};
 }
 
 /// The designs at resolution dx ordered by scour area (then depth), least first.
@@ -125,7 +134,7 @@ void write_tables(const std::vector<Run>& runs, const std::vector<double>& resol
                    "unit width in 2D).\n";
   std::vector<std::string> head{"design"};
   for (std::size_t k = 0; k < names.size(); ++k)
-    head.push_back(fmt::format("{} [{}]", names[k], units()[k]));
+    head.push_back(fmt::format("{} [{}]", names[k], units(runs.front().dim)[k]));
   std::string rule;
   for (std::size_t k = 0; k < head.size(); ++k)
     rule += "---|";
@@ -191,9 +200,9 @@ void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
         }
       series.push_back(std::move(s));
     }
-    render::write_png(
-        out / "plots" / (names[k] + ".png"),
-        line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]", units()[k], series));
+    render::write_png(out / "plots" / (names[k] + ".png"),
+                      line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]",
+                                units(runs.front().dim)[k], series));
   }
 }
 
@@ -235,6 +244,7 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
   style.width = w;
   style.height = h;
   style.dx = dx;
+  style.walls = !view.three_d; // a 3D flume's side walls would hide the flow, the bed and the body
   std::vector<render::Image> images;
   std::vector<std::string> labels;
   for (std::size_t k = 0; k < at.size(); ++k) {
@@ -252,6 +262,11 @@ int compare_designs(const CompareOptions& opt) {
     if (opt.inputs.empty()) throw Failure("give at least one scene file or run directory");
     fs::create_directories(opt.out);
     const auto runs = gather(opt);
+    for (const auto& r : runs)
+      if (r.dim != runs.front().dim)
+        throw Failure(fmt::format("{} is {}D and {} is {}D: compare designs of one dimension",
+                                  runs.front().dir.string(), runs.front().dim, r.dir.string(),
+                                  r.dim));
     std::vector<double> resolutions;
     for (const auto& r : runs)
       if (std::find(resolutions.begin(), resolutions.end(), r.dx) == resolutions.end())
