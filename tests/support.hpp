@@ -12,12 +12,17 @@
 
 namespace testing_support {
 
+/// A simulation of a parsed scene, seeded.
+template <int D>
+std::unique_ptr<isph::Simulation<D>> simulation_of(scene::Scene sc) {
+  auto p = scene::seed_particles<D>(sc);
+  return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
+}
+
 template <int D>
 std::unique_ptr<isph::Simulation<D>>
 make_simulation(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  auto sc = scene::parse_scene(yaml, "test-scene", overrides);
-  auto p = scene::seed_particles<D>(sc);
-  return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
+  return simulation_of<D>(scene::parse_scene(yaml, "test-scene", overrides));
 }
 
 #ifdef ISPH_SCENES_DIR
@@ -25,9 +30,7 @@ make_simulation(const std::string& yaml, const std::vector<std::string>& overrid
 template <int D>
 std::unique_ptr<isph::Simulation<D>> scene_simulation(const std::string& name,
                                                       const std::vector<std::string>& overrides) {
-  auto sc = scene::load_scene(std::string(ISPH_SCENES_DIR) + "/" + name, overrides);
-  auto p = scene::seed_particles<D>(sc);
-  return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
+  return simulation_of<D>(scene::load_scene(std::string(ISPH_SCENES_DIR) + "/" + name, overrides));
 }
 #endif
 

@@ -52,6 +52,13 @@ void load_metrics(Run& r) {
 /// The runs of every input at every resolution, running the scenes that have no finished run.
 std::vector<Run> gather(const CompareOptions& opt) {
   std::vector<Run> runs;
+  // Designs of one dimension only: refused before any scene runs.
+  const auto check_dimension = [&](const Run& r) {
+    if (!runs.empty() && r.dim != runs.front().dim)
+      throw Failure(fmt::format("{} is {}D and {} is {}D: compare designs of one dimension",
+                                runs.front().dir.string(), runs.front().dim, r.dir.string(),
+                                r.dim));
+  };
   for (const auto& in : opt.inputs) {
     if (fs::is_directory(in)) {
       if (!fs::exists(in / "metrics_summary.csv"))
@@ -62,6 +69,7 @@ std::vector<Run> gather(const CompareOptions& opt) {
       const isph::FrameData first = isph::read_frame(in / "particles.h5", 0);
       r.dx = render::run_dx(in, first);
       r.dim = render::frame_view(first).three_d ? 3 : 2;
+      check_dimension(r);
       runs.push_back(std::move(r));
       continue;
     }
@@ -77,6 +85,7 @@ std::vector<Run> gather(const CompareOptions& opt) {
             opt.out / fmt::format("dx_{:g}", dx) / in.stem(),
             {},
             {}};
+      check_dimension(r);
       if (!fs::exists(r.dir / "metrics_summary.csv")) {
         fmt::print(stderr, "isph compare: running {} at dx = {:g} m -> {}\n", in.string(), dx,
                    r.dir.string());
@@ -132,9 +141,10 @@ void write_tables(const std::vector<Run>& runs, const std::vector<double>& resol
                    "depth and area behind the structure, its displacement and rotation, the "
                    "largest water force and pressure on it, the water that went over it (per "
                    "unit width in 2D).\n";
+  const auto unit = units(runs.front().dim);
   std::vector<std::string> head{"design"};
   for (std::size_t k = 0; k < names.size(); ++k)
-    head.push_back(fmt::format("{} [{}]", names[k], units(runs.front().dim)[k]));
+    head.push_back(fmt::format("{} [{}]", names[k], unit[k]));
   std::string rule;
   for (std::size_t k = 0; k < head.size(); ++k)
     rule += "---|";
@@ -188,6 +198,7 @@ void write_tables(const std::vector<Run>& runs, const std::vector<double>& resol
 void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
   fs::create_directories(out / "plots");
   const auto& names = app::metric_names();
+  const auto unit = units(runs.front().dim);
   for (std::size_t k = 0; k < names.size(); ++k) {
     std::vector<Series> series;
     for (const auto& r : runs) {
@@ -200,9 +211,9 @@ void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
         }
       series.push_back(std::move(s));
     }
-    render::write_png(out / "plots" / (names[k] + ".png"),
-                      line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]",
-                                units(runs.front().dim)[k], series));
+    render::write_png(
+        out / "plots" / (names[k] + ".png"),
+        line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]", unit[k], series));
   }
 }
 
@@ -262,11 +273,6 @@ int compare_designs(const CompareOptions& opt) {
     if (opt.inputs.empty()) throw Failure("give at least one scene file or run directory");
     fs::create_directories(opt.out);
     const auto runs = gather(opt);
-    for (const auto& r : runs)
-      if (r.dim != runs.front().dim)
-        throw Failure(fmt::format("{} is {}D and {} is {}D: compare designs of one dimension",
-                                  runs.front().dir.string(), runs.front().dim, r.dir.string(),
-                                  r.dim));
     std::vector<double> resolutions;
     for (const auto& r : runs)
       if (std::find(resolutions.begin(), resolutions.end(), r.dx) == resolutions.end())
