@@ -135,7 +135,19 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
   for (std::size_t w = 0; w < n; ++w) {
     if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
     if (!P.surface[w]) {
-      if (P.p[w] < 0.0) {
+      // Only a wall at the water line (a free-surface particle within its support) is held. Deep
+      // under water a negative wall pressure is the wall condition's normal term amplifying the
+      // noise of the fluid's normal velocity (rho v_n r_n / dt, 2e4 Pa per m/s at dx = 0.02),
+      // not water leaving the wall: held, such walls carried no pressure and kept the water next
+      // to them in tension, which kept them held. Measured, before / with this rule: walls more
+      // than 1 cm under a still tank's water line held at once beside a floating slab, up to 876
+      // / 372 (those within reach of the surface), the slab's mean draft +6.0 / +1.6 %; model 2's
+      // fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
+      bool at_water_line = false;
+      c.for_each_pair(w, [&](const Pair<D>& q) {
+        at_water_line = at_water_line || (is_fluid(P.phase[q.j]) && P.surface[q.j]);
+      });
+      if (P.p[w] < 0.0 && at_water_line) {
         P.surface[w] = 1;
         changed = true;
       }

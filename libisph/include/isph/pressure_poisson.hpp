@@ -55,9 +55,9 @@ private:
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                 const std::vector<Vec<D>>& v_ext, const std::vector<std::uint8_t>& faces_fluid,
                 double dt, PressureStats& st);
-  /// One update of the walls held at p = 0 from the pressure just solved: holds the walls whose
-  /// pressure is negative and, with `release`, releases held walls whose extrapolated pressure is
-  /// clearly positive. Returns whether the set changed.
+  /// One update of the walls held at p = 0 from the pressure just solved: holds the walls at the
+  /// water line whose pressure is negative and, with `release`, releases held walls whose
+  /// extrapolated pressure is clearly positive. Returns whether the set changed.
   bool update_held_walls(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                          const std::vector<std::uint8_t>& faces_fluid, double dt, bool release);
   /// Water cut off from every free surface (trapped between a structure and the floor, say) makes
