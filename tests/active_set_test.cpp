@@ -6,8 +6,8 @@
 // the floor under the dam-break toe of the scene below) and the fluid was sucked into the floor.
 // (Releases judged from the clamped fluid pressures, pressure.clamp_negative, flipped the floor and
 // side of the reservoir every step in the same scene at its default step: 150 walls released, then
-// held again at -30 kPa, and 80 J/m of kinetic energy appeared at t = 0.17 s. Not tested here: the
-// water's energy still rises by up to 100 J/m at 0.16-0.2 s in some runs of it, README "Weak".)
+// held again at -30 kPa, and 80 J/m of kinetic energy appeared at t = 0.17 s.) The water's energy
+// in the same scene: the validation test at the end.
 #include "support.hpp"
 #include <cstdio>
 #include <gtest/gtest.h>
@@ -41,4 +41,37 @@ TEST(ActiveSet, HeldWallsCarryNoPressureAndTheDamBreakToeStaysOnTheFloor) {
   // The surge's toe: sqrt(2 g H) = 2.4 m/s bounds the front's speed (H = 0.3 m); at t = 0.045 s
   // the fastest particle, at the toe, runs at about 1.2 m/s.
   EXPECT_LT(fastest, 2.4);
+}
+
+// The same scene at its own step, to t = 0.3 s (the surge runs over the floor towards the hump):
+// the water's energy, kinetic plus potential, can only fall (viscosity dissipates it, the hump
+// and the wall take some; the walls are fixed and do no work). Allowed: 1 J/m of rise, ten times
+// the wobble of the first 0.08 s (1.4 % of the kinetic energy at 0.3 s). Labelled validation (71 s
+// on 1 thread) and failing: +5.8 J/m at t = 0.252 s. One particle near the floor at x = 0.48 m,
+// in tension (its pressure clamped to 0 from t = 0.236 s), sinks from 2.9 to 1.2 mm over the floor
+// (half a particle spacing, 5 mm, is its place), then takes 40-110 kPa from the wall condition and
+// is thrown off at 9 m/s. (Walls held deep under the reservoir, with the water
+// beside them in tension, raised it by about 100 J/m before only walls at the water line were
+// held.)
+TEST(WallConditionValidation, DamBreakWaterGainsNoEnergy) {
+  auto sim = testing_support::scene_simulation<2>("seawall_on_elastic_hump_2d.yaml", {});
+  const auto& P = sim->particles();
+  const isph::Vec<2> g(0.0, -9.81);
+  const auto energy = [&] {
+    double e = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.phase[i] == isph::Phase::Water)
+        e += P.m[i] * (0.5 * P.v[i].squaredNorm() - g.dot(P.x[i]));
+    return e;
+  };
+  const double e0 = energy();
+  double rise = 0.0, when = 0.0, kinetic = 0.0;
+  testing_support::run_until(*sim, 0.3, [&](const isph::StepStats& s) {
+    if (energy() - e0 > rise) rise = energy() - e0, when = s.time;
+    kinetic = s.kinetic_energy;
+  });
+  std::printf("water energy: largest rise %.2f J/m (at t = %.3f s), kinetic energy at 0.3 s %.1f "
+              "J/m\n",
+              rise, when, kinetic);
+  EXPECT_LT(rise, 1.0);
 }
