@@ -45,14 +45,14 @@ TEST(ActiveSet, HeldWallsCarryNoPressureAndTheDamBreakToeStaysOnTheFloor) {
 
 // The same scene at its own step, to t = 0.3 s (the surge runs over the floor towards the hump):
 // the water's energy, kinetic plus potential, can only fall (viscosity dissipates it, the hump
-// and the wall take some; the walls are fixed and do no work). Allowed: 1 J/m of rise, ten times
-// the wobble of the first 0.08 s (1.4 % of the kinetic energy at 0.3 s). Labelled validation (71 s
-// on 1 thread) and failing: +5.8 J/m at t = 0.252 s. One particle near the floor at x = 0.48 m,
-// in tension (its pressure clamped to 0 from t = 0.236 s), sinks from 2.9 to 1.2 mm over the floor
-// (half a particle spacing, 5 mm, is its place), then takes 40-110 kPa from the wall condition and
-// is thrown off at 9 m/s. (Walls held deep under the reservoir, with the water
-// beside them in tension, raised it by about 100 J/m before only walls at the water line were
-// held.)
+// and the free wall take some; the flume's walls are fixed and do no work). Allowed: 1 J/m of
+// rise, ten times the wobble of the first 0.08 s (1.4 % of the kinetic energy at 0.3 s). Labelled
+// validation (71 s on 1 thread) and failing: +5.8 J/m at t = 0.252 s. One particle near the floor
+// at x = 0.48 m, in tension (its pressure clamped to 0 from t = 0.236 s), sinks from 2.9 to 1.2 mm
+// over the floor while the walls under it are held (half a particle spacing, 5 mm, is its place),
+// then takes 40-110 kPa from the wall condition and is thrown off at 9 m/s. (With walls held deep
+// under the reservoir, before only walls at the water line were held: +100 J/m at 0.16-0.2 s,
+// measured without the output times' step caps.)
 TEST(WallConditionValidation, DamBreakWaterGainsNoEnergy) {
   auto sim = testing_support::scene_simulation<2>("seawall_on_elastic_hump_2d.yaml", {});
   const auto& P = sim->particles();

@@ -73,6 +73,16 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, co
          ((v_star[f] - v_star[w]).dot(n_w) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
 }
 
+/// Whether wall particle w has a free-surface fluid particle within its kernel support.
+template <int D>
+bool at_water_line(const SphContext<D>& c, std::size_t w) {
+  const auto& P = c.particles;
+  bool found = false;
+  c.for_each_pair(
+      w, [&](const Pair<D>& q) { found = found || (is_fluid(P.phase[q.j]) && P.surface[q.j]); });
+  return found;
+}
+
 template <int D>
 PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                                         double dt, ActiveSet mode) {
@@ -143,11 +153,7 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       // than 1 cm under a still tank's water line held at once beside a floating slab, up to 876
       // / 372 (those within reach of the surface), the slab's mean draft +6.0 / +1.6 %; model 2's
       // fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
-      bool at_water_line = false;
-      c.for_each_pair(w, [&](const Pair<D>& q) {
-        at_water_line = at_water_line || (is_fluid(P.phase[q.j]) && P.surface[q.j]);
-      });
-      if (P.p[w] < 0.0 && at_water_line) {
+      if (P.p[w] < 0.0 && at_water_line(c, w)) {
         P.surface[w] = 1;
         changed = true;
       }
