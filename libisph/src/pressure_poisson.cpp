@@ -129,6 +129,18 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0)) break;
     st.active_set_changed = true;
   }
+  // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the
+  // solution's values; only what the corrector applies is clamped, as for the fluid). Deep walls
+  // are not held (update_held_walls), so water that leaves a fixed wall bodily met the wall's
+  // suction: the reservoir released at 1.5 m/s away from its back wall blew up at t = 0.002 s,
+  // and the dry dam break's column clung to its back wall (residual height 0.04-0.08 of the
+  // initial height too high from tau = 2.0 to 3.44). Structures and the elastic soil keep their
+  // suction (the soil beside a free body keeps its own, flag_free_surface).
+  if (!I.closed && settings_.clamp_negative) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (P.phase[i] == Phase::Wall) P.p[i] = std::max(0.0, P.p[i]);
+  }
   return st;
 }
 
