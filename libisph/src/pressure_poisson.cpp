@@ -135,7 +135,9 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // suction: the reservoir released at 1.5 m/s away from its back wall blew up at t = 0.002 s,
   // and the dry dam break's column clung to its back wall (residual height 0.04-0.08 of the
   // initial height too high from tau = 2.0 to 3.44). Structures and the elastic soil keep their
-  // suction (the soil beside a free body keeps its own, flag_free_surface).
+  // suction (the soil beside a free body keeps its own, flag_free_surface). Its cost, open: the
+  // dry dam break's run-up jet reaches 3.7 m/s (2.2 without the clamp) and one of its particles
+  // leaves the tank over the left wall at t = 0.506 s (dam_break_2d.yaml stops there).
   if (!I.closed && settings_.clamp_negative) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -163,8 +165,9 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       // not water leaving the wall: held, such walls carried no pressure and kept the water next
       // to them in tension, which kept them held. Measured, before / with this rule: walls more
       // than 1 cm under a still tank's water line held at once beside a floating slab, up to 876
-      // / 372 (those within reach of the surface), the slab's mean draft +6.0 / +1.6 %; model 2's
-      // fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
+      // / 372 (those within reach of the surface), the slab's mean draft +6.0 / +1.6 % (+2.7 %
+      // with the fixed walls' clamp in solve); model 2's fastest water to t = 0.35 s, 18.0 /
+      // 5.3 m/s.
       if (P.p[w] < 0.0 && at_water_line(c, w)) {
         P.surface[w] = 1;
         changed = true;
