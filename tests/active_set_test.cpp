@@ -68,7 +68,8 @@ TEST(WallConditionValidation, DamBreakWaterGainsNoEnergy) {
   const double e0 = energy();
   double rise = 0.0, when = 0.0, kinetic = 0.0;
   testing_support::run_until(*sim, 0.3, [&](const isph::StepStats& s) {
-    if (energy() - e0 > rise) rise = energy() - e0, when = s.time;
+    const double gain = energy() - e0;
+    if (gain > rise) rise = gain, when = s.time;
     kinetic = s.kinetic_energy;
   });
   std::printf("water energy: largest rise %.2f J/m (at t = %.3f s), kinetic energy at 0.3 s %.1f "

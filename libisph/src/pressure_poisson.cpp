@@ -130,7 +130,10 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     st.active_set_changed = true;
   }
   // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the
-  // solution's values; only what the corrector applies is clamped, as for the fluid). Deep walls
+  // solution's values; only what the corrector applies is clamped, as for the fluid). Here, once
+  // the set is final, not beside the fluid's clamp in solve_system: the hold test of every pass
+  // reads the walls' unclamped pressures (and the fluid's clamped ones warm-start the next pass,
+  // which moving that clamp here would change). Deep walls
   // are not held (update_held_walls), so water that leaves a fixed wall bodily met the wall's
   // suction: the reservoir released at 1.5 m/s away from its back wall blew up at t = 0.002 s,
   // and the dry dam break's column clung to its back wall (residual height 0.04-0.08 of the
