@@ -19,9 +19,12 @@ struct PressurePoisson<D>::Impl {
   std::vector<int> index;    ///< unknown number of each particle, -1 when not in the system
   std::vector<int> particle; ///< the particle of each unknown
   std::vector<std::uint8_t> anchored; ///< unknowns coupled to a p = 0 (free-surface) neighbour
-  std::vector<Vec<D>> normal;         ///< unit normal of each wall particle that faces fluid
-  bool closed = false;                ///< no Dirichlet condition anywhere: p up to a constant
-  double b_scale = 0.0;               ///< |b| before the projection: the residual's reference
+  /// Unit normals pointing into the fluid: of each wall particle that faces fluid, towards the
+  /// fluid; of each fluid particle next to a boundary, that boundary's (boundary_normal).
+  std::vector<Vec<D>> normal;
+  std::vector<std::uint8_t> sees_one_body; ///< fluid whose boundary neighbours are of one body
+  bool closed = false;                     ///< no Dirichlet condition anywhere: p up to a constant
+  double b_scale = 0.0;                    ///< |b| before the projection: the residual's reference
 };
 
 template <int D>
@@ -56,21 +59,53 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
 
 } // namespace
 
+/// The unit normal of the boundary next to fluid particle i, pointing from the boundary into the
+/// fluid: -sum_b V_b grad_i W_ib over its non-fluid neighbours b (into `normal`; left untouched
+/// where there are none). Returns whether those neighbours all belong to one scene body.
+/// Seen from the fluid, the normal is that of the boundary's geometry: a floor's is vertical
+/// wherever the water is. Seen from a wall (sum_f V_f grad_w W_wf), it tilts towards where the
+/// water is, and at a wet front or a water line the flow along the wall then reads as flow into
+/// it (measured in the dry dam break at a / 40: the floor ahead of the surge's tip at 45 degrees,
+/// 6 kPa pushing the tip back and up; at the far wall's foot particles thrown back at 4.0 m/s at
+/// 126 degrees, out of the tank).
+template <int D>
+bool boundary_normal(const SphContext<D>& c, std::size_t i, Vec<D>& normal) {
+  const auto& P = c.particles;
+  Vec<D> g = Vec<D>::Zero();
+  int body = -1;
+  bool one_body = true;
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    if (is_fluid(P.phase[q.j])) return;
+    g += c.volume(q.j) * q.gradW();
+    if (body >= 0 && P.body[q.j] != body) one_body = false;
+    body = P.body[q.j];
+  });
+  if (body < 0 || g.squaredNorm() == 0.0) return false;
+  normal = -g.normalized();
+  return one_body;
+}
+
 /// The wall-row target of fluid neighbour f: the pressure rise grad p . (x_w - x_f) from f to wall
 /// particle w, with the pressure gradient the projection needs at the wall (the pair's density
-/// times an acceleration, pair_density()): along the normal n_w,
-/// the one that stops the flow through the wall, rho ((v*_f - v_w) . n_w) / dt; along the wall,
-/// where the flow is free, the one that balances the predictor's acceleration a*_f = (v*_f - v_f) /
-/// dt (gravity and viscosity; at rest this is the hydrostatic extrapolation of Adami et al. 2012).
+/// times an acceleration, pair_density()): along the boundary's normal n (pointing into the
+/// fluid), the one that stops the flow through the wall, rho ((v*_f - v_w) . n) / dt; along the
+/// wall, where the flow is free, the one that balances the predictor's acceleration
+/// a*_f = (v*_f - v_f) / dt (gravity and viscosity; at rest this is the hydrostatic extrapolation
+/// of Adami et al. 2012). The normal is the one f sees (boundary_normal) where f borders one
+/// body only; between bodies (water between a structure and the floor), where f's normal is that
+/// of neither, the wall's own.
 template <int D>
-double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, const Vec<D>& n_w,
-                   std::size_t w, const Pair<D>& q, double dt) {
+double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                   const std::vector<Vec<D>>& normal,
+                   const std::vector<std::uint8_t>& sees_one_body, std::size_t w, const Pair<D>& q,
+                   double dt) {
   const auto& P = c.particles;
   const std::uint32_t f = q.j;
-  const double rn = n_w.dot(q.rij);
-  const Vec<D> r_tangential = q.rij - rn * n_w;
+  const Vec<D>& n = sees_one_body[f] ? normal[f] : normal[w];
+  const double rn = n.dot(q.rij);
+  const Vec<D> r_tangential = q.rij - rn * n;
   return pair_density(c, w, q) *
-         ((v_star[f] - v_star[w]).dot(n_w) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
+         ((v_star[f] - v_star[w]).dot(n) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
 }
 
 /// Whether wall particle w has a free-surface fluid particle within its kernel support.
@@ -94,21 +129,22 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // Walls that face fluid, and the fluid's predicted velocity extended into them (Shepard
   // average): the velocity divergence sees the fluid's own field there, so that the wall acts on
   // the pressure through the wall rows only, never twice.
-  // The wall normal n_w points from the fluid side into the wall: the direction of
-  // sum_f V_f grad_w W_wf.
   std::vector<std::uint8_t> faces_fluid(n, 0);
   std::vector<Vec<D>> v_ext(v_star);
   I.normal.assign(n, Vec<D>::Zero());
+  I.sees_one_body.assign(n, 0);
 #pragma omp parallel for schedule(static)
-  for (std::size_t w = 0; w < n; ++w) {
-    if (is_fluid(P.phase[w])) continue;
-    if (!c.fluid_average(w, v_star, v_ext[w])) continue;
-    faces_fluid[w] = 1;
-    Vec<D> normal = Vec<D>::Zero();
-    c.for_each_pair(w, [&](const Pair<D>& q) {
-      if (is_fluid(P.phase[q.j])) normal += c.volume(q.j) * q.gradW();
-    });
-    I.normal[w] = normal.normalized();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_fluid(P.phase[i])) {
+      I.sees_one_body[i] = boundary_normal(c, i, I.normal[i]);
+    } else if (c.fluid_average(i, v_star, v_ext[i])) {
+      faces_fluid[i] = 1;
+      Vec<D> normal = Vec<D>::Zero();
+      c.for_each_pair(i, [&](const Pair<D>& q) {
+        if (is_fluid(P.phase[q.j])) normal += c.volume(q.j) * q.gradW();
+      });
+      I.normal[i] = normal.normalized();
+    }
   }
 
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
@@ -167,11 +203,11 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       // under water a negative wall pressure is the wall condition's normal term amplifying the
       // noise of the fluid's normal velocity (rho v_n r_n / dt, 2e4 Pa per m/s at dx = 0.02),
       // not water leaving the wall: held, such walls carried no pressure and kept the water next
-      // to them in tension, which kept them held. Measured, before / with this rule: walls more
-      // than 1 cm under a still tank's water line held at once beside a floating slab, up to 876
-      // / 372 (those within reach of the surface), the slab's mean draft +6.0 / +1.6 % (+2.7 %
-      // with the fixed walls' clamp in solve); model 2's fastest water to t = 0.35 s, 18.0 /
-      // 5.3 m/s.
+      // to them in tension, which kept them held. Measured (with the wall's own normal in the
+      // condition, before boundary_normal), before / with this rule: walls more than 1 cm under a
+      // still tank's water line held at once beside a floating slab, up to 876 / 372 (those within
+      // reach of the surface), the slab's mean draft +6.0 / +1.6 % (+2.7 % with the fixed walls'
+      // clamp in solve); model 2's fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
       if (P.p[w] < 0.0 && at_water_line(c, w)) {
         P.surface[w] = 1;
         changed = true;
@@ -190,7 +226,7 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       if (!is_fluid(P.phase[q.j])) return;
       const double cwf = laplacian_coefficient(c, w, q);
       const double p_f = I.index[q.j] >= 0 ? I.p[I.index[q.j]] : 0.0;
-      num += cwf * (p_f + wall_target(c, v_star, I.normal[w], w, q, dt));
+      num += cwf * (p_f + wall_target(c, v_star, I.normal, I.sees_one_body, w, q, dt));
       den += cwf;
       accel = std::max(accel, P.rho0[q.j] * (v_star[q.j] - P.v[q.j]).norm() / dt);
     });
@@ -266,7 +302,7 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
       if (fluid) {
         div += c.volume(j) * (v_ext[j] - v_ext[i]).dot(q.gradW());
       } else {
-        rhs += cij * wall_target(c, v_star, I.normal[i], i, q, dt);
+        rhs += cij * wall_target(c, v_star, I.normal, I.sees_one_body, i, q, dt);
       }
       if (I.index[j] < 0) { // Dirichlet neighbour, p_j = 0
         I.anchored[r] = 1;

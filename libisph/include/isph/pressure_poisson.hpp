@@ -30,8 +30,10 @@ enum class ActiveSet {
 /// Wall particles are unknowns too; their row is the projection's Neumann condition: along the
 /// wall normal the pressure gradient must bring the predicted velocity back to the wall's,
 /// (grad p / rho) . n = (v*_f - v_w) . n / dt; along the wall it balances the predictor's
-/// acceleration. Written as a pressure extrapolation from the fluid (the form of Adami et al.
-/// 2012, whose hydrostatic p_w = p_f + rho g . (x_w - x_f) it is at rest):
+/// acceleration. The normal n of the pair (w, f) is that of the boundary as fluid particle f
+/// sees it (from its boundary neighbours), not the wall's view of where the water is. Written as a
+/// pressure extrapolation from the fluid (the form of Adami et al. 2012, whose hydrostatic p_w =
+/// p_f + rho g . (x_w - x_f) it is at rest):
 ///   sum_f c_wf (p_w - p_f) = sum_f c_wf (grad p)_wall . (x_w - x_f),
 /// weighted by the same coefficients c_ij as the fluid rows, which makes the whole matrix
 /// symmetric positive definite: CG and CHOLMOD apply. Walls above the water line are held at
