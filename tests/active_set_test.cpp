@@ -47,8 +47,13 @@ TEST(ActiveSet, HeldWallsCarryNoPressureAndTheDamBreakToeStaysOnTheFloor) {
 // the water's energy, kinetic plus potential, can only fall (viscosity dissipates it, the hump
 // and the free wall take some; the flume's walls are fixed and do no work). Allowed: 1 J/m of
 // rise, ten times the wobble of the first 0.08 s (1.4 % of the kinetic energy at 0.3 s). Labelled
-// validation (55-100 s on 1 thread) and failing: +3.8 J/m at t = 0.257 s. Without the fixed
-// walls' clamp (PressurePoisson::solve), +5.8 J/m at 0.252 s: one particle near the floor at
+// validation (55-100 s on 1 thread) and failing: +4.8 J/m at t = 0.195 s (+3.8 J/m at 0.257 s
+// with the wall's own normal in the condition, before boundary_normal). Traced now: at the toe
+// the floor's walls under a submerged particle are held one by one (a free-surface particle is
+// always within their reach in a flow three particles thick), its pressure gradient turns
+// one-sided and its 13-37 kPa push it up, to 3.7 m/s in ten steps (README, "Weak"). Traced
+// with the wall's own normal, without the fixed walls' clamp (PressurePoisson::solve), +5.8 J/m
+// at 0.252 s: one particle near the floor at
 // x = 0.48 m, in tension (its pressure clamped to 0 from t = 0.236 s), sinks from 2.9 to 1.2 mm
 // over the floor while the walls under it are held (half a particle spacing, 5 mm, is its place),
 // then takes 40-110 kPa from the wall condition and is thrown off at 9 m/s. (With walls held deep

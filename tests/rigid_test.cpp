@@ -106,8 +106,9 @@ time: {end: 0.5, output_interval: 0.5}
 
 // The same in 3D at a coarse dx (the 6 degrees of freedom: inertia tensor, Rodrigues rotations):
 // a slab 0.2 x 0.2 x 0.1 m of 500 kg/m^3 floats level at half its height. Labelled validation
-// (240 s on 1 thread). Measured at dx = 0.02, five particles over the slab's height: mean draft
-// +2.7 %, tilt 1e-6 rad. The slab heaves by +-1.9 cm with a period of 0.82 s (it starts 1.2 cm
+// (200-240 s on 1 thread). Measured at dx = 0.02, five particles over the slab's height: mean
+// draft -2.4 % with the fluid-side wall normal (+2.7 % with the wall's own), tilt under 1e-6 rad.
+// The slab heaves by +-1.9 cm with a period of 0.82 s (it starts 1.2 cm
 // above its equilibrium: the free surface's p = 0 sits at the surface particles' centres, a
 // fitted water line 1.2 cm under the seeded one), so the 1 s mean depends on its last 0.2 s:
 // two versions of the wall active set with nearly the same trajectory to t = 0.8 s measured +1.4

@@ -174,10 +174,9 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // suction: the reservoir released at 1.5 m/s away from its back wall blew up at t = 0.002 s,
   // and the dry dam break's column clung to its back wall (residual height 0.04-0.08 of the
   // initial height too high from tau = 2.0 to 3.44). Structures and the elastic soil keep their
-  // suction (the soil beside a free body keeps its own, flag_free_surface). Open: in the dry dam
-  // break the far wall's foot throws particles of the thin front off at 4.4 m/s (4.8 without the
-  // clamp, 2.7 before the water-line rule), and with the clamp one of them leaves the tank over
-  // the left wall at t = 0.506 s (dam_break_2d.yaml stops there).
+  // suction (the soil beside a free body keeps its own, flag_free_surface). With the wall's own
+  // normal in the condition (before boundary_normal) the dry dam break's far wall threw its
+  // run-up back out of the tank over the left wall (dam_break_2d.yaml stopped at t = 0.506 s).
   if (!I.closed && settings_.clamp_negative) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
