@@ -5,6 +5,7 @@ dx: 0.01
 h_over_dx: 1.0
 kernel: quintic
 gravity: [0, -9.81]
+domain: {lo: [-0.12, -0.12], hi: [2.12, 1.5]}   # high: the splash off the wall's foot rises above 0.9 m
 materials:
   water: {density: 1000, viscosity: 1.0e-3}
   structure: {density: 2800}

@@ -3,6 +3,7 @@
 dimension: 2
 dx: 0.01
 gravity: [0, -9.81]
+domain: {lo: [-0.12, -0.12], hi: [2.12, 1.5]}   # high: the splash off the wall's foot rises above 0.9 m
 bodies:
   - {name: seawall, kind: structure, mesh: {file: ../meshes/seawall.stl, translate: [1.2, 0, 0]}}
   - {name: wedge, kind: structure,
