@@ -60,9 +60,8 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
 } // namespace
 
 /// The unit normal of the boundary next to fluid particle i, pointing from the boundary into the
-/// fluid: -sum_b V_b grad_i W_ib over its non-fluid neighbours b, those of scene body `body` only
-/// where body >= 0 (into `normal`; left untouched where there are none). Returns whether those
-/// neighbours all belong to one scene body.
+/// fluid: -sum_b V_b grad_i W_ib over its non-fluid neighbours b (into `normal`; left untouched
+/// where there are none). Returns whether those neighbours all belong to one scene body.
 /// Seen from the fluid, the normal is that of the boundary's geometry: a floor's is vertical
 /// wherever the water is. Seen from a wall (sum_f V_f grad_w W_wf), it tilts towards where the
 /// water is, and at a wet front or a water line the flow along the wall then reads as flow into
@@ -70,18 +69,18 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
 /// 6 kPa pushing the tip back and up; at the far wall's foot particles thrown back at 4.0 m/s at
 /// 126 degrees, out of the tank).
 template <int D>
-bool boundary_normal(const SphContext<D>& c, std::size_t i, int body, Vec<D>& normal) {
+bool boundary_normal(const SphContext<D>& c, std::size_t i, Vec<D>& normal) {
   const auto& P = c.particles;
   Vec<D> g = Vec<D>::Zero();
-  int seen = -1;
+  int body = -1;
   bool one_body = true;
   c.for_each_pair(i, [&](const Pair<D>& q) {
-    if (is_fluid(P.phase[q.j]) || (body >= 0 && P.body[q.j] != body)) return;
+    if (is_fluid(P.phase[q.j])) return;
     g += c.volume(q.j) * q.gradW();
-    if (seen >= 0 && P.body[q.j] != seen) one_body = false;
-    seen = P.body[q.j];
+    if (body >= 0 && P.body[q.j] != body) one_body = false;
+    body = P.body[q.j];
   });
-  if (seen < 0 || g.squaredNorm() == 0.0) return false;
+  if (body < 0 || g.squaredNorm() == 0.0) return false;
   normal = -g.normalized();
   return one_body;
 }
@@ -92,9 +91,9 @@ bool boundary_normal(const SphContext<D>& c, std::size_t i, int body, Vec<D>& no
 /// fluid), the one that stops the flow through the wall, rho ((v*_f - v_w) . n) / dt; along the
 /// wall, where the flow is free, the one that balances the predictor's acceleration
 /// a*_f = (v*_f - v_f) / dt (gravity and viscosity; at rest this is the hydrostatic extrapolation
-/// of Adami et al. 2012). The normal is the one f sees (boundary_normal): of its whole boundary
-/// where that is one body, else of w's body alone (water at a structure's foot on the floor, or
-/// between them, where the whole boundary's normal points into neither).
+/// of Adami et al. 2012). The normal is the one f sees (boundary_normal) where f borders one
+/// body only; between bodies (water between a structure and the floor), where f's normal is that
+/// of neither, the wall's own.
 template <int D>
 double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                    const std::vector<Vec<D>>& normal,
@@ -102,8 +101,7 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                    double dt) {
   const auto& P = c.particles;
   const std::uint32_t f = q.j;
-  Vec<D> n = normal[f];
-  if (!sees_one_body[f]) boundary_normal(c, f, P.body[w], n);
+  const Vec<D>& n = sees_one_body[f] ? normal[f] : normal[w];
   const double rn = n.dot(q.rij);
   const Vec<D> r_tangential = q.rij - rn * n;
   return pair_density(c, w, q) *
@@ -138,7 +136,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_fluid(P.phase[i])) {
-      I.sees_one_body[i] = boundary_normal(c, i, -1, I.normal[i]);
+      I.sees_one_body[i] = boundary_normal(c, i, I.normal[i]);
     } else if (c.fluid_average(i, v_star, v_ext[i])) {
       faces_fluid[i] = 1;
       Vec<D> normal = Vec<D>::Zero();
