@@ -48,15 +48,26 @@ TEST(Renderer, PhasesAtKnownPixels) {
   s.dx = 0.05;
   render::Renderer r(s.width, s.height);
   const auto img = r.draw(f, render::frame_view(f), s);
-  // Plot area 640 - 170 = 470 px wide for x in [-0.075, 3.075] (the view plus 2 dx), centred in y:
-  // water centre (0.5, 0.5) and wall centre (2.5, 0.5) map to these pixels.
-  const double span = 3.0 - 0.025 * 2 + 4 * 0.05, scale = 470.0 / span;
+  // Plot area 640 - legend_width px wide for x in [-0.075, 3.075] (the view plus 2 dx), centred
+  // in y: water centre (0.5, 0.5) and wall centre (2.5, 0.5) map to these pixels.
+  const int plot_w = s.width - render::legend_width;
+  const double span = 3.0 - 0.025 * 2 + 4 * 0.05, scale = plot_w / span;
   const double cx = 1.5;
-  auto px = [&](double x) { return static_cast<int>(235 + (x - cx) * scale); };
+  auto px = [&](double x) { return static_cast<int>(plot_w / 2 + (x - cx) * scale); };
   const int py = 120;
   EXPECT_EQ(pixel(img, px(0.5), py), (std::array<int, 3>{40, 110, 210}));  // water blue
   EXPECT_EQ(pixel(img, px(2.5), py), (std::array<int, 3>{170, 170, 170})); // wall grey
   EXPECT_EQ(pixel(img, px(1.5), py), (std::array<int, 3>{255, 255, 255})); // empty between
+
+  // The phase legend is drawn and its longest name ("elastic soil") ends inside the image: the
+  // last 8 columns stay white (with a 170 px band it ran 16 px past the right edge, cut).
+  const std::array<int, 3> white{255, 255, 255};
+  int past_edge = 0, legend = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = plot_w; x < s.width; ++x)
+      (x >= s.width - 8 ? past_edge : legend) += pixel(img, x, y) != white;
+  EXPECT_EQ(past_edge, 0);
+  EXPECT_GT(legend, 0);
 }
 
 TEST(Renderer, SameInputSameBytes) {
@@ -169,9 +180,11 @@ TEST(Renderer, StructureDrawnFromItsMeshAtItsPose) {
   render::View view = render::frame_view(first);
   render::apply_camera(view, "0,0:2,0.8");
   const auto img = d.draw(r, moved, view, s);
-  // The view [0, 2] x [0, 0.8] plus 2 dx fills 470 px across: 470 / 2.2 px per metre, centred.
-  const double scale = 470.0 / 2.2;
-  auto px = [&](double x) { return static_cast<int>(235 + (x - 1.0) * scale); };
+  // The view [0, 2] x [0, 0.8] plus 2 dx fills the plot area across (640 - legend_width px for
+  // 2.2 m), centred.
+  const int plot_w = s.width - render::legend_width;
+  const double scale = plot_w / 2.2;
+  auto px = [&](double x) { return static_cast<int>(plot_w / 2 + (x - 1.0) * scale); };
   auto py = [&](double y) { return static_cast<int>(120 - (y - 0.4) * scale); };
   const std::array<int, 3> red{170, 40, 40}, white{255, 255, 255};
   EXPECT_EQ(pixel(img, px(1.45), py(0.5)), red);   // the mesh where the body is now
@@ -211,9 +224,10 @@ TEST(Renderer, ConcentrationAndStressColours) {
   render::Renderer r(s.width, s.height);
   const auto view = render::frame_view(f);
   const auto img = r.draw(f, view, s);
-  const double span = view.hi[0] - view.lo[0] + 0.2, scale = 470.0 / span;
+  const int plot_w = s.width - render::legend_width;
+  const double span = view.hi[0] - view.lo[0] + 0.2, scale = plot_w / span;
   auto px = [&](double x) {
-    return static_cast<int>(235 + (x - 0.5 * (view.lo[0] + view.hi[0])) * scale);
+    return static_cast<int>(plot_w / 2 + (x - 0.5 * (view.lo[0] + view.hi[0])) * scale);
   };
   EXPECT_EQ(pixel(img, px(0.2), 100), (std::array<int, 3>{68, 1, 84}));    // c = 0: viridis 0
   EXPECT_EQ(pixel(img, px(1.2), 100), (std::array<int, 3>{253, 231, 37})); // c = 1: viridis 1
@@ -246,10 +260,12 @@ TEST(Renderer, ProfileLinesOverTheFrame) {
   render::View view = render::frame_view(f);
   render::apply_camera(view, "0,0:1,0.5");
   const auto img = d.draw(r, f, view, s);
-  // The view plus 2 dx each side, 1.08 x 0.58 m, fills the 470 x 400 px plot area across.
-  const double scale = 470.0 / (1.0 + 4 * dx);
+  // The view plus 2 dx each side, 1.08 x 0.58 m, fills the plot area (640 - legend_width) x 400
+  // px across.
+  const int plot_w = s.width - render::legend_width;
+  const double scale = plot_w / (1.0 + 4 * dx);
   auto py = [&](double y) { return static_cast<int>(std::lround(200 - (y - 0.25) * scale)); };
-  const int x = 235;
+  const int x = plot_w / 2;
   auto near_colour = [&](int y0, std::array<int, 3> c) {
     for (int y = y0 - 2; y <= y0 + 2; ++y)
       if (pixel(img, x, y) == c) return true;

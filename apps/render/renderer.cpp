@@ -285,8 +285,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     throw std::runtime_error("renderer: style size differs from the context's");
   OSMesaMakeCurrent(I.ctx, I.buffer.data(), GL_UNSIGNED_BYTE, I.width, I.height);
   // The particle area leaves a band on the right for the legend.
-  const int legend_w = 170;
-  const int plot_w = I.width - legend_w, plot_h = I.height;
+  const int plot_w = I.width - legend_width, plot_h = I.height;
   glViewport(0, 0, plot_w, plot_h);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -430,7 +429,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     // The title on two rows where one does not fit the legend's band.
     const std::string title = field_title(style.color);
     const auto cut = title.rfind(' ');
-    if (text_width(title, 2) > legend_w - 20 && cut != std::string::npos) {
+    if (text_width(title, 2) > legend_width - 20 && cut != std::string::npos) {
       draw_text(img, lx, 4, title.substr(0, cut), 2, ink.data());
       draw_text(img, lx, 24, title.substr(cut + 1), 2, ink.data());
     } else {

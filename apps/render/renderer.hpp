@@ -70,6 +70,10 @@ const char* field_title(ColorBy c);
 /// std::invalid_argument when the frame lacks the field (runs written before it existed).
 double field_value(const isph::FrameData& f, std::size_t i, ColorBy c);
 
+/// Width [px] of the band at the right of each image that holds the legend: the phase legend's
+/// swatch, gap and longest name ("elastic soil", 144 px at scale 2) with a margin.
+inline constexpr int legend_width = 200;
+
 class Renderer {
 public:
   /// Creates an OSMesa context of width x height; throws std::runtime_error when it cannot, or
