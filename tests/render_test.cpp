@@ -275,6 +275,40 @@ TEST(Renderer, ProfileLinesOverTheFrame) {
   EXPECT_TRUE(near_colour(py(0.1), {0, 0, 0}));      // bed
 }
 
+TEST(Renderer, LongBoxFillsAWideImageIn3D) {
+  // A flume 4 m long and 0.2 m wide and high, seen from the side: its corners fitted to the plot
+  // area, it spans most of the width (a bounding sphere fitted to the height: 221 of 440 px).
+  isph::FrameData f;
+  const double dx = 0.05;
+  for (int i = 0; i < 80; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) {
+        f.x.push_back({(i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx});
+        f.phase.push_back(0);
+      }
+  f.v.assign(f.x.size(), {0, 0, 0});
+  f.p.assign(f.x.size(), 0);
+  render::Style s;
+  s.width = 640;
+  s.height = 240;
+  s.dx = dx;
+  render::Renderer r(s.width, s.height);
+  render::View view = render::frame_view(f);
+  ASSERT_TRUE(view.three_d);
+  view.azimuth_deg = 0.0;
+  view.elevation_deg = 0.0;
+  const auto img = r.draw(f, view, s);
+  const int plot_w = s.width - render::legend_width;
+  int left = plot_w, right = -1;
+  for (int y = 40; y < s.height; ++y) // below the time, top left
+    for (int x = 0; x < plot_w; ++x)
+      if (pixel(img, x, y) != std::array<int, 3>{255, 255, 255})
+        left = std::min(left, x), right = std::max(right, x);
+  EXPECT_GT(right - left, 0.8 * plot_w);
+  EXPECT_GE(left, 0);
+  EXPECT_LT(right, plot_w);
+}
+
 TEST(Renderer, CameraSpecifications) {
   render::View v;
   render::apply_camera(v, "1,2:3,4");

@@ -315,11 +315,31 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     // Discs of 1.5 dx: a square lattice of them leaves no gap (needs > sqrt 2).
     point_scale = std::max(2.0, style.dx * plot_w / (2 * half_w) * 1.5);
   } else {
-    // Perspective from the azimuth and elevation; y up in the image is the scene's z.
-    const double radius = 0.5 * std::sqrt(sx * sx + sy * sy + sz * sz);
-    const double fov = 35.0 * M_PI / 180.0, dist = radius / std::sin(0.5 * fov) / view.zoom;
-    const double near = std::max(1e-3, dist - 2 * radius), far = dist + 2 * radius;
-    const double t = near * std::tan(0.5 * fov);
+    // Perspective from the azimuth and elevation; y up in the image is the scene's z. The camera
+    // stands back just far enough for the box's eight corners to fit the plot area across and
+    // up (a bounding sphere fitted to the height left a long flume small in a wide image).
+    const Eigen::Matrix3d turn =
+        (Eigen::AngleAxisd((view.elevation_deg - 90.0) * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
+         Eigen::AngleAxisd(view.azimuth_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))
+            .toRotationMatrix();
+    const double fov = 35.0 * M_PI / 180.0, tan_half = std::tan(0.5 * fov);
+    double dist = 0.0, z_front = -INFINITY, z_back = INFINITY;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d e =
+          turn * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * sx, (k & 2 ? 0.5 : -0.5) * sy,
+                                 (k & 4 ? 0.5 : -0.5) * sz);
+      dist = std::max(dist, e.z() + std::max(std::abs(e.x()) / (tan_half * aspect),
+                                             std::abs(e.y()) / tan_half));
+      z_front = std::max(z_front, e.z());
+      z_back = std::min(z_back, e.z());
+    }
+    dist /= view.zoom;
+    // Near at half the nearest corner's distance (at a zoom that puts the camera inside the box,
+    // a hundredth of its depth), far beyond the farthest.
+    const double depth = z_front - z_back;
+    const double near = std::max(0.01 * depth, 0.5 * (dist - z_front));
+    const double far = dist - z_back + 0.1 * depth;
+    const double t = near * tan_half;
     glMatrixMode(GL_PROJECTION);
     glFrustum(-t * aspect, t * aspect, -t, t, near, far);
     glMatrixMode(GL_MODELVIEW);
@@ -327,12 +347,8 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     glRotated(view.elevation_deg - 90.0, 1, 0, 0); // z up
     glRotated(view.azimuth_deg, 0, 0, 1);
     glTranslated(-cx, -cy, -cz);
-    const Eigen::Matrix3d turn =
-        (Eigen::AngleAxisd((view.elevation_deg - 90.0) * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
-         Eigen::AngleAxisd(view.azimuth_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))
-            .toRotationMatrix();
     to_viewer = turn.transpose() * Eigen::Vector3d::UnitZ();
-    point_scale = style.dx * plot_h / (2 * t / near) * 1.1;
+    point_scale = style.dx * plot_h / (2 * tan_half) * 1.1;
   }
   glUniform1f(glGetUniformLocation(I.program, "point_scale"), static_cast<float>(point_scale));
   glUniform1i(glGetUniformLocation(I.program, "perspective"), view.three_d ? 1 : 0);

@@ -26,8 +26,8 @@ bool coloured_by_field(int phase, ColorBy c);
 
 /// The region a camera frames (the bounding box of the first frame by default, so that every
 /// frame of a run is framed alike); 2D when every z is 0 (orthographic, y up), else 3D
-/// (perspective, z up, seen from the azimuth and elevation, the box's bounding sphere filling the
-/// view at zoom 1).
+/// (perspective, z up, seen from the azimuth and elevation, the box's corners fitting the view at
+/// zoom 1).
 struct View {
   bool three_d = false;
   std::array<double, 3> lo{0, 0, 0}, hi{1, 1, 1};
