@@ -3,7 +3,7 @@
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT}/results)
 # A Poiseuille profile 2 % above the exact one at its peak.
-file(WRITE ${OUT}/results/poiseuille_quintic_h1.csv "# plane Poiseuille, made up
+file(WRITE ${OUT}/results/poiseuille_quintic_h1_explicit.csv "# plane Poiseuille, made up
 y,u_sim,u_exact
 0,0,0
 0.25,0.75,0.75
@@ -13,7 +13,7 @@ y,u_sim,u_exact
 ")
 execute_process(COMMAND ${ISPH} report ${OUT}/results --out ${OUT}/docs RESULT_VARIABLE rc
                 ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/docs/validation/poiseuille_quintic_h1.png)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/docs/validation/poiseuille_quintic_h1_explicit.png)
   message(FATAL_ERROR "isph report: exit code ${rc}: ${err}")
 endif()
 file(READ ${OUT}/docs/validation.md md)

@@ -233,9 +233,9 @@ Section louvain_case(const fs::path& dir, const fs::path& out) {
 int validation_report(const ReportOptions& opt) {
   // The velocity-profile cases: the CSV's stem and the section's title.
   const std::vector<std::pair<std::string, std::string>> profiles{
-      {"poiseuille_quintic_h1", "Newtonian plane Poiseuille, quintic kernel"},
+      {"poiseuille_quintic_h1_explicit", "Newtonian plane Poiseuille, quintic kernel"},
       {"poiseuille_quintic_h1_implicit", "Newtonian plane Poiseuille, implicit viscosity"},
-      {"poiseuille_wendland_h2", "Newtonian plane Poiseuille, Wendland kernel"},
+      {"poiseuille_wendland_h2_explicit", "Newtonian plane Poiseuille, Wendland kernel"},
       {"bingham_poiseuille_Bn0.2", "Bingham plane Poiseuille, Bn = 0.2"},
       {"bingham_poiseuille_Bn0.5", "Bingham plane Poiseuille, Bn = 0.5"}};
   bool any = fs::exists(opt.results / "dam_break_measured.csv") ||
