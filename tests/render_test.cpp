@@ -35,6 +35,25 @@ std::array<int, 3> pixel(const render::Image& img, int x, int y) {
   return {p[0], p[1], p[2]};
 }
 
+/// A drawing style of width x height px for particles dx apart (phase colours unless set).
+render::Style style(int width, int height, double dx) {
+  render::Style s;
+  s.width = width;
+  s.height = height;
+  s.dx = dx;
+  return s;
+}
+
+/// Where a 2D drawing puts x: the plot area (the image less the legend band) shows `span` metres
+/// across, centred on x = `centre`, at `scale` px per metre (y alike).
+struct PlotAxis {
+  int plot_w;
+  double scale, centre;
+  PlotAxis(const render::Style& s, double span, double centre)
+      : plot_w(s.width - render::legend_width), scale(plot_w / span), centre(centre) {}
+  int column(double x) const { return static_cast<int>(plot_w / 2 + (x - centre) * scale); }
+};
+
 TEST(Renderer, HeadlessContextHasARenderer) {
   render::Renderer r(256, 128);
   EXPECT_FALSE(r.gl_renderer().empty());
@@ -42,29 +61,23 @@ TEST(Renderer, HeadlessContextHasARenderer) {
 
 TEST(Renderer, PhasesAtKnownPixels) {
   const auto f = two_phase_frame();
-  render::Style s;
-  s.width = 640;
-  s.height = 240;
-  s.dx = 0.05;
+  auto s = style(640, 240, 0.05);
   render::Renderer r(s.width, s.height);
   const auto img = r.draw(f, render::frame_view(f), s);
   // Plot area 640 - legend_width px wide for x in [-0.075, 3.075] (the view plus 2 dx), centred
   // in y: water centre (0.5, 0.5) and wall centre (2.5, 0.5) map to these pixels.
-  const int plot_w = s.width - render::legend_width;
-  const double span = 3.0 - 0.025 * 2 + 4 * 0.05, scale = plot_w / span;
-  const double cx = 1.5;
-  auto px = [&](double x) { return static_cast<int>(plot_w / 2 + (x - cx) * scale); };
+  const PlotAxis axis(s, 3.0 - 0.025 * 2 + 4 * 0.05, 1.5);
   const int py = 120;
-  EXPECT_EQ(pixel(img, px(0.5), py), (std::array<int, 3>{40, 110, 210}));  // water blue
-  EXPECT_EQ(pixel(img, px(2.5), py), (std::array<int, 3>{170, 170, 170})); // wall grey
-  EXPECT_EQ(pixel(img, px(1.5), py), (std::array<int, 3>{255, 255, 255})); // empty between
+  EXPECT_EQ(pixel(img, axis.column(0.5), py), (std::array<int, 3>{40, 110, 210}));  // water blue
+  EXPECT_EQ(pixel(img, axis.column(2.5), py), (std::array<int, 3>{170, 170, 170})); // wall grey
+  EXPECT_EQ(pixel(img, axis.column(1.5), py), (std::array<int, 3>{255, 255, 255})); // between
 
   // The phase legend is drawn and its longest name ("elastic soil") ends inside the image: the
   // last 8 columns stay white (with a 170 px band it ran 16 px past the right edge, cut).
   const std::array<int, 3> white{255, 255, 255};
   int past_edge = 0, legend = 0;
   for (int y = 0; y < s.height; ++y)
-    for (int x = plot_w; x < s.width; ++x)
+    for (int x = axis.plot_w; x < s.width; ++x)
       (x >= s.width - 8 ? past_edge : legend) += pixel(img, x, y) != white;
   EXPECT_EQ(past_edge, 0);
   EXPECT_GT(legend, 0);
@@ -72,10 +85,7 @@ TEST(Renderer, PhasesAtKnownPixels) {
 
 TEST(Renderer, SameInputSameBytes) {
   const auto f = two_phase_frame();
-  render::Style s;
-  s.width = 320;
-  s.height = 160;
-  s.dx = 0.05;
+  auto s = style(320, 160, 0.05);
   s.color = render::ColorBy::Velocity;
   const auto dir = fs::temp_directory_path() / "isph_render_test";
   fs::create_directories(dir);
@@ -172,20 +182,16 @@ TEST(Renderer, StructureDrawnFromItsMeshAtItsPose) {
   d.first = first;
   d.dx = 0.05;
   d.meshes.push_back({0, geom::box_mesh({{0.5, 0.4, -0.1}, {1.0, 0.6, 0.1}})});
-  render::Style s;
-  s.width = 640;
-  s.height = 240;
-  s.dx = 0.05;
+  auto s = style(640, 240, 0.05);
   render::Renderer r(s.width, s.height);
   render::View view = render::frame_view(first);
   render::apply_camera(view, "0,0:2,0.8");
   const auto img = d.draw(r, moved, view, s);
   // The view [0, 2] x [0, 0.8] plus 2 dx fills the plot area across (640 - legend_width px for
   // 2.2 m), centred.
-  const int plot_w = s.width - render::legend_width;
-  const double scale = plot_w / 2.2;
-  auto px = [&](double x) { return static_cast<int>(plot_w / 2 + (x - 1.0) * scale); };
-  auto py = [&](double y) { return static_cast<int>(120 - (y - 0.4) * scale); };
+  const PlotAxis axis(s, 2.2, 1.0);
+  auto px = [&](double x) { return axis.column(x); };
+  auto py = [&](double y) { return static_cast<int>(120 - (y - 0.4) * axis.scale); };
   const std::array<int, 3> red{170, 40, 40}, white{255, 255, 255};
   EXPECT_EQ(pixel(img, px(1.45), py(0.5)), red);   // the mesh where the body is now
   EXPECT_EQ(pixel(img, px(0.75), py(0.5)), white); // nothing where it was
@@ -216,19 +222,13 @@ TEST(Renderer, ConcentrationAndStressColours) {
   EXPECT_TRUE(render::coloured_by_field(4, render::ColorBy::Stress));
   EXPECT_FALSE(render::coloured_by_field(0, render::ColorBy::Stress));
   EXPECT_FALSE(render::coloured_by_field(1, render::ColorBy::Concentration));
-  render::Style s;
-  s.width = 640;
-  s.height = 200;
-  s.dx = 0.05;
+  auto s = style(640, 200, 0.05);
   s.color = render::ColorBy::Concentration;
   render::Renderer r(s.width, s.height);
   const auto view = render::frame_view(f);
   const auto img = r.draw(f, view, s);
-  const int plot_w = s.width - render::legend_width;
-  const double span = view.hi[0] - view.lo[0] + 0.2, scale = plot_w / span;
-  auto px = [&](double x) {
-    return static_cast<int>(plot_w / 2 + (x - 0.5 * (view.lo[0] + view.hi[0])) * scale);
-  };
+  const PlotAxis axis(s, view.hi[0] - view.lo[0] + 0.2, 0.5 * (view.lo[0] + view.hi[0]));
+  auto px = [&](double x) { return axis.column(x); };
   EXPECT_EQ(pixel(img, px(0.2), 100), (std::array<int, 3>{68, 1, 84}));    // c = 0: viridis 0
   EXPECT_EQ(pixel(img, px(1.2), 100), (std::array<int, 3>{253, 231, 37})); // c = 1: viridis 1
   EXPECT_EQ(pixel(img, px(2.2), 100), (std::array<int, 3>{95, 120, 60}));  // elastic: its phase
@@ -252,20 +252,16 @@ TEST(Renderer, ProfileLinesOverTheFrame) {
   d.first = f;
   d.dx = dx;
   d.profiles = true;
-  render::Style s;
-  s.width = 640;
-  s.height = 400;
-  s.dx = dx;
+  auto s = style(640, 400, dx);
   render::Renderer r(s.width, s.height);
   render::View view = render::frame_view(f);
   render::apply_camera(view, "0,0:1,0.5");
   const auto img = d.draw(r, f, view, s);
   // The view plus 2 dx each side, 1.08 x 0.58 m, fills the plot area (640 - legend_width) x 400
   // px across.
-  const int plot_w = s.width - render::legend_width;
-  const double scale = plot_w / (1.0 + 4 * dx);
-  auto py = [&](double y) { return static_cast<int>(std::lround(200 - (y - 0.25) * scale)); };
-  const int x = plot_w / 2;
+  const PlotAxis axis(s, 1.0 + 4 * dx, 0.5);
+  auto py = [&](double y) { return static_cast<int>(std::lround(200 - (y - 0.25) * axis.scale)); };
+  const int x = axis.column(0.5);
   auto near_colour = [&](int y0, std::array<int, 3> c) {
     for (int y = y0 - 2; y <= y0 + 2; ++y)
       if (pixel(img, x, y) == c) return true;
@@ -288,10 +284,7 @@ TEST(Renderer, LongBoxFillsAWideImageIn3D) {
       }
   f.v.assign(f.x.size(), {0, 0, 0});
   f.p.assign(f.x.size(), 0);
-  render::Style s;
-  s.width = 640;
-  s.height = 240;
-  s.dx = dx;
+  auto s = style(640, 240, dx);
   render::Renderer r(s.width, s.height);
   render::View view = render::frame_view(f);
   ASSERT_TRUE(view.three_d);

@@ -318,6 +318,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     // Perspective from the azimuth and elevation; y up in the image is the scene's z. The camera
     // stands back just far enough for the box's eight corners to fit the plot area across and
     // up (a bounding sphere fitted to the height left a long flume small in a wide image).
+    // The turn from the scene to the camera: z up, then the azimuth about it and the elevation.
     const Eigen::Matrix3d turn =
         (Eigen::AngleAxisd((view.elevation_deg - 90.0) * M_PI / 180.0, Eigen::Vector3d::UnitX()) *
          Eigen::AngleAxisd(view.azimuth_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))
@@ -344,8 +345,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     glFrustum(-t * aspect, t * aspect, -t, t, near, far);
     glMatrixMode(GL_MODELVIEW);
     glTranslated(0, 0, -dist);
-    glRotated(view.elevation_deg - 90.0, 1, 0, 0); // z up
-    glRotated(view.azimuth_deg, 0, 0, 1);
+    glMultMatrixd(Eigen::Affine3d(turn).matrix().data()); // column-major, as GL reads it
     glTranslated(-cx, -cy, -cz);
     to_viewer = turn.transpose() * Eigen::Vector3d::UnitZ();
     point_scale = style.dx * plot_h / (2 * tan_half) * 1.1;
