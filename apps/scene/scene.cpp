@@ -381,7 +381,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     const std::string p = "pressure";
     r.keys(t, p,
            {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold",
-            "gradient", "clamp_negative"});
+            "gradient", "clamp_negative", "amg_max_solves", "amg_iteration_rise"});
     r.boolean(t, p, "clamp_negative", c.pressure.clamp_negative);
     if (t["gradient"])
       c.pressure.gradient =
@@ -398,6 +398,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     r.integer(t, p, "max_iterations", c.pressure.max_iterations);
     r.number(t, p, "gamma", c.pressure.gamma);
     r.number(t, p, "surface_threshold", c.pressure.surface_threshold);
+    r.integer(t, p, "amg_max_solves", c.pressure.amg_reuse.max_solves);
+    r.number(t, p, "amg_iteration_rise", c.pressure.amg_reuse.iteration_rise);
   }
   if (const auto t = root["turbulence"]) {
     const std::string p = "turbulence";

@@ -1,11 +1,10 @@
 #include "hypre_amg.hpp"
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
-#include <memory>
+#include <_hypre_parcsr_mv.h>
+#include <algorithm>
 #include <mpi.h>
-#include <numeric>
 #include <stdexcept>
-#include <vector>
 
 namespace isph {
 
@@ -33,91 +32,142 @@ struct MpiSession {
   }
 };
 
-void ensure_mpi() {
-  static MpiSession session;
+/// hypre's serial CSR form of A: one rank owns every row, the diagonal stored first in each row
+/// (hypre's smoothers read it there).
+hypre_ParCSRMatrix* to_parcsr(const CsrMatrix& A) {
+  const int n = static_cast<int>(A.rows());
+  HYPRE_BigInt starts[2] = {0, n};
+  hypre_ParCSRMatrix* M = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0,
+                                                   static_cast<int>(A.nonZeros()), 0);
+  hypre_ParCSRMatrixInitialize(M);
+  hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  int* row = hypre_CSRMatrixI(d);
+  int* col = hypre_CSRMatrixJ(d);
+  double* val = hypre_CSRMatrixData(d);
+  std::copy(outer, outer + n + 1, row);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < n; ++r) {
+    int k = outer[r] + 1;
+    for (int e = outer[r]; e < outer[r + 1]; ++e) {
+      const int at = inner[e] == r ? outer[r] : k++;
+      col[at] = inner[e];
+      val[at] = value[e];
+    }
+  }
+  hypre_ParCSRMatrixSetNumNonzeros(M);
+  hypre_ParCSRMatrixSetDNumNonzeros(M);
+  return M;
 }
 
-/// An IJ vector of n values, owned.
-struct Vector {
-  HYPRE_IJVector ij = nullptr;
-  HYPRE_ParVector par = nullptr;
-  Vector(int n, const double* values, const int* rows) {
-    HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, n - 1, &ij);
-    HYPRE_IJVectorSetObjectType(ij, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(ij);
-    HYPRE_IJVectorSetValues(ij, n, rows, values);
-    HYPRE_IJVectorAssemble(ij);
-    HYPRE_IJVectorGetObject(ij, reinterpret_cast<void**>(&par));
-  }
-  ~Vector() { HYPRE_IJVectorDestroy(ij); }
-};
+hypre_ParVector* make_vector(int n) {
+  HYPRE_BigInt starts[2] = {0, n};
+  hypre_ParVector* v = hypre_ParVectorCreate(MPI_COMM_SELF, n, starts);
+  hypre_ParVectorInitialize(v);
+  return v;
+}
+
+double* data(hypre_ParVector* v) { return hypre_VectorData(hypre_ParVectorLocalVector(v)); }
 
 } // namespace
 
-AmgResult hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& A,
-                       const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it) {
-  return hypre_amg_cg(A, std::vector<const Eigen::VectorXd*>{&b}, std::vector<Eigen::VectorXd*>{&p},
-                      rel_tol, max_it)
-      .front();
+void start_hypre() {
+  static MpiSession session;
 }
 
-std::vector<AmgResult> hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& A,
-                                    const std::vector<const Eigen::VectorXd*>& b,
+struct AmgCg::Impl {
+  int n = 0;
+  hypre_ParCSRMatrix* A = nullptr; ///< the matrix of the last setup or solve
+  hypre_ParVector* b = nullptr;
+  hypre_ParVector* x = nullptr;
+  HYPRE_Solver pcg = nullptr;
+  HYPRE_Solver amg = nullptr;
+
+  void release() {
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+    if (A) hypre_ParCSRMatrixDestroy(A);
+    if (b) hypre_ParVectorDestroy(b);
+    if (x) hypre_ParVectorDestroy(x);
+    amg = pcg = nullptr;
+    A = nullptr;
+    b = x = nullptr;
+    n = 0;
+    HYPRE_ClearAllErrors();
+  }
+  void replace_matrix(const CsrMatrix& M) {
+    if (A) hypre_ParCSRMatrixDestroy(A);
+    A = to_parcsr(M);
+  }
+};
+
+AmgCg::AmgCg() : impl_(std::make_unique<Impl>()) {}
+
+AmgCg::~AmgCg() { impl_->release(); }
+
+int AmgCg::size() const { return impl_->n; }
+
+void AmgCg::setup(const CsrMatrix& A) {
+  start_hypre();
+  auto& I = *impl_;
+  I.release();
+  I.n = static_cast<int>(A.rows());
+  I.replace_matrix(A);
+  I.b = make_vector(I.n);
+  I.x = make_vector(I.n);
+  HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &I.pcg);
+  HYPRE_PCGSetTwoNorm(I.pcg, 1);
+  HYPRE_BoomerAMGCreate(&I.amg);
+  HYPRE_BoomerAMGSetMaxIter(I.amg, 1); // one V-cycle per CG iteration
+  HYPRE_BoomerAMGSetTol(I.amg, 0.0);
+  HYPRE_BoomerAMGSetCoarsenType(I.amg, 10); // HMIS: cheap coarse levels for 2D/3D stencils
+  HYPRE_BoomerAMGSetInterpType(I.amg, 6);   // extended+i interpolation, the HMIS companion
+  HYPRE_BoomerAMGSetPMaxElmts(I.amg, 4);    // keeps the coarse operators sparse
+  HYPRE_BoomerAMGSetAggNumLevels(I.amg, 1); // aggressive coarsening on the first level
+  HYPRE_BoomerAMGSetStrongThreshold(I.amg, 0.25);
+  HYPRE_BoomerAMGSetRelaxType(I.amg, 6); // symmetric Gauss-Seidel: keeps CG's symmetry
+  HYPRE_PCGSetPrecond(I.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), I.amg);
+  std::fill(data(I.b), data(I.b) + I.n, 0.0);
+  std::fill(data(I.x), data(I.x) + I.n, 0.0);
+  HYPRE_ParCSRPCGSetup(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
+                       reinterpret_cast<HYPRE_ParVector>(I.b),
+                       reinterpret_cast<HYPRE_ParVector>(I.x));
+}
+
+AmgResult AmgCg::solve(const CsrMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p,
+                       double rel_tol, int max_it) {
+  auto& I = *impl_;
+  if (I.n == 0 || A.rows() != I.n)
+    throw std::logic_error("AmgCg::solve: matrix size differs from the setup's");
+  I.replace_matrix(A);
+  std::copy(b.data(), b.data() + I.n, data(I.b));
+  std::copy(p.data(), p.data() + I.n, data(I.x));
+  HYPRE_PCGSetTol(I.pcg, rel_tol);
+  HYPRE_PCGSetMaxIter(I.pcg, max_it);
+  HYPRE_ParCSRPCGSolve(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
+                       reinterpret_cast<HYPRE_ParVector>(I.b),
+                       reinterpret_cast<HYPRE_ParVector>(I.x));
+  AmgResult out;
+  HYPRE_PCGGetNumIterations(I.pcg, &out.iterations);
+  double rel = 0.0;
+  HYPRE_PCGGetFinalRelativeResidualNorm(I.pcg, &rel);
+  out.converged = rel <= rel_tol;
+  std::copy(data(I.x), data(I.x) + I.n, p.data());
+  HYPRE_ClearAllErrors();
+  return out;
+}
+
+std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A, const std::vector<const Eigen::VectorXd*>& b,
                                     const std::vector<Eigen::VectorXd*>& p, double rel_tol,
                                     int max_it) {
-  ensure_mpi();
-  const int n = static_cast<int>(A.rows());
-  std::vector<int> rows(n), ncols(n);
-  std::iota(rows.begin(), rows.end(), 0);
-  for (int r = 0; r < n; ++r)
-    ncols[r] = A.outerIndexPtr()[r + 1] - A.outerIndexPtr()[r];
-
-  HYPRE_IJMatrix ij;
-  HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, n - 1, 0, n - 1, &ij);
-  HYPRE_IJMatrixSetObjectType(ij, HYPRE_PARCSR);
-  HYPRE_IJMatrixSetRowSizes(ij, ncols.data());
-  HYPRE_IJMatrixInitialize(ij);
-  HYPRE_IJMatrixSetValues(ij, n, ncols.data(), rows.data(), A.innerIndexPtr(), A.valuePtr());
-  HYPRE_IJMatrixAssemble(ij);
-  HYPRE_ParCSRMatrix par;
-  HYPRE_IJMatrixGetObject(ij, reinterpret_cast<void**>(&par));
-  std::vector<std::unique_ptr<Vector>> vb, vx;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    vb.push_back(std::make_unique<Vector>(n, b[k]->data(), rows.data()));
-    vx.push_back(std::make_unique<Vector>(n, p[k]->data(), rows.data()));
-  }
-
-  HYPRE_Solver pcg, amg;
-  HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &pcg);
-  HYPRE_PCGSetTol(pcg, rel_tol);
-  HYPRE_PCGSetMaxIter(pcg, max_it);
-  HYPRE_PCGSetTwoNorm(pcg, 1);
-  HYPRE_BoomerAMGCreate(&amg);
-  HYPRE_BoomerAMGSetMaxIter(amg, 1); // one V-cycle per CG iteration
-  HYPRE_BoomerAMGSetTol(amg, 0.0);
-  HYPRE_BoomerAMGSetCoarsenType(amg, 10); // HMIS: cheap coarse levels for 2D/3D stencils
-  HYPRE_BoomerAMGSetInterpType(amg, 6);   // extended+i interpolation, the HMIS companion
-  HYPRE_BoomerAMGSetPMaxElmts(amg, 4);    // keeps the coarse operators sparse
-  HYPRE_BoomerAMGSetAggNumLevels(amg, 1); // aggressive coarsening on the first level
-  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
-  HYPRE_BoomerAMGSetRelaxType(amg, 8); // symmetric l1-Gauss-Seidel: keeps CG's symmetry
-  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
-  // One setup (the AMG hierarchy) for every right-hand side.
-  HYPRE_ParCSRPCGSetup(pcg, par, vb.front()->par, vx.front()->par);
+  AmgCg solver;
+  solver.setup(A);
   std::vector<AmgResult> out(b.size());
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    HYPRE_ParCSRPCGSolve(pcg, par, vb[k]->par, vx[k]->par);
-    HYPRE_PCGGetNumIterations(pcg, &out[k].iterations);
-    double rel = 0.0;
-    HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &rel);
-    out[k].converged = rel <= rel_tol;
-    HYPRE_IJVectorGetValues(vx[k]->ij, n, rows.data(), p[k]->data());
-  }
-  HYPRE_BoomerAMGDestroy(amg);
-  HYPRE_ParCSRPCGDestroy(pcg);
-  HYPRE_IJMatrixDestroy(ij);
-  HYPRE_ClearAllErrors();
+  for (std::size_t k = 0; k < b.size(); ++k)
+    out[k] = solver.solve(A, *b[k], *p[k], rel_tol, max_it);
   return out;
 }
 

@@ -1,27 +1,54 @@
 #pragma once
 /// \file hypre_amg.hpp
 /// Conjugate gradients preconditioned by one V-cycle of hypre's BoomerAMG (algebraic multigrid),
-/// for the symmetric positive (semi-)definite PPE matrix. Internal to libisph.
+/// for symmetric positive (semi-)definite matrices. Internal to libisph.
 #include <Eigen/SparseCore>
+#include <memory>
 #include <vector>
 
 namespace isph {
+
+using CsrMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 struct AmgResult {
   int iterations = 0;
   bool converged = false;
 };
 
-/// Solves A p = b from the guess in p to |b - A p| <= rel_tol |b| (two-norm), at most max_it
-/// iterations. A is row-major CSR with 32-bit indices, every row holding its diagonal.
-/// Initialises MPI (a single process) on first use; hypre runs serially within it.
-AmgResult hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& A,
-                       const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it);
+/// Starts MPI (a single process, no launcher needed) and hypre once per process, so that no
+/// timed solve pays for it; finalised at exit. hypre runs serially within it.
+void start_hypre();
 
-/// The same for several right-hand sides b[k] (solutions and guesses in p[k]) of one matrix: one
-/// AMG setup, one CG solve each.
-std::vector<AmgResult> hypre_amg_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, int>& A,
-                                    const std::vector<const Eigen::VectorXd*>& b,
+/// AMG-preconditioned CG whose hierarchy outlives a solve: set up once on a matrix, it
+/// preconditions later matrices of the same size and numbering whose values and pattern have
+/// drifted (the PPE of the next steps). A solve always iterates on the matrix it is given: the
+/// fine level's smoothing and CG's products use it, only the coarse levels are those of the
+/// setup. The fine-level smoother is symmetric Gauss-Seidel on the given matrix's own diagonal
+/// (hypre's relax type 6; serially it is the l1 variant, type 8, whose l1 norms would be those of
+/// the setup's matrix), which keeps CG's preconditioner symmetric.
+class AmgCg {
+public:
+  AmgCg();
+  ~AmgCg();
+  AmgCg(const AmgCg&) = delete;
+  AmgCg& operator=(const AmgCg&) = delete;
+
+  /// Builds the hierarchy of A (row-major CSR, every row holding its diagonal).
+  void setup(const CsrMatrix& A);
+  /// The size of the matrix the hierarchy was built for; 0 before the first setup.
+  int size() const;
+  /// Solves A p = b from the guess in p to |b - A p| <= rel_tol |b| (two-norm), at most max_it
+  /// iterations. A must have size() rows.
+  AmgResult solve(const CsrMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol,
+                  int max_it);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One setup and one solve for each right-hand side b[k] of A (solutions and guesses in p[k]).
+std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A, const std::vector<const Eigen::VectorXd*>& b,
                                     const std::vector<Eigen::VectorXd*>& p, double rel_tol,
                                     int max_it);
 

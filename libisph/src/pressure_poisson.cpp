@@ -16,8 +16,7 @@ template <int D>
 struct PressurePoisson<D>::Impl {
   RowMatrix A;
   Eigen::VectorXd b, p;
-  std::vector<int> index;    ///< unknown number of each particle, -1 when not in the system
-  std::vector<int> particle; ///< the particle of each unknown
+  std::vector<int> index; ///< the row of each unknown (its particle's), -1 when held at p = 0
   std::vector<std::uint8_t> anchored; ///< unknowns coupled to a p = 0 (free-surface) neighbour
   /// Unit normals pointing into the fluid: of each wall particle that faces fluid, towards the
   /// fluid; of each fluid particle next to a boundary, that boundary's (boundary_normal).
@@ -25,11 +24,26 @@ struct PressurePoisson<D>::Impl {
   std::vector<std::uint8_t> sees_one_body; ///< fluid whose boundary neighbours are of one body
   bool closed = false;                     ///< no Dirichlet condition anywhere: p up to a constant
   double b_scale = 0.0;                    ///< |b| before the projection: the residual's reference
+  /// The system has a row for every particle, in store order, so that its size and numbering
+  /// change only when the store is reordered (Morton): the AMG hierarchy of one step then
+  /// preconditions the next ones, and p (unclamped) warm-starts the next solve.
+  AmgCg amg;
+  std::vector<std::uint32_t> ids; ///< particle ids in the numbering of p and of the hierarchy
+  bool have_solution = false;     ///< p holds the last solve's pressures in that numbering
+  bool amg_stale = true;          ///< set the hierarchy up again before the next solve
+  int setup_iterations = -1;      ///< iterations of the first solve after the last setup
+  int solves_since_setup = 0;
+
+  /// The unclamped pressure of particle j in the last solution (0 off the system).
+  double solution(std::size_t j) const { return index[j] >= 0 ? p[static_cast<Eigen::Index>(j)] : 0.0; }
 };
 
 template <int D>
 PressurePoisson<D>::PressurePoisson(const PressureSettings& s)
-    : settings_(s), impl_(std::make_unique<Impl>()) {}
+    : settings_(s), impl_(std::make_unique<Impl>()) {
+  // MPI and hypre start here, with the run, not inside the first (timed) solve.
+  if (s.preconditioner == Preconditioner::AMG) start_hypre();
+}
 
 template <int D>
 PressurePoisson<D>::~PressurePoisson() = default;
@@ -147,22 +161,37 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     }
   }
 
+  // A new numbering (a Morton reorder, a restored checkpoint, forget()) starts afresh: the last
+  // solution and the hierarchy belong to the old one.
+  if (!I.have_solution || I.ids.size() != n ||
+      !std::equal(I.ids.begin(), I.ids.end(), P.id.begin())) {
+    I.ids.assign(P.id.begin(), P.id.end());
+    I.have_solution = false;
+    I.amg_stale = true;
+  }
+
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
   // (sucking) pressure; it is held at p = 0 instead. The set carries over between steps in
-  // `surface` (so usually one pass). Within a solve it only grows after the first pass (walls are
-  // released only there): an update that may also release cycles, and did (the floor under a
+  // `surface`, updated first from the last solve's (unclamped) pressures: held walls whose
+  // extrapolated pressure is clearly positive are released, walls at the water line whose
+  // pressure is negative are held. Then one solve; only where that solution puts a newly wet wall
+  // of the water line in suction is it held and the system solved again, warm-started from the
+  // solution (a few iterations on the same hierarchy). Within a step the set only grows after
+  // the first update: an update that may also release cycles, and did (the floor under a
   // dam-break toe flipped between 73 and 180 held walls, pass after pass, with -7 MPa on the walls
   // about to be held, which the corrector then applied: the free seawall on the elastic hump blew
-  // up at t = 0.043 s with coupling.cfl = 0.5). Growing, the set settles in a few passes; the
-  // last solve is always that of the final set, so that pressure and set agree.
+  // up at t = 0.043 s with coupling.cfl = 0.5). The last solve is always that of the final set,
+  // so that pressure and set agree.
   constexpr int max_solves = 6;
+  const bool update = mode == ActiveSet::Update;
+  if (update && I.have_solution && !I.closed)
+    st.active_set_changed = update_held_walls(c, v_star, faces_fluid, dt, true);
   for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
     if (!I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
     solve_system(P, st);
-    if (I.closed || mode == ActiveSet::Keep || pass + 1 == max_solves)
-      break; // closed: no water line
-    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0)) break;
+    if (I.closed || !update || pass + 1 == max_solves) break; // closed: no water line
+    if (!update_held_walls(c, v_star, faces_fluid, dt, false)) break;
     st.active_set_changed = true;
   }
   // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the
@@ -207,7 +236,7 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       // still tank's water line held at once beside a floating slab, up to 876 / 372 (those within
       // reach of the surface), the slab's mean draft +6.0 / +1.6 % (+2.7 % with the fixed walls'
       // clamp in solve); model 2's fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
-      if (P.p[w] < 0.0 && at_water_line(c, w)) {
+      if (I.solution(w) < 0.0 && at_water_line(c, w)) {
         P.surface[w] = 1;
         changed = true;
       }
@@ -224,8 +253,7 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
     c.for_each_pair(w, [&](const Pair<D>& q) {
       if (!is_fluid(P.phase[q.j])) return;
       const double cwf = laplacian_coefficient(c, w, q);
-      const double p_f = I.index[q.j] >= 0 ? I.p[I.index[q.j]] : 0.0;
-      num += cwf * (p_f + wall_target(c, v_star, I.normal, I.sees_one_body, w, q, dt));
+      num += cwf * (I.solution(q.j) + wall_target(c, v_star, I.normal, I.sees_one_body, w, q, dt));
       den += cwf;
       accel = std::max(accel, P.rho0[q.j] * (v_star[q.j] - P.v[q.j]).norm() / dt);
     });
@@ -247,47 +275,54 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
   const std::size_t n = P.size();
   const auto t0 = std::chrono::steady_clock::now();
 
-  // Unknowns: fluid off the free surface, walls that face fluid and are not held at p = 0.
+  // Unknowns: fluid off the free surface, walls that face fluid and are not held at p = 0. Every
+  // other particle keeps a row of its own, p = 0 (the diagonal at the mean scale, so that it
+  // neither helps nor hurts the solvers), which fixes the system's size and numbering.
   I.index.assign(n, -1);
   int unknowns = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (!P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i])) I.index[i] = unknowns++;
+    if (!P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]))
+      I.index[i] = static_cast<int>(i), ++unknowns;
   st.unknowns = unknowns;
 
   // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
   // couples to fluid only; a fluid row to every unknown neighbour.
-  std::vector<int>& rows = I.particle;
-  std::vector<int> row_nnz(unknowns + 1, 0);
-  rows.resize(unknowns);
-  I.anchored.assign(unknowns, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (I.index[i] >= 0) rows[I.index[i]] = static_cast<int>(i);
+  const int rows = static_cast<int>(n);
+  std::vector<int> row_nnz(rows + 1, 0);
+  I.anchored.assign(rows, 0);
   auto couples = [&](std::size_t i, std::uint32_t j) {
     return I.index[j] >= 0 && (is_fluid(P.phase[i]) || is_fluid(P.phase[j]));
   };
 #pragma omp parallel for schedule(static)
-  for (int r = 0; r < unknowns; ++r) {
-    const std::size_t i = rows[r];
+  for (int r = 0; r < rows; ++r) {
     int k = 1;
-    c.for_each_wet_pair(i, [&](const Pair<D>& q) { k += couples(i, q.j); });
+    if (I.index[r] >= 0) c.for_each_wet_pair(r, [&](const Pair<D>& q) { k += couples(r, q.j); });
     row_nnz[r + 1] = k;
   }
-  for (int r = 0; r < unknowns; ++r)
+  for (int r = 0; r < rows; ++r)
     row_nnz[r + 1] += row_nnz[r];
 
-  I.A.resize(unknowns, unknowns);
-  I.A.resizeNonZeros(row_nnz[unknowns]);
+  I.A.resize(rows, rows);
+  I.A.resizeNonZeros(row_nnz[rows]);
   std::copy(row_nnz.begin(), row_nnz.end(), I.A.outerIndexPtr());
   int* col = I.A.innerIndexPtr();
   double* val = I.A.valuePtr();
-  I.b.resize(unknowns);
-  I.p.resize(unknowns);
+  I.b.resize(rows);
+  if (I.p.size() != rows) I.p = Eigen::VectorXd::Zero(rows);
 
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r < unknowns; ++r) {
-    const std::size_t i = rows[r];
+  double diagonal_sum = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : diagonal_sum)
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t i = r;
+    const int k0 = row_nnz[r];
+    if (I.index[i] < 0) {
+      col[k0] = r;
+      I.b[r] = 0.0;
+      I.p[r] = 0.0;
+      continue;
+    }
     const bool fluid = is_fluid(P.phase[i]);
-    int k = row_nnz[r];
+    int k = k0;
     int diag_pos = -1;
     double diag = 0.0, rhs = 0.0, div = 0.0, number = c.volume(i) * c.kernel.W(0.0);
     c.for_each_pair(i, [&](const Pair<D>& q) {
@@ -315,6 +350,7 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
     if (diag_pos < 0) diag_pos = k++;
     col[diag_pos] = r;
     val[diag_pos] = diag;
+    diagonal_sum += diag;
     if (fluid) {
       // Eq. 18: div((1/rho) grad p) = s  <=>  sum_j c_ij (p_i - p_j) = -s.
       const double rho = P.rho0[i] * number / c.full_support_sum;
@@ -322,18 +358,27 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
       P.rho[i] = rho;
     }
     I.b[r] = rhs;
-    I.p[r] = P.p[i];
+    if (!I.have_solution) I.p[r] = P.p[i];
   }
+  const double scale = unknowns > 0 ? diagonal_sum / unknowns : 1.0;
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r)
+    if (I.index[r] < 0) val[row_nnz[r]] = scale;
   // A closed domain (no free surface, no dry wall) leaves p defined up to a constant: the matrix
-  // has the constant vector as its null space, so the right-hand side is projected onto the range
-  // (zero mean), which CG then keeps; the direct solvers get the pressure at its mean fixed by a
-  // tiny diagonal shift. A constant in p changes no pressure gradient.
+  // has the constant vector (over the unknowns) as its null space, so the right-hand side is
+  // projected onto the range (zero mean over the unknowns), which CG then keeps; the direct
+  // solvers get the pressure at its mean fixed by a tiny diagonal shift. A constant in p changes
+  // no pressure gradient.
   std::size_t fixed = 0;
   for (std::size_t i = 0; i < n; ++i)
     fixed += P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]);
   I.closed = fixed == 0 && unknowns > 0;
   I.b_scale = I.b.norm();
-  if (I.closed) I.b.array() -= I.b.mean();
+  if (I.closed) {
+    const double mean = I.b.sum() / unknowns;
+    for (int r = 0; r < rows; ++r)
+      if (I.index[r] >= 0) I.b[r] -= mean;
+  }
   st.assemble_seconds += seconds_since(t0);
 }
 
@@ -344,7 +389,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
   std::vector<int> component(unknowns, -1), stack;
   bool pinned = false;
   for (int seed = 0; seed < unknowns; ++seed) {
-    if (component[seed] >= 0) continue;
+    if (component[seed] >= 0 || I.index[seed] < 0) continue;
     bool anchored = false;
     int fluid_row = -1;
     component[seed] = seed;
@@ -353,7 +398,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
       const int r = stack.back();
       stack.pop_back();
       anchored = anchored || I.anchored[r];
-      if (fluid_row < 0 && is_fluid(P.phase[I.particle[r]])) fluid_row = r;
+      if (fluid_row < 0 && is_fluid(P.phase[r])) fluid_row = r;
       for (RowMatrix::InnerIterator it(I.A, r); it; ++it)
         if (component[it.col()] < 0) {
           component[it.col()] = seed;
@@ -361,7 +406,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
         }
     }
     if (!anchored && fluid_row >= 0) {
-      P.surface[I.particle[fluid_row]] = 1;
+      P.surface[fluid_row] = 1;
       pinned = true;
     }
   }
@@ -389,14 +434,23 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
           // thrown against a wall): hypre then reports convergence at a true residual tens of
           // times the tolerance. Restarted from where it stopped, it finishes the job.
           const double target = settings_.tolerance * I.b_scale;
-          for (int pass = 0, used = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
-            const auto r = hypre_amg_cg(I.A, I.b, I.p, std::min(0.5, target / bn),
-                                        settings_.max_iterations - used);
+          if (I.amg_stale || I.amg.size() != unknowns) {
+            I.amg.setup(I.A);
+            ++st.amg_setups;
+            I.amg_stale = false;
+            I.setup_iterations = -1;
+            I.solves_since_setup = 0;
+          }
+          int used = 0;
+          for (int pass = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
+            const auto r = I.amg.solve(I.A, I.b, I.p, std::min(0.5, target / bn),
+                                       settings_.max_iterations - used);
             used += r.iterations;
-            st.iterations += r.iterations;
             true_residual = (I.b - I.A * I.p).norm();
             if (true_residual <= target) break;
           }
+          st.iterations += used;
+          note_amg_iterations(used);
         }
       } else if (settings_.preconditioner == Preconditioner::IncompleteCholesky) {
         Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper,
@@ -444,16 +498,35 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
     const double r = true_residual >= 0.0 ? true_residual : (I.b - I.A * I.p).norm();
     st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
   }
+  ++st.solves;
+  I.have_solution = true;
   st.solve_seconds += seconds_since(t1);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i)
-    P.p[i] = I.index[i] >= 0 ? I.p[I.index[i]] : 0.0;
+    P.p[i] = I.solution(i);
   if (!I.closed && settings_.clamp_negative) {
     const bool keep = suction_ && suction_->size() == P.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.size(); ++i)
       if (is_fluid(P.phase[i]) && !(keep && (*suction_)[i])) P.p[i] = std::max(0.0, P.p[i]);
   }
+}
+
+template <int D>
+void PressurePoisson<D>::note_amg_iterations(int iterations) {
+  auto& I = *impl_;
+  ++I.solves_since_setup;
+  if (I.setup_iterations < 0) I.setup_iterations = iterations;
+  const auto& reuse = settings_.amg_reuse;
+  if (iterations > (1.0 + reuse.iteration_rise) * I.setup_iterations + 1.0 ||
+      I.solves_since_setup >= reuse.max_solves)
+    I.amg_stale = true;
+}
+
+template <int D>
+void PressurePoisson<D>::forget() {
+  impl_->have_solution = false;
+  impl_->amg_stale = true;
 }
 
 template class PressurePoisson<2>;

@@ -139,7 +139,10 @@ void Simulation<D>::update_neighbours() {
 }
 
 template <int D>
-void Simulation<D>::save(StateWriter& w) const {
+void Simulation<D>::save(StateWriter& w) {
+  // The run goes on as one restored from here would: the PPE starts afresh (no warm start or AMG
+  // hierarchy that the checkpoint does not hold).
+  ppe_.forget();
   w.section("simulation");
   w.value(D);
   w.value<std::uint64_t>(particles_.size());
@@ -168,6 +171,7 @@ void Simulation<D>::restore(StateReader& r) {
   neighbours_.build(built, domain_, kernel_.support() + cfg_.neighbours.skin_over_h * kernel_.h());
   solid_.restore(r);
   rigid_.restore(r);
+  ppe_.forget();
 }
 
 template <int D>
@@ -428,6 +432,8 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     // blew up the heavy box landing on the floor: the set must follow the moving soil and body.)
     const PressureStats st = ppe_.solve(c, v_star, dt, k < 3 ? ActiveSet::Update : ActiveSet::Keep);
     s.ppe.iterations += st.iterations;
+    s.ppe.solves += st.solves;
+    s.ppe.amg_setups += st.amg_setups;
     s.ppe.assemble_seconds += st.assemble_seconds;
     s.ppe.solve_seconds += st.solve_seconds;
     s.ppe.unknowns = st.unknowns;

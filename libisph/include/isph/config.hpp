@@ -28,6 +28,13 @@ struct PressureSettings {
   /// Free-surface flows: negative pressures (which pull particles together at a surge front,
   /// the tensile instability) are set to 0 after the solve. Not applied in closed domains.
   bool clamp_negative = true;
+  /// When the AMG hierarchy (preconditioner amg) is built anew; between setups a solve reuses it
+  /// on its own matrix (docs/performance.md). Scene keys pressure.amg_max_solves and
+  /// pressure.amg_iteration_rise.
+  struct AmgReuse {
+    int max_solves = 20;         ///< a hierarchy serves at most this many solves
+    double iteration_rise = 0.5; ///< set up again once a solve needs (1 + rise) x the first's + 1
+  } amg_reuse;
 };
 
 struct TurbulenceSettings {

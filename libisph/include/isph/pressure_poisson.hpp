@@ -11,6 +11,8 @@ namespace isph {
 struct PressureStats {
   int unknowns = 0;
   int iterations = 0;
+  int solves = 0;     ///< linear solves (more than one when the walls' active set grew)
+  int amg_setups = 0; ///< AMG hierarchies built (the others reused an earlier one)
   double residual =
       0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
   double assemble_seconds = 0.0;
@@ -52,6 +54,10 @@ public:
   /// pressure.clamp_negative clamps the others; null or empty: none. The caller keeps it alive
   /// and current.
   void keep_suction(const std::vector<std::uint8_t>* where) { suction_ = where; }
+  /// Drops what carries over between solves (the last solution as the next warm start, the AMG
+  /// hierarchy, the active set's update from the last pressures): the next solve starts from the
+  /// particles' pressures alone, as one restored from a checkpoint does.
+  void forget();
 
 private:
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
@@ -70,6 +76,9 @@ private:
   bool pin_islands(Particles<D>& P);
   /// Solves the assembled system and scatters the pressures (0 off the system) to the particles.
   void solve_system(Particles<D>& P, PressureStats& st);
+  /// Marks the AMG hierarchy for a new setup when a solve needed clearly more iterations than the
+  /// first one on it, or it has served pressure.amg_reuse.max_solves solves.
+  void note_amg_iterations(int iterations);
   struct Impl;
   PressureSettings settings_;
   const std::vector<std::uint8_t>* suction_ = nullptr;
