@@ -76,14 +76,38 @@ TEST(Neighbours, MortonOrderIsAPermutationAndGroupsCells) {
   EXPECT_LT(along, 0.2 * random);
 }
 
-TEST(Neighbours, StaleAfterHalfSkin) {
+// Built with a kernel, the lists hold exactly the pairs within its support (periodic images
+// included), each with the kernel's own |r|, W and dW/dr / r, and know the positions they are for.
+TEST(Neighbours, KernelBuildHoldsThePairsWithinTheSupportAndTheirKernelValues) {
+  std::mt19937 rng(11);
   isph::Domain<2> dom;
-  std::vector<isph::Vec<2>> x{{0.1, 0.1}, {0.5, 0.5}};
+  dom.periodic = {true, false};
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<isph::Vec<2>> x(1500);
+  for (auto& p : x)
+    p = isph::Vec<2>(u(rng), u(rng));
+  const isph::Kernel kernel(isph::KernelType::Quintic, 2, 0.03);
   isph::NeighbourList<2> nl;
-  nl.build(x, dom, 0.2);
-  EXPECT_FALSE(nl.stale(x, dom, 0.02));
-  x[1][0] += 0.011;
-  EXPECT_TRUE(nl.stale(x, dom, 0.02));
+  nl.build(x, dom, kernel);
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::size_t k = nl.offset(i);
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double r = dom.separation(x[i], x[j]).norm();
+      if (j == i || r >= kernel.support()) continue;
+      ASSERT_LT(k, nl.offset(i + 1)) << "particle " << i;
+      ASSERT_EQ(nl.neighbour(k), j);
+      EXPECT_DOUBLE_EQ(nl.distance(k), r);
+      EXPECT_DOUBLE_EQ(nl.weight(k), kernel.W(r));
+      EXPECT_DOUBLE_EQ(nl.gradient_factor(k), kernel.dW_over_r(r));
+      ++k, ++pairs;
+    }
+    ASSERT_EQ(k, nl.offset(i + 1)) << "particle " << i;
+  }
+  EXPECT_GT(pairs, 10 * x.size());
+  EXPECT_TRUE(nl.current(x));
+  x[7][1] += 1e-9;
+  EXPECT_FALSE(nl.current(x));
 }
 
 } // namespace

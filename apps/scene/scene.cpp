@@ -551,8 +551,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   }
   if (const auto t = root["neighbours"]) {
     const std::string p = "neighbours";
-    r.keys(t, p, {"skin_over_h", "reorder_every"});
-    r.number(t, p, "skin_over_h", c.neighbours.skin_over_h);
+    r.keys(t, p, {"reorder_every"});
     r.integer(t, p, "reorder_every", c.neighbours.reorder_every);
   }
 

@@ -104,8 +104,6 @@ void validate(const SimulationConfig& c) {
   if (!(ct.damping >= 0 && ct.damping <= 2)) fail("contact.damping", "must lie in [0, 2]");
   if (!(c.turbulence.cs >= 0)) fail("turbulence.cs", "must not be negative");
   if (!(c.turbulence.length_over_h > 0)) fail("turbulence.length_over_h", "must be positive");
-  if (!(c.neighbours.skin_over_h >= 0 && c.neighbours.skin_over_h <= 1))
-    fail("neighbours.skin_over_h", "must lie in [0, 1]");
 }
 
 } // namespace isph

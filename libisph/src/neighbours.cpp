@@ -65,10 +65,11 @@ void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& doma
   // Counting sort of the particles by cell.
   std::vector<std::size_t> cell_of(n);
   std::vector<std::size_t> start(ncells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
     cell_of[i] = grid.flat(grid.coords(x[i]));
+  for (std::size_t i = 0; i < n; ++i)
     ++start[cell_of[i] + 1];
-  }
   for (std::size_t c = 0; c < ncells; ++c)
     start[c + 1] += start[c];
   std::vector<std::uint32_t> sorted(n);
@@ -142,15 +143,21 @@ void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& doma
 }
 
 template <int D>
-bool NeighbourList<D>::stale(const std::vector<Vec<D>>& x, const Domain<D>& domain,
-                             double skin) const {
-  if (x.size() != x_at_build_.size()) return true;
-  const double limit2 = 0.25 * skin * skin;
-  bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static)
-  for (std::size_t i = 0; i < x.size(); ++i)
-    moved = moved || domain.separation(x[i], x_at_build_[i]).squaredNorm() > limit2;
-  return moved;
+void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain,
+                             const Kernel& kernel) {
+  build(x, domain, kernel.support());
+  const std::size_t n = x.size();
+  r_.resize(j_.size());
+  w_.resize(j_.size());
+  f_.resize(j_.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+      const double r = domain.separation(x[i], x[j_[k]]).norm();
+      r_[k] = r;
+      w_[k] = kernel.W(r);
+      f_[k] = kernel.dW_over_r(r);
+    }
 }
 
 template <int D>

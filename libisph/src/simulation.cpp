@@ -126,16 +126,19 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
 
 template <int D>
 void Simulation<D>::update_neighbours() {
-  const double skin = cfg_.neighbours.skin_over_h * kernel_.h();
-  if (rebuilds_ > 0 && !neighbours_.stale(particles_.x, domain_, skin)) return;
-  const int every = cfg_.neighbours.reorder_every;
-  if (every > 0 && rebuilds_since_reorder_ >= every) {
-    particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
-    rebuilds_since_reorder_ = 0;
-  }
-  neighbours_.build(particles_.x, domain_, kernel_.support() + skin);
+  if (neighbours_.current(particles_.x)) return;
+  neighbours_.build(particles_.x, domain_, kernel_);
   ++rebuilds_;
   ++rebuilds_since_reorder_;
+}
+
+template <int D>
+void Simulation<D>::reorder_if_due() {
+  const int every = cfg_.neighbours.reorder_every;
+  if (every <= 0 || rebuilds_since_reorder_ < every) return;
+  particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
+  rebuilds_since_reorder_ = 0;
+  neighbours_.build(particles_.x, domain_, kernel_);
 }
 
 template <int D>
@@ -166,9 +169,9 @@ void Simulation<D>::restore(StateReader& r) {
   particles_.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
   std::vector<Vec<D>> built;
   r.array(built, n, "the neighbour lists' positions");
-  // The lists as they were (their candidates depend on where they were built, which decides when
-  // the next rebuild and the next Morton reordering come).
-  neighbours_.build(built, domain_, kernel_.support() + cfg_.neighbours.skin_over_h * kernel_.h());
+  // The lists as they were; the next step rebuilds them where the particles are now, as the
+  // saved run does.
+  neighbours_.build(built, domain_, kernel_);
   solid_.restore(r);
   rigid_.restore(r);
   ppe_.forget();
@@ -228,6 +231,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   auto& P = particles_;
   const std::size_t n = P.size();
 
+  reorder_if_due();
   update_neighbours();
   rigid_.locate(P);
   s.neighbour_seconds = seconds_since(t0);

@@ -87,7 +87,6 @@ struct TimeSettings {
 };
 
 struct NeighbourSettings {
-  double skin_over_h = 0.3; ///< Verlet skin: lists rebuilt when a particle moved skin/2
   int reorder_every = 20;   ///< Morton reordering every this many list rebuilds (0: never)
 };
 

@@ -61,7 +61,10 @@ public:
   const Domain<D>& domain() const { return domain_; }
   const Kernel& kernel() const { return kernel_; }
   const SimulationConfig& config() const { return cfg_; }
+  /// The SPH context at the current positions (the neighbour lists rebuilt if the particles
+  /// moved since).
   SphContext<D> context() {
+    update_neighbours();
     return {particles_, neighbours_,  kernel_,
             domain_,    lattice_sum_, interface_.present ? &interface_ : nullptr};
   }
@@ -72,11 +75,13 @@ public:
   /// same thread count). StateError when the state does not fit this scene.
   void save(StateWriter& w);
   void restore(StateReader& r);
-  /// Brings the neighbour lists up to date with the current positions, renumbering the particles
-  /// along the Morton curve every `neighbours.reorder_every` rebuilds.
+  /// Brings the neighbour lists up to date with the current positions.
   void update_neighbours();
 
 private:
+  /// Renumbers the particles along the Morton curve every `neighbours.reorder_every` rebuilds
+  /// (at the start of a step only, so that no caller's indices change between steps).
+  void reorder_if_due();
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).

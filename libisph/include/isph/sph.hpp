@@ -39,18 +39,15 @@ struct SphContext {
   /// Where the water-soil interface lies (material_interface.hpp); null for one fluid material.
   const MaterialInterface<D>* interface = nullptr;
 
-  /// Calls f(pair) for every neighbour j of i within the kernel support.
+  /// Calls f(pair) for every neighbour j of i within the kernel support (the lists hold exactly
+  /// those, with their kernel values, for the current positions).
   template <class F>
   void for_each_pair(std::size_t i, F&& f) const {
-    const double rs2 = kernel.support() * kernel.support();
     const Vec<D>& xi = particles.x[i];
-    for (auto it = neighbours.begin(i); it != neighbours.end(i); ++it) {
-      const std::uint32_t j = *it;
-      const Vec<D> rij = domain.separation(xi, particles.x[j]);
-      const double r2 = rij.squaredNorm();
-      if (r2 >= rs2) continue;
-      const double r = std::sqrt(r2);
-      f(Pair<D>{j, rij, r, kernel.W(r), kernel.dW_over_r(r)});
+    for (std::size_t k = neighbours.offset(i), end = neighbours.offset(i + 1); k < end; ++k) {
+      const std::uint32_t j = neighbours.neighbour(k);
+      f(Pair<D>{j, domain.separation(xi, particles.x[j]), neighbours.distance(k),
+                neighbours.weight(k), neighbours.gradient_factor(k)});
     }
   }
 
