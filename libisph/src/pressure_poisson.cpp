@@ -172,26 +172,23 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
 
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
   // (sucking) pressure; it is held at p = 0 instead. The set carries over between steps in
-  // `surface`, updated first from the last solve's (unclamped) pressures: held walls whose
-  // extrapolated pressure is clearly positive are released, walls at the water line whose
-  // pressure is negative are held. Then one solve; only where that solution puts a newly wet wall
-  // of the water line in suction is it held and the system solved again, warm-started from the
-  // solution (a few iterations on the same hierarchy). Within a step the set only grows after
-  // the first update: an update that may also release cycles, and did (the floor under a
+  // `surface` (so usually one pass). Within a solve it only grows after the first pass (walls are
+  // released only there): an update that may also release cycles, and did (the floor under a
   // dam-break toe flipped between 73 and 180 held walls, pass after pass, with -7 MPa on the walls
   // about to be held, which the corrector then applied: the free seawall on the elastic hump blew
-  // up at t = 0.043 s with coupling.cfl = 0.5). The last solve is always that of the final set,
-  // so that pressure and set agree.
+  // up at t = 0.043 s with coupling.cfl = 0.5). Growing, the set settles in a few passes; the
+  // last solve is always that of the final set, so that pressure and set agree. A pass after the
+  // first starts from the previous pass's unclamped solution, on the same AMG hierarchy. (Deciding
+  // the set before the solve from the last step's pressures, one solve a step, made model 2's
+  // water gain 7.0 J/m instead of 4.8: docs/performance.md.)
   constexpr int max_solves = 6;
   const bool update = mode == ActiveSet::Update;
-  if (update && I.have_solution && !I.closed)
-    st.active_set_changed = update_held_walls(c, v_star, faces_fluid, dt, true);
   for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
     if (!I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
     solve_system(P, st);
     if (I.closed || !update || pass + 1 == max_solves) break; // closed: no water line
-    if (!update_held_walls(c, v_star, faces_fluid, dt, false)) break;
+    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0)) break;
     st.active_set_changed = true;
   }
   // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the

@@ -78,7 +78,7 @@ struct ContactSettings {
 struct TimeSettings {
   double end = 1.0;              ///< simulated end time [s]
   double output_interval = 0.05; ///< time between output frames [s]
-  double cfl = 0.2;              ///< dt <= cfl h / max|v|
+  double cfl = 0.4;              ///< dt <= cfl h / max|v|
   double viscous = 0.125;        ///< dt <= viscous rho h^2 / mu (explicit viscosity)
   double force = 0.05; ///< dt <= force sqrt(h / max|a|): per-step displacement by body force dt^2 a
                        ///< <= force^2 h (0.25, the WCSPH value, lets still water in a tank drift)
