@@ -13,7 +13,7 @@
 namespace {
 
 template <int D>
-std::string state_of(isph::Simulation<D>& sim) {
+std::string state_of(const isph::Simulation<D>& sim) {
   isph::StateWriter w;
   sim.save(w);
   return w.bytes();

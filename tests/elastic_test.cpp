@@ -154,7 +154,7 @@ PlateResult oscillating_plate(double dx, double end) {
     r.worst_decay = std::max(r.worst_decay, 1.0 - peaks[k] / peaks[k - 2]);
   double dmin = 1e9;
   isph::NeighbourList<2> nl;
-  nl.build(P.x, domain, kernel.support());
+  nl.build(P.x, domain, kernel);
   const isph::SphContext<2> c{P, nl, kernel, domain};
   for (std::size_t i = 0; i < P.size(); ++i)
     c.for_each_pair(i, [&](const isph::Pair<2>& q) { dmin = std::min(dmin, q.r); });

@@ -33,7 +33,7 @@ struct Lattice {
     }
     domain.lo.setZero();
     domain.hi.setOnes();
-    nl.build(P.x, domain, kernel.support());
+    nl.build(P.x, domain, kernel);
   }
   isph::SphContext<D> ctx() { return {P, nl, kernel, domain}; }
   bool interior(std::size_t i) const {

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The checkpoint's layout version (the "isph run" section); bump when the layout changes.
-constexpr int checkpoint_version = 1;
+constexpr int checkpoint_version = 2;
 
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {

@@ -55,8 +55,7 @@ void validate(const SimulationConfig& c) {
   if (!(p.gamma >= 0 && p.gamma <= 1)) fail("pressure.gamma", "must lie in [0, 1] (Eq. 18)");
   if (p.amg_reuse.max_solves < 1)
     fail("pressure.amg_max_solves", "must be at least 1 (1: a new AMG hierarchy every solve)");
-  if (!(p.amg_reuse.iteration_rise >= 0))
-    fail("pressure.amg_iteration_rise", "must be at least 0");
+  if (!(p.amg_reuse.iteration_rise >= 0)) fail("pressure.amg_iteration_rise", "must be at least 0");
   if (!(p.surface_threshold > 0 && p.surface_threshold < 1))
     fail("pressure.surface_threshold", "must lie in (0, 1)");
   if (p.solver == LinearSolver::CG && p.preconditioner == Preconditioner::IncompleteLU)

@@ -69,7 +69,9 @@ hypre_ParVector* make_vector(int n) {
   return v;
 }
 
-double* data(hypre_ParVector* v) { return hypre_VectorData(hypre_ParVectorLocalVector(v)); }
+double* data(hypre_ParVector* v) {
+  return hypre_VectorData(hypre_ParVectorLocalVector(v));
+}
 
 } // namespace
 
@@ -105,9 +107,13 @@ struct AmgCg::Impl {
 
 AmgCg::AmgCg() : impl_(std::make_unique<Impl>()) {}
 
-AmgCg::~AmgCg() { impl_->release(); }
+AmgCg::~AmgCg() {
+  impl_->release();
+}
 
-int AmgCg::size() const { return impl_->n; }
+int AmgCg::size() const {
+  return impl_->n;
+}
 
 void AmgCg::setup(const CsrMatrix& A) {
   start_hypre();
@@ -166,7 +172,8 @@ AmgResult AmgCg::solve(const CsrMatrix& A, const Eigen::VectorXd& b, Eigen::Vect
   return out;
 }
 
-std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A, const std::vector<const Eigen::VectorXd*>& b,
+std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A,
+                                    const std::vector<const Eigen::VectorXd*>& b,
                                     const std::vector<Eigen::VectorXd*>& p, double rel_tol,
                                     int max_it) {
   AmgCg solver;

@@ -48,7 +48,8 @@ private:
 };
 
 /// One setup and one solve for each right-hand side b[k] of A (solutions and guesses in p[k]).
-std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A, const std::vector<const Eigen::VectorXd*>& b,
+std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A,
+                                    const std::vector<const Eigen::VectorXd*>& b,
                                     const std::vector<Eigen::VectorXd*>& p, double rel_tol,
                                     int max_it);
 

@@ -33,9 +33,20 @@ struct PressurePoisson<D>::Impl {
   bool amg_stale = true;          ///< set the hierarchy up again before the next solve
   int setup_iterations = -1;      ///< iterations of the first solve after the last setup
   int solves_since_setup = 0;
+  RowMatrix setup_matrix; ///< the matrix the hierarchy was built from (a checkpoint rebuilds it)
+
+  void setup_amg(const RowMatrix& M) {
+    setup_matrix = M;
+    amg.setup(setup_matrix);
+    amg_stale = false;
+    setup_iterations = -1;
+    solves_since_setup = 0;
+  }
 
   /// The unclamped pressure of particle j in the last solution (0 off the system).
-  double solution(std::size_t j) const { return index[j] >= 0 ? p[static_cast<Eigen::Index>(j)] : 0.0; }
+  double solution(std::size_t j) const {
+    return index[j] >= 0 ? p[static_cast<Eigen::Index>(j)] : 0.0;
+  }
 };
 
 template <int D>
@@ -161,7 +172,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     }
   }
 
-  // A new numbering (a Morton reorder, a restored checkpoint, forget()) starts afresh: the last
+  // A new numbering (a Morton reorder) starts afresh: the last
   // solution and the hierarchy belong to the old one.
   if (!I.have_solution || I.ids.size() != n ||
       !std::equal(I.ids.begin(), I.ids.end(), P.id.begin())) {
@@ -432,11 +443,8 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
           // times the tolerance. Restarted from where it stopped, it finishes the job.
           const double target = settings_.tolerance * I.b_scale;
           if (I.amg_stale || I.amg.size() != unknowns) {
-            I.amg.setup(I.A);
+            I.setup_amg(I.A);
             ++st.amg_setups;
-            I.amg_stale = false;
-            I.setup_iterations = -1;
-            I.solves_since_setup = 0;
           }
           int used = 0;
           for (int pass = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
@@ -521,9 +529,53 @@ void PressurePoisson<D>::note_amg_iterations(int iterations) {
 }
 
 template <int D>
-void PressurePoisson<D>::forget() {
-  impl_->have_solution = false;
-  impl_->amg_stale = true;
+void PressurePoisson<D>::save(StateWriter& w) const {
+  const auto& I = *impl_;
+  w.section("pressure");
+  w.value<std::uint8_t>(I.have_solution);
+  if (!I.have_solution) return;
+  w.array(std::vector<double>(I.p.data(), I.p.data() + I.p.size()));
+  const bool hierarchy = !I.amg_stale && I.amg.size() > 0;
+  w.value<std::uint8_t>(hierarchy);
+  if (!hierarchy) return;
+  const RowMatrix& M = I.setup_matrix;
+  w.value<std::int64_t>(M.rows());
+  w.array(std::vector<int>(M.outerIndexPtr(), M.outerIndexPtr() + M.rows() + 1));
+  w.array(std::vector<int>(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros()));
+  w.array(std::vector<double>(M.valuePtr(), M.valuePtr() + M.nonZeros()));
+  w.value(I.setup_iterations), w.value(I.solves_since_setup);
+}
+
+template <int D>
+void PressurePoisson<D>::restore(StateReader& r, const std::vector<std::uint32_t>& ids) {
+  auto& I = *impl_;
+  r.expect("pressure");
+  I.have_solution = r.value<std::uint8_t>() != 0;
+  I.amg_stale = true;
+  I.ids = ids;
+  if (!I.have_solution) return;
+  std::vector<double> p;
+  r.array(p, ids.size(), "the last PPE solution");
+  I.p = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
+  if (r.value<std::uint8_t>() == 0) return;
+  // The hierarchy is rebuilt from the matrix it was built from: the same bits as the saved run's.
+  const auto rows = r.value<std::int64_t>();
+  if (rows != static_cast<std::int64_t>(ids.size()))
+    throw StateError(r.fmt("the saved AMG matrix does not fit the particles"));
+  std::vector<int> outer, inner;
+  std::vector<double> values;
+  r.array(outer, ids.size() + 1, "the AMG matrix's rows");
+  r.array(inner);
+  r.array(values, inner.size(), "the AMG matrix's values");
+  if (outer.front() != 0 || outer.back() != static_cast<int>(inner.size()))
+    throw StateError(r.fmt("the saved AMG matrix is inconsistent"));
+  RowMatrix M(rows, rows);
+  M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
+  std::copy(values.begin(), values.end(), M.valuePtr());
+  I.setup_amg(M);
+  r.value(I.setup_iterations), r.value(I.solves_since_setup);
 }
 
 template class PressurePoisson<2>;

@@ -142,10 +142,7 @@ void Simulation<D>::reorder_if_due() {
 }
 
 template <int D>
-void Simulation<D>::save(StateWriter& w) {
-  // The run goes on as one restored from here would: the PPE starts afresh (no warm start or AMG
-  // hierarchy that the checkpoint does not hold).
-  ppe_.forget();
+void Simulation<D>::save(StateWriter& w) const {
   w.section("simulation");
   w.value(D);
   w.value<std::uint64_t>(particles_.size());
@@ -154,6 +151,7 @@ void Simulation<D>::save(StateWriter& w) {
   w.array(neighbours_.built_at());
   solid_.save(w);
   rigid_.save(w);
+  ppe_.save(w);
 }
 
 template <int D>
@@ -174,7 +172,7 @@ void Simulation<D>::restore(StateReader& r) {
   neighbours_.build(built, domain_, kernel_);
   solid_.restore(r);
   rigid_.restore(r);
-  ppe_.forget();
+  ppe_.restore(r, particles_.id);
 }
 
 template <int D>

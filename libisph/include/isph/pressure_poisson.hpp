@@ -3,6 +3,7 @@
 /// Assembly and solution of the pressure Poisson equation (Eq. 18) with its wall condition.
 #include "isph/config.hpp"
 #include "isph/sph.hpp"
+#include "isph/state_archive.hpp"
 #include <Eigen/SparseCore>
 #include <memory>
 
@@ -54,10 +55,11 @@ public:
   /// pressure.clamp_negative clamps the others; null or empty: none. The caller keeps it alive
   /// and current.
   void keep_suction(const std::vector<std::uint8_t>* where) { suction_ = where; }
-  /// Drops what carries over between solves (the last solution as the next warm start, the AMG
-  /// hierarchy, the active set's update from the last pressures): the next solve starts from the
-  /// particles' pressures alone, as one restored from a checkpoint does.
-  void forget();
+  /// What carries over from one solve to the next (the last unclamped solution, the next warm
+  /// start; the matrix the AMG hierarchy was built from, so that a restored run rebuilds the very
+  /// same hierarchy), for a checkpoint. restore() takes the particle ids of the store order saved.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r, const std::vector<std::uint32_t>& ids);
 
 private:
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,

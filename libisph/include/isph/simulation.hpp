@@ -73,7 +73,7 @@ public:
   /// bodies), for a checkpoint. restore() into a Simulation built from the same scene puts it
   /// where save() was: the steps that follow are bit for bit those of the run saved (with the
   /// same thread count). StateError when the state does not fit this scene.
-  void save(StateWriter& w);
+  void save(StateWriter& w) const;
   void restore(StateReader& r);
   /// Brings the neighbour lists up to date with the current positions.
   void update_neighbours();

@@ -39,8 +39,8 @@ struct SphContext {
   /// Where the water-soil interface lies (material_interface.hpp); null for one fluid material.
   const MaterialInterface<D>* interface = nullptr;
 
-  /// Calls f(pair) for every neighbour j of i within the kernel support (the lists hold exactly
-  /// those, with their kernel values, for the current positions).
+  /// Calls f(pair) for every neighbour j of i within the kernel support (the lists, built with
+  /// the kernel, hold exactly those with their kernel values, for the current positions).
   template <class F>
   void for_each_pair(std::size_t i, F&& f) const {
     const Vec<D>& xi = particles.x[i];
