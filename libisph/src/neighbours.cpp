@@ -58,6 +58,18 @@ std::uint64_t spread_bits(std::uint64_t v, int dims) {
 
 template <int D>
 void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius) {
+  build_lists(x, domain, radius, nullptr);
+}
+
+template <int D>
+void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain,
+                             const Kernel& kernel) {
+  build_lists(x, domain, kernel.support(), &kernel);
+}
+
+template <int D>
+void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>& domain,
+                                   double radius, const Kernel* kernel) {
   const std::size_t n = x.size();
   const CellGrid<D> grid(domain, radius);
   const std::size_t ncells = grid.cells();
@@ -90,13 +102,16 @@ void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& doma
 
   offset_.assign(n + 1, 0);
   const int threads = omp_get_max_threads();
-  std::vector<std::vector<std::uint32_t>> chunk(threads);
+  chunk_.resize(threads);
 #pragma omp parallel num_threads(threads)
   {
-    auto& local = chunk[omp_get_thread_num()];
+    auto& local = chunk_[omp_get_thread_num()];
     local.clear();
+    std::size_t first_i = n, last_i = 0; // this thread's block of particles (static schedule)
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
+      first_i = std::min(first_i, i);
+      last_i = i + 1;
       const auto ci = grid.coords(x[i]);
       const std::size_t first = local.size();
       std::array<long, D> s{};
@@ -130,33 +145,29 @@ void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& doma
       std::sort(local.begin() + static_cast<long>(first), local.end());
       offset_[i + 1] = local.size() - first;
     }
-  }
-  for (std::size_t i = 0; i < n; ++i)
-    offset_[i + 1] += offset_[i];
-  j_.resize(offset_[n]);
-  std::size_t pos = 0;
-  for (auto& c : chunk) {
-    std::copy(c.begin(), c.end(), j_.begin() + static_cast<long>(pos));
-    pos += c.size();
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        offset_[i + 1] += offset_[i];
+      j_.resize(offset_[n]);
+      const std::size_t pairs = kernel ? offset_[n] : 0;
+      r_.resize(pairs);
+      w_.resize(pairs);
+      f_.resize(pairs);
+    }
+    // Each thread moves its own block into place and evaluates the kernel on its pairs.
+    if (first_i < last_i) {
+      std::copy(local.begin(), local.end(), j_.begin() + static_cast<long>(offset_[first_i]));
+      if (kernel)
+        for (std::size_t i = first_i; i < last_i; ++i)
+          for (std::size_t k = offset_[i]; k < offset_[i + 1]; ++k) {
+            const double r = domain.separation(x[i], x[j_[k]]).norm();
+            r_[k] = r;
+            kernel->W_and_dW_over_r(r, w_[k], f_[k]);
+          }
+    }
   }
   x_at_build_ = x;
-}
-
-template <int D>
-void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain,
-                             const Kernel& kernel) {
-  build(x, domain, kernel.support());
-  const std::size_t n = x.size();
-  r_.resize(j_.size());
-  w_.resize(j_.size());
-  f_.resize(j_.size());
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = offset_[i]; k < offset_[i + 1]; ++k) {
-      const double r = domain.separation(x[i], x[j_[k]]).norm();
-      r_[k] = r;
-      kernel.W_and_dW_over_r(r, w_[k], f_[k]);
-    }
 }
 
 template <int D>

@@ -61,6 +61,10 @@ PressurePoisson<D>::~PressurePoisson() = default;
 
 namespace {
 
+/// The relative residual to which the first pass of an active-set update is solved (its
+/// pressures only decide which walls are held; docs/performance.md).
+constexpr double kSetTolerance = 1e-3;
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -69,13 +73,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 /// projected b may be far smaller than the equation's scale).
 template <class Solver, class Matrix>
 void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p,
-             const PressureSettings& s, double b_scale, PressureStats& st) {
+             const PressureSettings& s, double tolerance, double b_scale, PressureStats& st) {
   const double bn = b.norm();
   if (bn <= 1e-14 * b_scale || bn == 0.0) {
     p.setZero();
     return;
   }
-  solver.setTolerance(std::min(0.5, s.tolerance * b_scale / bn));
+  solver.setTolerance(std::min(0.5, tolerance * b_scale / bn));
   solver.setMaxIterations(s.max_iterations);
   solver.compute(A);
   p = solver.solveWithGuess(b, p);
@@ -194,14 +198,27 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // water gain 7.0 J/m instead of 4.8: docs/performance.md.)
   constexpr int max_solves = 6;
   const bool update = mode == ActiveSet::Update;
+  // The first pass of an update decides the set only: it is solved to a rough tolerance, then
+  // either solved on (the set stood) or the next pass starts from it, so that a step costs about
+  // one solve's iterations whether or not the set changed.
+  const bool iterative =
+      settings_.solver == LinearSolver::CG || settings_.solver == LinearSolver::BiCGSTAB;
+  const double rough = std::max(settings_.tolerance, kSetTolerance);
   for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
     if (!I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
-    solve_system(P, st);
+    ++st.solves;
+    const bool first = update && iterative && pass == 0 && !I.closed;
+    solve_system(P, st, first ? rough : settings_.tolerance);
     if (I.closed || !update || pass + 1 == max_solves) break; // closed: no water line
-    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0)) break;
+    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0)) {
+      if (first) solve_system(P, st, settings_.tolerance);
+      break;
+    }
     st.active_set_changed = true;
   }
+  if (settings_.preconditioner == Preconditioner::AMG && !I.closed)
+    note_amg_iterations(st.iterations);
   // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the
   // solution's values; only what the corrector applies is clamped, as for the fluid). Here, once
   // the set is final, not beside the fluid's clamp in solve_system: the hold test of every pass
@@ -422,7 +439,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
 }
 
 template <int D>
-void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
+void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double tolerance) {
   auto& I = *impl_;
   const int unknowns = static_cast<int>(I.b.size());
   const auto t1 = std::chrono::steady_clock::now();
@@ -441,7 +458,7 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
           // CG's recursive residual can drift from the true one on the stiffest systems (water
           // thrown against a wall): hypre then reports convergence at a true residual tens of
           // times the tolerance. Restarted from where it stopped, it finishes the job.
-          const double target = settings_.tolerance * I.b_scale;
+          const double target = tolerance * I.b_scale;
           if (I.amg_stale || I.amg.size() != unknowns) {
             I.setup_amg(I.A);
             ++st.amg_setups;
@@ -455,26 +472,25 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
             if (true_residual <= target) break;
           }
           st.iterations += used;
-          note_amg_iterations(used);
         }
       } else if (settings_.preconditioner == Preconditioner::IncompleteCholesky) {
         Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper,
                                  Eigen::IncompleteCholesky<double>>
             cg;
         ColMatrix Ac = I.A;
-        iterate(cg, Ac, I.b, I.p, settings_, I.b_scale, st);
+        iterate(cg, Ac, I.b, I.p, settings_, tolerance, I.b_scale, st);
       } else {
         Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper> cg;
-        iterate(cg, I.A, I.b, I.p, settings_, I.b_scale, st);
+        iterate(cg, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
       }
       break;
     case LinearSolver::BiCGSTAB:
       if (settings_.preconditioner == Preconditioner::IncompleteLU) {
         Eigen::BiCGSTAB<RowMatrix, Eigen::IncompleteLUT<double>> bi;
-        iterate(bi, I.A, I.b, I.p, settings_, I.b_scale, st);
+        iterate(bi, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
       } else {
         Eigen::BiCGSTAB<RowMatrix> bi;
-        iterate(bi, I.A, I.b, I.p, settings_, I.b_scale, st);
+        iterate(bi, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
       }
       break;
     case LinearSolver::Cholmod: {
@@ -503,7 +519,6 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st) {
     const double r = true_residual >= 0.0 ? true_residual : (I.b - I.A * I.p).norm();
     st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
   }
-  ++st.solves;
   I.have_solution = true;
   st.solve_seconds += seconds_since(t1);
 #pragma omp parallel for schedule(static)

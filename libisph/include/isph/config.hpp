@@ -20,7 +20,7 @@ enum class PressureGradient { Corrected, Symmetric };
 struct PressureSettings {
   LinearSolver solver = LinearSolver::CG;
   Preconditioner preconditioner = Preconditioner::AMG;
-  double tolerance = 1e-6;   ///< relative residual |b - A p| / |b| of the iterative solvers
+  double tolerance = 1e-5;   ///< relative residual |b - A p| / |b| of the iterative solvers
   int max_iterations = 2000; ///< an iterative solve that reaches it without converging is a blow-up
   double gamma = 0.02;       ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
   double surface_threshold = 0.9; ///< beta: free surface where sum_j V_j W_ij < beta

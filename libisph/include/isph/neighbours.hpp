@@ -46,10 +46,13 @@ public:
   std::size_t size() const { return offset_.empty() ? 0 : offset_.size() - 1; }
 
 private:
+  void build_lists(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius,
+                   const Kernel* kernel);
   std::vector<std::size_t> offset_;
   std::vector<std::uint32_t> j_;
   std::vector<double> r_, w_, f_;
   std::vector<Vec<D>> x_at_build_;
+  std::vector<std::vector<std::uint32_t>> chunk_; ///< each thread's lists while building
 };
 
 } // namespace isph

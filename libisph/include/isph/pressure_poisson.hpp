@@ -12,7 +12,7 @@ namespace isph {
 struct PressureStats {
   int unknowns = 0;
   int iterations = 0;
-  int solves = 0;     ///< linear solves (more than one when the walls' active set grew)
+  int solves = 0;     ///< systems solved (more than one when the walls' active set changed)
   int amg_setups = 0; ///< AMG hierarchies built (the others reused an earlier one)
   double residual =
       0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
@@ -76,10 +76,11 @@ private:
   /// set to p = 0 (as a free surface), as the global closed-domain case fixes the mean. Returns
   /// whether it pinned any (the system must then be assembled again).
   bool pin_islands(Particles<D>& P);
-  /// Solves the assembled system and scatters the pressures (0 off the system) to the particles.
-  void solve_system(Particles<D>& P, PressureStats& st);
-  /// Marks the AMG hierarchy for a new setup when a solve needed clearly more iterations than the
-  /// first one on it, or it has served pressure.amg_reuse.max_solves solves.
+  /// Solves the assembled system to the relative residual `tolerance` (the iterative solvers;
+  /// from the last solution) and scatters the pressures (0 off the system) to the particles.
+  void solve_system(Particles<D>& P, PressureStats& st, double tolerance);
+  /// Marks the AMG hierarchy for a new setup when a solve (all its passes) needed clearly more
+  /// iterations than the first one on it, or it has served pressure.amg_reuse.max_solves solves.
   void note_amg_iterations(int iterations);
   struct Impl;
   PressureSettings settings_;
