@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <omp.h>
 #include <sys/resource.h>
@@ -179,6 +180,15 @@ void bench_render(const std::string& name, std::size_t n, bool three_d, int fram
              1e3 * s / frames, frames / s);
 }
 
+/// The water particle count of a dam-break case ("2d-20k" -> 20000), 0 for any other name.
+double water_particles(const std::string& name) {
+  static const std::map<std::string, double> cases{{"2d-20k", 2e4},  {"2d-50k", 5e4},
+                                                   {"2d-80k", 8e4},  {"2d-320k", 3.2e5},
+                                                   {"2d-400k", 4e5}, {"3d-200k", 2e5}};
+  const auto it = cases.find(name);
+  return it == cases.end() ? 0.0 : it->second;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -189,8 +199,8 @@ int main(int argc, char** argv) {
   std::string solver = "cg";
   std::vector<std::string> overrides;
   cli.add_option("--case", cases,
-                 "Cases: 2d-20k, 2d-50k, 2d-400k, 3d-200k, seed-2m, render-100k, render-1m, "
-                 "render-2d-100k")
+                 "Cases: 2d-20k, 2d-50k, 2d-80k, 2d-320k, 2d-400k, 3d-200k, seed-2m, "
+                 "render-100k, render-1m, render-2d-100k")
       ->capture_default_str();
   cli.add_option("--steps", steps, "Steps per case")->capture_default_str();
   cli.add_option("--time", sim_time, "Simulated time per case instead of --steps [s]");
@@ -225,15 +235,12 @@ int main(int argc, char** argv) {
           fmt::print(stderr, "isph-bench: unknown case '{}'\n", c);
           return 2;
         }
-      } else if (c == "2d-20k")
-        bench<2>(c, dam_break_scene(2, 20000, solver), steps, sim_time, overrides);
-      else if (c == "2d-50k")
-        bench<2>(c, dam_break_scene(2, 50000, solver), steps, sim_time, overrides);
-      else if (c == "2d-400k")
-        bench<2>(c, dam_break_scene(2, 400000, solver), steps, sim_time, overrides);
-      else if (c == "3d-200k")
-        bench<3>(c, dam_break_scene(3, 200000, solver), steps, sim_time, overrides);
-      else {
+      } else if (const auto water = water_particles(c); water > 0) {
+        if (c.rfind("3d-", 0) == 0)
+          bench<3>(c, dam_break_scene(3, water, solver), steps, sim_time, overrides);
+        else
+          bench<2>(c, dam_break_scene(2, water, solver), steps, sim_time, overrides);
+      } else {
         fmt::print(stderr, "isph-bench: unknown case '{}'\n", c);
         return 2;
       }

@@ -90,6 +90,11 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
     for (std::size_t i = 0; i < n; ++i)
       sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
   }
+  // The positions in cell order, so that a scan over a cell range reads them contiguously.
+  std::vector<Vec<D>> in_cells(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < n; ++q)
+    in_cells[q] = x[sorted[q]];
 
   const double r2 = radius * radius;
   std::array<long, D> stencil_lo{}, stencil_n{};
@@ -114,18 +119,24 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
       last_i = i + 1;
       const auto ci = grid.coords(x[i]);
       const std::size_t first = local.size();
-      std::array<long, D> s{};
-      int total = 1;
-      for (int a = 0; a < D; ++a)
-        total *= static_cast<int>(stencil_n[a]);
-      for (int k = 0; k < total; ++k) {
+      const auto scan = [&](std::size_t cell_lo, std::size_t cell_hi) {
+        for (std::size_t q = start[cell_lo]; q < start[cell_hi + 1]; ++q)
+          if (sorted[q] != i && domain.separation(x[i], in_cells[q]).squaredNorm() < r2)
+            local.push_back(sorted[q]);
+      };
+      // The stencil's cells along axis 0 are consecutive in the flat numbering: one range of the
+      // cell-sorted particles each (two where a periodic axis 0 wraps), for every cell of the
+      // stencil across the other axes.
+      int across = 1;
+      for (int a = 1; a < D; ++a)
+        across *= static_cast<int>(stencil_n[a]);
+      for (int k = 0; k < across; ++k) {
         int rest = k;
         bool inside = true;
         std::array<long, D> c{};
-        for (int a = 0; a < D; ++a) {
-          s[a] = stencil_lo[a] + rest % stencil_n[a];
+        for (int a = 1; a < D; ++a) {
+          c[a] = ci[a] + stencil_lo[a] + rest % stencil_n[a];
           rest /= static_cast<int>(stencil_n[a]);
-          c[a] = ci[a] + s[a];
           if (c[a] < 0 || c[a] >= grid.n[a]) {
             if (!domain.periodic[a]) {
               inside = false;
@@ -135,11 +146,21 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
           }
         }
         if (!inside) continue;
-        const std::size_t cell = grid.flat(c);
-        for (std::size_t q = start[cell]; q < start[cell + 1]; ++q) {
-          const std::uint32_t j = sorted[q];
-          if (j == i) continue;
-          if (domain.separation(x[i], x[j]).squaredNorm() < r2) local.push_back(j);
+        const auto flat_at = [&](long c0) {
+          c[0] = c0;
+          return grid.flat(c);
+        };
+        const long n0 = grid.n[0];
+        if (stencil_n[0] < 3) {
+          scan(flat_at(0), flat_at(n0 - 1));
+        } else if (!domain.periodic[0] || (ci[0] >= 1 && ci[0] + 1 < n0)) {
+          scan(flat_at(std::max(0L, ci[0] - 1)), flat_at(std::min(n0 - 1, ci[0] + 1)));
+        } else if (ci[0] == 0) {
+          scan(flat_at(0), flat_at(1));
+          scan(flat_at(n0 - 1), flat_at(n0 - 1));
+        } else {
+          scan(flat_at(ci[0] - 1), flat_at(n0 - 1));
+          scan(flat_at(0), flat_at(0));
         }
       }
       std::sort(local.begin() + static_cast<long>(first), local.end());
