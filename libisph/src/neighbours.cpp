@@ -110,7 +110,11 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
   chunk_.resize(threads);
 #pragma omp parallel num_threads(threads)
   {
-    auto& local = chunk_[omp_get_thread_num()];
+    // The list grows in a vector of this thread's own (its size and end pointer on this thread's
+    // stack, not beside the other threads' in chunk_, where every push_back shared a cache line),
+    // whose storage is kept in chunk_ between builds.
+    std::vector<std::uint32_t> local;
+    local.swap(chunk_[omp_get_thread_num()]);
     local.clear();
     std::size_t first_i = n, last_i = 0; // this thread's block of particles (static schedule)
 #pragma omp for schedule(static)
@@ -119,10 +123,17 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
       last_i = i + 1;
       const auto ci = grid.coords(x[i]);
       const std::size_t first = local.size();
+      // Written without a branch on the distance (a third of the candidates are kept, and the
+      // mispredicted branch was most of the search's time).
       const auto scan = [&](std::size_t cell_lo, std::size_t cell_hi) {
-        for (std::size_t q = start[cell_lo]; q < start[cell_hi + 1]; ++q)
-          if (sorted[q] != i && domain.separation(x[i], in_cells[q]).squaredNorm() < r2)
-            local.push_back(sorted[q]);
+        const std::size_t q0 = start[cell_lo], q1 = start[cell_hi + 1];
+        std::size_t kept = local.size();
+        local.resize(kept + (q1 - q0));
+        for (std::size_t q = q0; q < q1; ++q) {
+          local[kept] = sorted[q];
+          kept += (sorted[q] != i) & (domain.separation(x[i], in_cells[q]).squaredNorm() < r2);
+        }
+        local.resize(kept);
       };
       // The stencil's cells along axis 0 are consecutive in the flat numbering: one range of the
       // cell-sorted particles each (two where a periodic axis 0 wraps), for every cell of the
@@ -187,6 +198,7 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
             kernel->W_and_dW_over_r(r, w_[k], f_[k]);
           }
     }
+    local.swap(chunk_[omp_get_thread_num()]);
   }
   x_at_build_ = x;
 }
