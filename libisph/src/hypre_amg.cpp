@@ -149,12 +149,17 @@ void AmgCg::setup(const CsrMatrix& A) {
                        reinterpret_cast<HYPRE_ParVector>(I.x));
 }
 
-AmgResult AmgCg::solve(const CsrMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p,
-                       double rel_tol, int max_it) {
+void AmgCg::use(const CsrMatrix& A) {
   auto& I = *impl_;
   if (I.n == 0 || A.rows() != I.n)
-    throw std::logic_error("AmgCg::solve: matrix size differs from the setup's");
+    throw std::logic_error("AmgCg::use: matrix size differs from the setup's");
   I.replace_matrix(A);
+}
+
+AmgResult AmgCg::solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it) {
+  auto& I = *impl_;
+  if (I.n == 0 || b.size() != I.n || p.size() != I.n)
+    throw std::logic_error("AmgCg::solve: vector size differs from the matrix's");
   std::copy(b.data(), b.data() + I.n, data(I.b));
   std::copy(p.data(), p.data() + I.n, data(I.x));
   HYPRE_PCGSetTol(I.pcg, rel_tol);
@@ -180,7 +185,7 @@ std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A,
   solver.setup(A);
   std::vector<AmgResult> out(b.size());
   for (std::size_t k = 0; k < b.size(); ++k)
-    out[k] = solver.solve(A, *b[k], *p[k], rel_tol, max_it);
+    out[k] = solver.solve(*b[k], *p[k], rel_tol, max_it);
   return out;
 }
 

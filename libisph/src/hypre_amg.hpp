@@ -33,14 +33,16 @@ public:
   AmgCg(const AmgCg&) = delete;
   AmgCg& operator=(const AmgCg&) = delete;
 
-  /// Builds the hierarchy of A (row-major CSR, every row holding its diagonal).
+  /// Builds the hierarchy of A (row-major CSR, every row holding its diagonal) and makes A the
+  /// matrix to solve.
   void setup(const CsrMatrix& A);
   /// The size of the matrix the hierarchy was built for; 0 before the first setup.
   int size() const;
-  /// Solves A p = b from the guess in p to |b - A p| <= rel_tol |b| (two-norm), at most max_it
-  /// iterations. A must have size() rows.
-  AmgResult solve(const CsrMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol,
-                  int max_it);
+  /// Makes A (size() rows) the matrix to solve, on the current hierarchy.
+  void use(const CsrMatrix& A);
+  /// Solves A p = b for the matrix of the last use() or setup(), from the guess in p, to
+  /// |b - A p| <= rel_tol |b| (two-norm), at most max_it iterations.
+  AmgResult solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it);
 
 private:
   struct Impl;

@@ -34,10 +34,12 @@ struct PressurePoisson<D>::Impl {
   int setup_iterations = -1;      ///< iterations of the first solve after the last setup
   int solves_since_setup = 0;
   RowMatrix setup_matrix; ///< the matrix the hierarchy was built from (a checkpoint rebuilds it)
+  bool amg_has_A = false; ///< the AMG solver holds the current A (cleared by each assembly)
 
   void setup_amg(const RowMatrix& M) {
     setup_matrix = M;
     amg.setup(setup_matrix);
+    amg_has_A = false;
     amg_stale = false;
     setup_iterations = -1;
     solves_since_setup = 0;
@@ -206,7 +208,9 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   const double rough = std::max(settings_.tolerance, kSetTolerance);
   for (int pass = 0;; ++pass) {
     assemble(c, v_star, v_ext, faces_fluid, dt, st);
-    if (!I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    // Islands appear only with the step's new free surface: a later pass holds walls (Dirichlet
+    // rows, which anchor what they touch) or releases walls beside anchored water.
+    if (pass == 0 && !I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
     ++st.solves;
     const bool first = update && iterative && pass == 0 && !I.closed;
     solve_system(P, st, first ? rough : settings_.tolerance);
@@ -309,6 +313,7 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
     if (!P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]))
       I.index[i] = static_cast<int>(i), ++unknowns;
   st.unknowns = unknowns;
+  I.amg_has_A = false;
 
   // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
   // couples to fluid only; a fluid row to every unknown neighbour.
@@ -461,12 +466,14 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
           const double target = tolerance * I.b_scale;
           if (I.amg_stale || I.amg.size() != unknowns) {
             I.setup_amg(I.A);
+            I.amg_has_A = true; // the setup's matrix is the one to solve
             ++st.amg_setups;
           }
+          if (!I.amg_has_A) I.amg.use(I.A), I.amg_has_A = true;
           int used = 0;
           for (int pass = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
-            const auto r = I.amg.solve(I.A, I.b, I.p, std::min(0.5, target / bn),
-                                       settings_.max_iterations - used);
+            const auto r =
+                I.amg.solve(I.b, I.p, std::min(0.5, target / bn), settings_.max_iterations - used);
             used += r.iterations;
             true_residual = (I.b - I.A * I.p).norm();
             if (true_residual <= target) break;
