@@ -58,18 +58,19 @@ std::uint64_t spread_bits(std::uint64_t v, int dims) {
 
 template <int D>
 void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius) {
-  build_lists(x, domain, radius, nullptr);
+  build_lists(x, domain, radius, nullptr, nullptr);
 }
 
 template <int D>
 void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain,
-                             const Kernel& kernel) {
-  build_lists(x, domain, kernel.support(), &kernel);
+                             const Kernel& kernel, const std::vector<std::uint8_t>* boundary) {
+  build_lists(x, domain, kernel.support(), &kernel, boundary);
 }
 
 template <int D>
 void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>& domain,
-                                   double radius, const Kernel* kernel) {
+                                   double radius, const Kernel* kernel,
+                                   const std::vector<std::uint8_t>* boundary) {
   const std::size_t n = x.size();
   const CellGrid<D> grid(domain, radius);
   const std::size_t ncells = grid.cells();
@@ -125,13 +126,15 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
       const std::size_t first = local.size();
       // Written without a branch on the distance (a third of the candidates are kept, and the
       // mispredicted branch was most of the search's time).
+      const bool fixed_i = boundary && (*boundary)[i] == 1;
       const auto scan = [&](std::size_t cell_lo, std::size_t cell_hi) {
         const std::size_t q0 = start[cell_lo], q1 = start[cell_hi + 1];
         std::size_t kept = local.size();
         local.resize(kept + (q1 - q0));
         for (std::size_t q = q0; q < q1; ++q) {
           local[kept] = sorted[q];
-          kept += (sorted[q] != i) & (domain.separation(x[i], in_cells[q]).squaredNorm() < r2);
+          kept += (sorted[q] != i) & !(fixed_i && (*boundary)[sorted[q]] == 1) &
+                  (domain.separation(x[i], in_cells[q]).squaredNorm() < r2);
         }
         local.resize(kept);
       };

@@ -127,9 +127,26 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
 template <int D>
 void Simulation<D>::update_neighbours() {
   if (neighbours_.current(particles_.x)) return;
-  neighbours_.build(particles_.x, domain_, kernel_);
+  build_neighbours();
   ++rebuilds_;
   ++rebuilds_since_reorder_;
+}
+
+template <int D>
+void Simulation<D>::build_neighbours() {
+  // Fixed boundary particles' pairs among themselves are read by no operator (the walls' rows,
+  // normals and velocities look at the fluid; contact at a free body's particles): left out,
+  // they were most of the 3D lists (walls are 68 % of the 3D dam break's particles).
+  const auto& P = particles_;
+  boundary_.resize(P.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i)
+    boundary_[i] = is_fluid(P.phase[i]) ? 0
+                   : std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
+                           cfg_.free_bodies.end()
+                       ? 2
+                       : 1;
+  neighbours_.build(P.x, domain_, kernel_, &boundary_);
 }
 
 template <int D>
@@ -138,7 +155,7 @@ void Simulation<D>::reorder_if_due() {
   if (every <= 0 || rebuilds_since_reorder_ < every) return;
   particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
   rebuilds_since_reorder_ = 0;
-  neighbours_.build(particles_.x, domain_, kernel_);
+  build_neighbours();
 }
 
 template <int D>
@@ -169,7 +186,9 @@ void Simulation<D>::restore(StateReader& r) {
   r.array(built, n, "the neighbour lists' positions");
   // The lists as they were; the next step rebuilds them where the particles are now, as the
   // saved run does.
-  neighbours_.build(built, domain_, kernel_);
+  std::swap(particles_.x, built);
+  build_neighbours();
+  std::swap(particles_.x, built);
   solid_.restore(r);
   rigid_.restore(r);
   ppe_.restore(r, particles_.id);

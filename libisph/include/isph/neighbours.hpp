@@ -19,8 +19,12 @@ class NeighbourList {
 public:
   /// Builds the lists for positions x in the domain, with search radius `radius`.
   void build(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius);
-  /// Builds the lists of the pairs within the kernel's support, with their kernel values.
-  void build(const std::vector<Vec<D>>& x, const Domain<D>& domain, const Kernel& kernel);
+  /// Builds the lists of the pairs within the kernel's support, with their kernel values. With
+  /// `boundary` (one entry a particle), pairs of two particles marked 1 are left out: no operator
+  /// reads a pair of fixed boundary particles (0: fluid, 2: a boundary that needs its boundary
+  /// pairs, a free body's contact).
+  void build(const std::vector<Vec<D>>& x, const Domain<D>& domain, const Kernel& kernel,
+             const std::vector<std::uint8_t>* boundary = nullptr);
 
   /// Whether the lists were built at exactly the positions x.
   bool current(const std::vector<Vec<D>>& x) const { return x == x_at_build_; }
@@ -47,7 +51,7 @@ public:
 
 private:
   void build_lists(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius,
-                   const Kernel* kernel);
+                   const Kernel* kernel, const std::vector<std::uint8_t>* boundary);
   std::vector<std::size_t> offset_;
   std::vector<std::uint32_t> j_;
   std::vector<double> r_, w_, f_;

@@ -82,6 +82,8 @@ private:
   /// Renumbers the particles along the Morton curve every `neighbours.reorder_every` rebuilds
   /// (at the start of a step only, so that no caller's indices change between steps).
   void reorder_if_due();
+  /// Builds the neighbour lists at the current positions.
+  void build_neighbours();
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
@@ -127,6 +129,7 @@ private:
   Particles<D> particles_;
   NeighbourList<D> neighbours_;
   PressurePoisson<D> ppe_;
+  std::vector<std::uint8_t> boundary_; ///< per particle: 0 fluid, 1 fixed boundary, 2 free body
   Vec<D> gravity_;
   double time_ = 0.0;
   long steps_ = 0;
