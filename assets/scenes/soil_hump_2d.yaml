@@ -12,4 +12,5 @@ bodies:
   - {name: flume, kind: wall, mesh: {file: ../meshes/flume.stl}}
   - {name: hump, kind: soil, mesh: {file: ../meshes/soil_hump.stl, translate: [1.0, 0, 0]}}
   - {name: reservoir, kind: water, box: {lo: [0, 0], hi: [0.5, 0.3]}}
-time: {end: 1.0, output_interval: 0.02}
+# cfl 0.2: at the default 0.4 a soil particle off the hump left the domain at t = 0.73 s.
+time: {end: 1.0, output_interval: 0.02, cfl: 0.2}
