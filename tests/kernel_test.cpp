@@ -46,18 +46,6 @@ TEST_P(KernelCase, DerivativeMatchesFiniteDifference) {
   EXPECT_NEAR(k.dW_over_r(1e-9), k.dW_over_r(1e-7), 1e-5 * std::abs(k.dW_over_r(0.0)));
 }
 
-// The neighbour lists' one-pass evaluation gives the very bits of W and dW_over_r.
-TEST_P(KernelCase, JointEvaluationEqualsTheTwoCalls) {
-  const auto [type, dim] = GetParam();
-  const Kernel k(type, dim, 0.37);
-  for (double r = 0.0; r < 1.01 * k.support(); r += 0.00913) {
-    double w = -1.0, f = -1.0;
-    k.W_and_dW_over_r(r, w, f);
-    EXPECT_EQ(w, k.W(r)) << "r = " << r;
-    EXPECT_EQ(f, k.dW_over_r(r)) << "r = " << r;
-  }
-}
-
 INSTANTIATE_TEST_SUITE_P(All, KernelCase,
                          ::testing::Combine(::testing::Values(KernelType::Quintic,
                                                               KernelType::WendlandC2),

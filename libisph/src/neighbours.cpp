@@ -198,7 +198,8 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
           for (std::size_t k = offset_[i]; k < offset_[i + 1]; ++k) {
             const double r = domain.separation(x[i], x[j_[k]]).norm();
             r_[k] = r;
-            kernel->W_and_dW_over_r(r, w_[k], f_[k]);
+            w_[k] = kernel->W(r);
+            f_[k] = kernel->dW_over_r(r);
           }
     }
     local.swap(chunk_[omp_get_thread_num()]);

@@ -39,7 +39,7 @@ struct PressurePoisson<D>::Impl {
   void setup_amg(const RowMatrix& M) {
     setup_matrix = M;
     amg.setup(setup_matrix);
-    amg_has_A = false;
+    amg_has_A = true; // M is the matrix to solve until the next assembly clears this
     amg_stale = false;
     setup_iterations = -1;
     solves_since_setup = 0;
@@ -51,11 +51,18 @@ struct PressurePoisson<D>::Impl {
   }
 };
 
+namespace {
+/// Whether the settings solve with hypre's AMG-CG (the default).
+bool uses_amg(const PressureSettings& s) {
+  return s.solver == LinearSolver::CG && s.preconditioner == Preconditioner::AMG;
+}
+} // namespace
+
 template <int D>
 PressurePoisson<D>::PressurePoisson(const PressureSettings& s)
     : settings_(s), impl_(std::make_unique<Impl>()) {
   // MPI and hypre start here, with the run, not inside the first (timed) solve.
-  if (s.preconditioner == Preconditioner::AMG) start_hypre();
+  if (uses_amg(s)) start_hypre();
 }
 
 template <int D>
@@ -178,8 +185,8 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     }
   }
 
-  // A new numbering (a Morton reorder) starts afresh: the last
-  // solution and the hierarchy belong to the old one.
+  // A new numbering (a Morton reorder) starts afresh: the last solution and the hierarchy belong
+  // to the old one.
   if (!I.have_solution || I.ids.size() != n ||
       !std::equal(I.ids.begin(), I.ids.end(), P.id.begin())) {
     I.ids.assign(P.id.begin(), P.id.end());
@@ -221,8 +228,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     }
     st.active_set_changed = true;
   }
-  if (settings_.preconditioner == Preconditioner::AMG && !I.closed)
-    note_amg_iterations(st.iterations);
+  if (uses_amg(settings_) && !I.closed) note_amg_iterations(st.iterations);
   // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the
   // solution's values; only what the corrector applies is clamped, as for the fluid). Here, once
   // the set is final, not beside the fluid's clamp in solve_system: the hold test of every pass
@@ -415,10 +421,10 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
 template <int D>
 bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
   auto& I = *impl_;
-  const int unknowns = static_cast<int>(I.b.size());
-  std::vector<int> component(unknowns, -1), stack;
+  const int rows = static_cast<int>(I.b.size());
+  std::vector<int> component(rows, -1), stack;
   bool pinned = false;
-  for (int seed = 0; seed < unknowns; ++seed) {
+  for (int seed = 0; seed < rows; ++seed) {
     if (component[seed] >= 0 || I.index[seed] < 0) continue;
     bool anchored = false;
     int fluid_row = -1;
@@ -446,9 +452,9 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
 template <int D>
 void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double tolerance) {
   auto& I = *impl_;
-  const int unknowns = static_cast<int>(I.b.size());
+  const int rows = static_cast<int>(I.b.size());
   const auto t1 = std::chrono::steady_clock::now();
-  if (unknowns > 0) {
+  if (rows > 0) {
     double true_residual = -1.0; // |b - A p| where a solver path already computed it
     switch (settings_.solver) {
     case LinearSolver::CG:
@@ -464,9 +470,8 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
           // thrown against a wall): hypre then reports convergence at a true residual tens of
           // times the tolerance. Restarted from where it stopped, it finishes the job.
           const double target = tolerance * I.b_scale;
-          if (I.amg_stale || I.amg.size() != unknowns) {
+          if (I.amg_stale || I.amg.size() != rows) {
             I.setup_amg(I.A);
-            I.amg_has_A = true; // the setup's matrix is the one to solve
             ++st.amg_setups;
           }
           if (!I.amg_has_A) I.amg.use(I.A), I.amg_has_A = true;
@@ -502,7 +507,7 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
       break;
     case LinearSolver::Cholmod: {
       // The matrix is symmetric, so its row-major storage read column-major is itself.
-      Eigen::Map<const ColMatrix> Ac(unknowns, unknowns, I.A.nonZeros(), I.A.outerIndexPtr(),
+      Eigen::Map<const ColMatrix> Ac(rows, rows, I.A.nonZeros(), I.A.outerIndexPtr(),
                                      I.A.innerIndexPtr(), I.A.valuePtr());
       Eigen::CholmodSupernodalLLT<ColMatrix, Eigen::Lower> llt;
       if (I.closed) llt.setShift(1e-10 * I.A.diagonal().maxCoeff());

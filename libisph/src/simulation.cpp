@@ -127,13 +127,13 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
 template <int D>
 void Simulation<D>::update_neighbours() {
   if (neighbours_.current(particles_.x)) return;
-  build_neighbours();
+  build_neighbours(particles_.x);
   ++rebuilds_;
   ++rebuilds_since_reorder_;
 }
 
 template <int D>
-void Simulation<D>::build_neighbours() {
+void Simulation<D>::build_neighbours(const std::vector<Vec<D>>& x) {
   // Fixed boundary particles' pairs among themselves are read by no operator (the walls' rows,
   // normals and velocities look at the fluid; contact at a free body's particles): left out,
   // they were most of the 3D lists (walls are 68 % of the 3D dam break's particles).
@@ -146,7 +146,7 @@ void Simulation<D>::build_neighbours() {
                            cfg_.free_bodies.end()
                        ? 2
                        : 1;
-  neighbours_.build(P.x, domain_, kernel_, &boundary_);
+  neighbours_.build(x, domain_, kernel_, &boundary_);
 }
 
 template <int D>
@@ -155,7 +155,7 @@ void Simulation<D>::reorder_if_due() {
   if (every <= 0 || rebuilds_since_reorder_ < every) return;
   particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
   rebuilds_since_reorder_ = 0;
-  build_neighbours();
+  build_neighbours(particles_.x);
 }
 
 template <int D>
@@ -184,11 +184,9 @@ void Simulation<D>::restore(StateReader& r) {
   particles_.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
   std::vector<Vec<D>> built;
   r.array(built, n, "the neighbour lists' positions");
-  // The lists as they were; the next step rebuilds them where the particles are now, as the
-  // saved run does.
-  std::swap(particles_.x, built);
-  build_neighbours();
-  std::swap(particles_.x, built);
+  // The lists as they were: where they were built decides whether the next step rebuilds them
+  // (and so when the next Morton reorder comes), as in the saved run.
+  build_neighbours(built);
   solid_.restore(r);
   rigid_.restore(r);
   ppe_.restore(r, particles_.id);

@@ -73,35 +73,6 @@ public:
   /// dW/dr(r).
   double dW(double r) const { return dW_over_r(r) * r; }
 
-  /// W(r) and dW_over_r(r) in one evaluation (the neighbour lists' pass), equal to the two calls.
-  void W_and_dW_over_r(double r, double& w, double& f) const {
-    if (type_ != KernelType::Quintic) {
-      w = W(r);
-      f = dW_over_r(r);
-      return;
-    }
-    const double q = r / h_;
-    if (q >= 3.0) {
-      w = f = 0.0;
-      return;
-    }
-    const double a = 3.0 - q, a4 = pow4(a);
-    double sw = a4 * a, sd = a4;
-    if (q < 2.0) {
-      const double b = 2.0 - q, b4 = pow4(b);
-      sw -= 6.0 * (b4 * b);
-      sd -= 6.0 * b4;
-    }
-    if (q < 1.0) {
-      const double c = 1.0 - q;
-      sw += 15.0 * pow5(c);
-      f = -5.0 * norm_ * (24.0 + q * q * (10.0 * q - 24.0)) / (h_ * h_);
-    } else {
-      f = -5.0 * norm_ * sd / (q * h_ * h_);
-    }
-    w = norm_ * sw;
-  }
-
 private:
   static double pow4(double x) { return (x * x) * (x * x); }
   static double pow5(double x) { return pow4(x) * x; }

@@ -82,8 +82,8 @@ private:
   /// Renumbers the particles along the Morton curve every `neighbours.reorder_every` rebuilds
   /// (at the start of a step only, so that no caller's indices change between steps).
   void reorder_if_due();
-  /// Builds the neighbour lists at the current positions.
-  void build_neighbours();
+  /// Builds the neighbour lists at positions x (the particles' own, or a checkpoint's).
+  void build_neighbours(const std::vector<Vec<D>>& x);
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
