@@ -1,5 +1,5 @@
 // Dry dam break against Martin & Moyce (1952), Phil. Trans. R. Soc. A 244:312-324, Tables 2 and 6
-// (tests/reference/martin_moyce_1952_*.csv, copied verbatim from shared/validation):
+// (tests/reference/martin_moyce_1952_*.csv, whose header lines name the source):
 // surge front Z = x/a within 5 % for 1.5 <= T <= 3.3 (T = t sqrt(2 g / a); earlier the
 // experiment's gate lags), residual column height H = h / 2a within 0.05 (5 % of the initial
 // height) over the tabulated range (tau = t sqrt(g / a)). The error at every tabulated point is

@@ -1,8 +1,8 @@
 // Hooke elastic soil (elastic.hpp). The oscillating plate of Gray, Monaghan & Swift (2001)
-// (shared/validation/README.md): a cantilever L = 0.2 m, H = 0.02 m, clamped over 0.06 m,
-// rho = 1000 kg/m^3, E = 2 MPa, nu = 0.3975, started with the first bending mode's velocity. Thin
-// plate theory (plane strain): period 0.254 s. Also Hooke's law on the Green strain, the
-// deformation gradient of a linear motion, and the forces of a uniform stretch.
+// (Comput. Methods Appl. Mech. Engrg. 190:6641-6662): a cantilever L = 0.2 m, H = 0.02 m, clamped
+// over 0.06 m, rho = 1000 kg/m^3, E = 2 MPa, nu = 0.3975, started with the first bending mode's
+// velocity. Thin plate theory (plane strain): period 0.254 s. Also Hooke's law on the Green strain,
+// the deformation gradient of a linear motion, and the forces of a uniform stretch.
 #include "isph/elastic.hpp"
 #include "isph/operators.hpp"
 #include "support.hpp"

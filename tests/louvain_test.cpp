@@ -1,5 +1,5 @@
-// The Louvain erosional dam break (assets/scenes/louvain_2d.yaml; shared/validation/
-// louvain_setup.md). No measured profiles are public (the seed paper compares with photographs),
+// The Louvain erosional dam break (assets/scenes/louvain_2d.yaml; Fraccarollo & Capart 2002, the
+// setup in README). No measured profiles are public (the seed paper compares with photographs),
 // so the tests check what must hold of any run: it goes without blow-up, the soil's particles and
 // mass are conserved exactly, the dry bed far downstream stays put, and the water erodes the bed
 // behind the gate. The full runs (both variants, to 1 s, at the scene's resolution) are labelled

@@ -70,7 +70,7 @@ inline void write_checks(const std::string& name, const std::string& about,
         << (c.measured - c.reference) / c.reference << "\n";
 }
 
-/// Reads a reference CSV of shared/validation (lines starting with '#' and the header skipped).
+/// Reads a reference CSV of tests/reference (lines starting with '#' and the header skipped).
 inline std::vector<std::vector<double>> read_reference(const std::string& name) {
   std::ifstream in(std::string(ISPH_VALIDATION_DIR) + "/" + name);
   std::vector<std::vector<double>> rows;

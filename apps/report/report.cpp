@@ -128,9 +128,11 @@ Section dam_break_case(const fs::path& dir, const fs::path& out) {
       !read_table(dir / "dam_break_vs_martin_moyce.csv", points))
     return s;
   s.found = true;
-  s.markdown = fmt::format("### Dry dam break against Martin & Moyce (1952)\n\n{}; the experiment "
-                           "from `shared/validation/martin_moyce_1952_*.csv`.\n\n",
-                           curve.comment);
+  s.markdown =
+      fmt::format("### Dry dam break against Martin & Moyce (1952)\n\n{}; the experiment "
+                  "from Martin & Moyce (1952), Phil. Trans. R. Soc. Lond. A 244:312-324, Tables 2 "
+                  "and 6 (`tests/reference/martin_moyce_1952_*.csv`).\n\n",
+                  curve.comment);
   const auto& quantity = points.text("quantity");
   const auto at = points.numbers("T_or_tau"), exp = points.numbers("experiment"),
              sim = points.numbers("simulation"), err = points.numbers("error");
@@ -198,9 +200,9 @@ Section scalar_checks(const fs::path& dir) {
   return s;
 }
 
-/// The Louvain runs (ctest -L validation): front and eroded area over time; no measured profile
-/// is public (shared/validation/README.md), so the two runs (with and without the suspension
-/// layers) are drawn against each other.
+/// The Louvain runs (ctest -L validation): front and eroded area over time; no digitized measured
+/// profile of Fraccarollo & Capart (2002) was found in public sources, so the two runs (with and
+/// without the suspension layers) are drawn against each other.
 Section louvain_case(const fs::path& dir, const fs::path& out) {
   Section s;
   std::vector<comparison::Series> front, eroded;
@@ -221,7 +223,8 @@ Section louvain_case(const fs::path& dir, const fs::path& out) {
                     comparison::line_plot("Louvain: eroded area", "time [s]", "m^2/m", eroded));
   s.markdown = fmt::format(
       "### Louvain erosional dam break (Fraccarollo & Capart 2002)\n\n{}. No digitized "
-      "measured profiles are public (see shared/validation/README.md): the runs are shown, not "
+      "measured profiles were found in public sources (the seed paper compares with the "
+      "experiment's photographs): the runs are shown, not "
       "scored.\n\n![front](validation/louvain_front.png)\n![eroded](validation/louvain_eroded.png)"
       "\n\n",
       about);
