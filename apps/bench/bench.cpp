@@ -60,6 +60,7 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
     water += ph == isph::Phase::Water;
   double nb = 0, as = 0, so = 0, rest = 0, wall = 0;
   long iters = 0, solves = 0, setups = 0, count = 0;
+  double products = 0;
   const auto t0 = std::chrono::steady_clock::now();
   while ((sim_time > 0 && sim.time() < sim_time) || (sim_time <= 0 && count < steps)) {
     const auto s = sim.step();
@@ -71,6 +72,7 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
     iters += s.ppe.iterations;
     solves += s.ppe.solves;
     setups += s.ppe.amg_setups;
+    products += s.ppe.matrix_products;
     ++count;
   }
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -78,11 +80,12 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   getrusage(RUSAGE_SELF, &ru);
   const double n = static_cast<double>(sim.particles().size());
   fmt::print("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3g} | {:.1f} | "
-             "{:.2f} | {:.3f} | {} | {:.3g} s | {:.1f} s | {:.0f} |\n",
+             "{:.2f} | {:.3f} | {:.1f} | {} | {:.3g} s | {:.1f} s | {:.0f} |\n",
              name, omp_get_max_threads(), water, sim.particles().size(), 1e3 * wall / count,
              1e3 * nb / count, 1e3 * as / count, 1e3 * so / count, 1e3 * rest / count,
              n * count / total, double(iters) / count, double(solves) / count,
-             double(setups) / count, count, sim.time(), total, ru.ru_maxrss / 1024.0);
+             double(setups) / count, products / count, count, sim.time(), total,
+             ru.ru_maxrss / 1024.0);
   std::fflush(stdout);
 }
 
@@ -210,11 +213,12 @@ int main(int argc, char** argv) {
   cli.add_option("--set", overrides, "Scene override key.path=value (repeatable)");
   CLI11_PARSE(cli, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
-  fmt::print("| case | threads | water | particles | ms/step | neighbours | PPE assembly | PPE "
-             "solve | rest | "
-             "particle-steps/s | PPE it/step | PPE solves/step | AMG setups/step | steps | "
-             "simulated | wall time | peak MB |\n"
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  fmt::print(
+      "| case | threads | water | particles | ms/step | neighbours | PPE assembly | PPE "
+      "solve | rest | "
+      "particle-steps/s | PPE it/step | PPE solves/step | AMG setups/step | PPE SpMV-eq/step | "
+      "steps | simulated | wall time | peak MB |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   try {
     for (const auto& c : cases) {
       if (c == "seed-2m") {

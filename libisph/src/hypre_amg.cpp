@@ -1,6 +1,7 @@
 #include "hypre_amg.hpp"
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_ls.h>
 #include <_hypre_parcsr_mv.h>
 #include <algorithm>
 #include <mpi.h>
@@ -34,12 +35,8 @@ struct MpiSession {
 
 /// hypre's serial CSR form of A: one rank owns every row, the diagonal stored first in each row
 /// (hypre's smoothers read it there).
-hypre_ParCSRMatrix* to_parcsr(const CsrMatrix& A) {
+void copy_rows(const CsrMatrix& A, hypre_ParCSRMatrix* M) {
   const int n = static_cast<int>(A.rows());
-  HYPRE_BigInt starts[2] = {0, n};
-  hypre_ParCSRMatrix* M = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0,
-                                                   static_cast<int>(A.nonZeros()), 0);
-  hypre_ParCSRMatrixInitialize(M);
   hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
   const int* outer = A.outerIndexPtr();
   const int* inner = A.innerIndexPtr();
@@ -57,6 +54,15 @@ hypre_ParCSRMatrix* to_parcsr(const CsrMatrix& A) {
       val[at] = value[e];
     }
   }
+}
+
+hypre_ParCSRMatrix* to_parcsr(const CsrMatrix& A) {
+  const int n = static_cast<int>(A.rows());
+  HYPRE_BigInt starts[2] = {0, n};
+  hypre_ParCSRMatrix* M = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0,
+                                                   static_cast<int>(A.nonZeros()), 0);
+  hypre_ParCSRMatrixInitialize(M);
+  copy_rows(A, M);
   hypre_ParCSRMatrixSetNumNonzeros(M);
   hypre_ParCSRMatrixSetDNumNonzeros(M);
   return M;
@@ -73,6 +79,25 @@ double* data(hypre_ParVector* v) {
   return hypre_VectorData(hypre_ParVectorLocalVector(v));
 }
 
+double entries(hypre_ParCSRMatrix* M) {
+  return static_cast<double>(hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(M)) +
+                             hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixOffd(M)));
+}
+
+/// One CG iteration of the hierarchy `amg` (set up) in fine-matrix products: 1 for CG's product,
+/// and on each level l but the coarsest 3 nnz(A_l) (a sweep down, the residual, a sweep up) and
+/// 2 nnz(P_l) (restriction and interpolation), over nnz(A_0).
+double cycle_products(HYPRE_Solver amg) {
+  auto* data = reinterpret_cast<hypre_ParAMGData*>(amg);
+  const int levels = hypre_ParAMGDataNumLevels(data);
+  hypre_ParCSRMatrix** A = hypre_ParAMGDataAArray(data);
+  hypre_ParCSRMatrix** P = hypre_ParAMGDataPArray(data);
+  double visited = 0.0;
+  for (int l = 0; l + 1 < levels; ++l)
+    visited += 3.0 * entries(A[l]) + 2.0 * entries(P[l]);
+  return 1.0 + visited / entries(A[0]);
+}
+
 } // namespace
 
 void start_hypre() {
@@ -86,6 +111,7 @@ struct AmgCg::Impl {
   hypre_ParVector* x = nullptr;
   HYPRE_Solver pcg = nullptr;
   HYPRE_Solver amg = nullptr;
+  double products = 0.0; ///< products_per_iteration() of the current hierarchy
 
   void release() {
     if (amg) HYPRE_BoomerAMGDestroy(amg);
@@ -94,6 +120,7 @@ struct AmgCg::Impl {
     if (b) hypre_ParVectorDestroy(b);
     if (x) hypre_ParVectorDestroy(x);
     amg = pcg = nullptr;
+    products = 0.0;
     A = nullptr;
     b = x = nullptr;
     n = 0;
@@ -147,6 +174,11 @@ void AmgCg::setup(const CsrMatrix& A) {
   HYPRE_ParCSRPCGSetup(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
                        reinterpret_cast<HYPRE_ParVector>(I.b),
                        reinterpret_cast<HYPRE_ParVector>(I.x));
+  I.products = cycle_products(I.amg);
+}
+
+double AmgCg::products_per_iteration() const {
+  return impl_->products;
 }
 
 void AmgCg::use(const CsrMatrix& A) {
@@ -154,6 +186,14 @@ void AmgCg::use(const CsrMatrix& A) {
   if (I.n == 0 || A.rows() != I.n)
     throw std::logic_error("AmgCg::use: matrix size differs from the setup's");
   I.replace_matrix(A);
+}
+
+void AmgCg::refresh(const CsrMatrix& A) {
+  auto& I = *impl_;
+  if (I.n == 0 || A.rows() != I.n ||
+      A.nonZeros() != hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(I.A)))
+    throw std::logic_error("AmgCg::refresh: matrix pattern differs from the one held");
+  copy_rows(A, I.A);
 }
 
 AmgResult AmgCg::solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it) {

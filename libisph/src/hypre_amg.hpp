@@ -23,9 +23,8 @@ void start_hypre();
 /// preconditions later matrices of the same size and numbering whose values and pattern have
 /// drifted (the PPE of the next steps). A solve always iterates on the matrix it is given: the
 /// fine level's smoothing and CG's products use it, only the coarse levels are those of the
-/// setup. The fine-level smoother is symmetric Gauss-Seidel on the given matrix's own diagonal
-/// (hypre's relax type 6; serially it is the l1 variant, type 8, whose l1 norms would be those of
-/// the setup's matrix), which keeps CG's preconditioner symmetric.
+/// setup. The smoother is Gauss-Seidel on the given matrix, forward on the way down and backward
+/// on the way up (hypre's relax types 3 and 4), which keeps CG's preconditioner symmetric.
 class AmgCg {
 public:
   AmgCg();
@@ -40,6 +39,13 @@ public:
   int size() const;
   /// Makes A (size() rows) the matrix to solve, on the current hierarchy.
   void use(const CsrMatrix& A);
+  /// Takes the values of A, whose pattern is that of the matrix last given to use() or setup().
+  void refresh(const CsrMatrix& A);
+  /// What one CG iteration costs in products with the fine matrix (SpMV equivalents): CG's own
+  /// product plus the V-cycle's two smoothing sweeps, residual and two transfers on every level
+  /// but the coarsest, counted as stored entries visited over the fine matrix's entries; 0 before
+  /// the first setup.
+  double products_per_iteration() const;
   /// Solves A p = b for the matrix of the last use() or setup(), from the guess in p, to
   /// |b - A p| <= rel_tol |b| (two-norm), at most max_it iterations.
   AmgResult solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it);

@@ -17,7 +17,12 @@ struct PressurePoisson<D>::Impl {
   RowMatrix A;
   Eigen::VectorXd b, p;
   std::vector<int> index; ///< the row of each unknown (its particle's), -1 when held at p = 0
+  /// Rows with couplings (fluid off the free surface, walls that face fluid, held or not): the
+  /// pattern of A, fixed for a step.
+  std::vector<std::uint8_t> coupled;
   std::vector<std::uint8_t> anchored; ///< unknowns coupled to a p = 0 (free-surface) neighbour
+  std::vector<double> diagonal;       ///< each unknown's diagonal (0 for rows held at p = 0)
+  std::vector<int> diag_at;           ///< where each row's diagonal is stored in A
   /// Unit normals pointing into the fluid: of each wall particle that faces fluid, towards the
   /// fluid; of each fluid particle next to a boundary, that boundary's (boundary_normal).
   std::vector<Vec<D>> normal;
@@ -35,6 +40,7 @@ struct PressurePoisson<D>::Impl {
   int solves_since_setup = 0;
   RowMatrix setup_matrix; ///< the matrix the hierarchy was built from (a checkpoint rebuilds it)
   bool amg_has_A = false; ///< the AMG solver holds the current A (cleared by each assembly)
+  bool amg_pattern_kept = false; ///< A changed its values only since the AMG solver last took it
 
   void setup_amg(const RowMatrix& M) {
     setup_matrix = M;
@@ -93,6 +99,7 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
   solver.compute(A);
   p = solver.solveWithGuess(b, p);
   st.iterations += static_cast<int>(solver.iterations());
+  st.matrix_products += static_cast<double>(solver.iterations()) + 1.0; // and the first residual
 }
 
 } // namespace
@@ -213,8 +220,12 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   const bool iterative =
       settings_.solver == LinearSolver::CG || settings_.solver == LinearSolver::BiCGSTAB;
   const double rough = std::max(settings_.tolerance, kSetTolerance);
+  std::vector<std::uint8_t> changed;
   for (int pass = 0;; ++pass) {
-    assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    if (pass == 0)
+      assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    else
+      reassemble_rows(c, v_star, v_ext, faces_fluid, changed, dt, st);
     // Islands appear only with the step's new free surface: a later pass holds walls (Dirichlet
     // rows, which anchor what they touch) or releases walls beside anchored water.
     if (pass == 0 && !I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
@@ -222,7 +233,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     const bool first = update && iterative && pass == 0 && !I.closed;
     solve_system(P, st, first ? rough : settings_.tolerance);
     if (I.closed || !update || pass + 1 == max_solves) break; // closed: no water line
-    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0)) {
+    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0, changed)) {
       if (first) solve_system(P, st, settings_.tolerance);
       break;
     }
@@ -253,12 +264,13 @@ template <int D>
 bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
                                            const std::vector<Vec<D>>& v_star,
                                            const std::vector<std::uint8_t>& faces_fluid, double dt,
-                                           bool release) {
+                                           bool release, std::vector<std::uint8_t>& changed) {
   auto& P = c.particles;
   const auto& I = *impl_;
   const std::size_t n = P.size();
-  bool changed = false;
-#pragma omp parallel for schedule(static) reduction(|| : changed)
+  changed.assign(n, 0);
+  bool any = false;
+#pragma omp parallel for schedule(static) reduction(|| : any)
   for (std::size_t w = 0; w < n; ++w) {
     if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
     if (!P.surface[w]) {
@@ -273,7 +285,8 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       // clamp in solve); model 2's fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
       if (I.solution(w) < 0.0 && at_water_line(c, w)) {
         P.surface[w] = 1;
-        changed = true;
+        changed[w] = 1;
+        any = true;
       }
       continue;
     }
@@ -294,10 +307,11 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
     });
     if (den > 0.0 && num > 0.5 * c.kernel.h() * accel * den) {
       P.surface[w] = 0;
-      changed = true;
+      changed[w] = 1;
+      any = true;
     }
   }
-  return changed;
+  return any;
 }
 
 template <int D>
@@ -310,104 +324,170 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
   const std::size_t n = P.size();
   const auto t0 = std::chrono::steady_clock::now();
 
-  // Unknowns: fluid off the free surface, walls that face fluid and are not held at p = 0. Every
-  // other particle keeps a row of its own, p = 0 (the diagonal at the mean scale, so that it
-  // neither helps nor hurts the solvers), which fixes the system's size and numbering.
+  // Rows with couplings: fluid off the free surface and every wall that faces fluid, held at
+  // p = 0 or not, so that holding or releasing a wall changes values only (reassemble_rows).
+  // Every other particle keeps a row of its own, p = 0 (the diagonal at the mean scale, so that
+  // it neither helps nor hurts the solvers), which fixes the system's size and numbering.
+  I.coupled.assign(n, 0);
   I.index.assign(n, -1);
-  int unknowns = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]))
-      I.index[i] = static_cast<int>(i), ++unknowns;
-  st.unknowns = unknowns;
-  I.amg_has_A = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    I.coupled[i] = is_fluid(P.phase[i]) ? !P.surface[i] : faces_fluid[i];
+    if (I.coupled[i] && !P.surface[i]) I.index[i] = static_cast<int>(i);
+  }
 
   // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
-  // couples to fluid only; a fluid row to every unknown neighbour.
+  // couples to fluid only; a fluid row to every coupled neighbour.
   const int rows = static_cast<int>(n);
   std::vector<int> row_nnz(rows + 1, 0);
-  I.anchored.assign(rows, 0);
-  auto couples = [&](std::size_t i, std::uint32_t j) {
-    return I.index[j] >= 0 && (is_fluid(P.phase[i]) || is_fluid(P.phase[j]));
-  };
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < rows; ++r) {
     int k = 1;
-    if (I.index[r] >= 0) c.for_each_wet_pair(r, [&](const Pair<D>& q) { k += couples(r, q.j); });
+    if (I.coupled[r])
+      c.for_each_pair(r, [&](const Pair<D>& q) {
+        k += I.coupled[q.j] && (is_fluid(P.phase[r]) || is_fluid(P.phase[q.j]));
+      });
     row_nnz[r + 1] = k;
   }
   for (int r = 0; r < rows; ++r)
     row_nnz[r + 1] += row_nnz[r];
-
   I.A.resize(rows, rows);
   I.A.resizeNonZeros(row_nnz[rows]);
   std::copy(row_nnz.begin(), row_nnz.end(), I.A.outerIndexPtr());
-  int* col = I.A.innerIndexPtr();
-  double* val = I.A.valuePtr();
   I.b.resize(rows);
+  I.diagonal.resize(rows);
+  I.diag_at.resize(rows);
+  I.anchored.assign(rows, 0);
   if (I.p.size() != rows) I.p = Eigen::VectorXd::Zero(rows);
-
-  double diagonal_sum = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : diagonal_sum)
-  for (int r = 0; r < rows; ++r) {
-    const std::size_t i = r;
-    const int k0 = row_nnz[r];
-    if (I.index[i] < 0) {
-      col[k0] = r;
-      I.b[r] = 0.0;
-      I.p[r] = 0.0;
-      continue;
-    }
-    const bool fluid = is_fluid(P.phase[i]);
-    int k = k0;
-    int diag_pos = -1;
-    double diag = 0.0, rhs = 0.0, div = 0.0, number = c.volume(i) * c.kernel.W(0.0);
-    c.for_each_pair(i, [&](const Pair<D>& q) {
-      const std::uint32_t j = q.j;
-      // The density sees every wall, dry or not: a dry wall is still there, and leaving it out
-      // would turn the density-invariance term into suction along it.
-      if (fluid) number += c.volume(j) * q.W; // rho0_i times it: Eq. 27, several materials
-      if (c.dry_wall(j) || (!fluid && !is_fluid(P.phase[j]))) return;
-      const double cij = laplacian_coefficient(c, i, q);
-      diag += cij;
-      if (fluid) {
-        div += c.volume(j) * (v_ext[j] - v_ext[i]).dot(q.gradW());
-      } else {
-        rhs += cij * wall_target(c, v_star, I.normal, I.sees_one_body, i, q, dt);
-      }
-      if (I.index[j] < 0) { // Dirichlet neighbour, p_j = 0
-        I.anchored[r] = 1;
-        return;
-      }
-      if (diag_pos < 0 && I.index[j] > r) diag_pos = k++;
-      col[k] = I.index[j];
-      val[k] = -cij;
-      ++k;
-    });
-    if (diag_pos < 0) diag_pos = k++;
-    col[diag_pos] = r;
-    val[diag_pos] = diag;
-    diagonal_sum += diag;
-    if (fluid) {
-      // Eq. 18: div((1/rho) grad p) = s  <=>  sum_j c_ij (p_i - p_j) = -s.
-      const double rho = P.rho0[i] * number / c.full_support_sum;
-      rhs = -(div / dt + settings_.gamma * (P.rho0[i] - rho) / (P.rho0[i] * dt * dt));
-      P.rho[i] = rho;
-    }
-    I.b[r] = rhs;
-    if (!I.have_solution) I.p[r] = P.p[i];
-  }
-  const double scale = unknowns > 0 ? diagonal_sum / unknowns : 1.0;
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < rows; ++r)
-    if (I.index[r] < 0) val[row_nnz[r]] = scale;
+    fill_row(c, v_star, v_ext, dt, r);
+  finish_assembly(P, faces_fluid, st);
+  I.amg_pattern_kept = false;
+  st.assemble_seconds += seconds_since(t0);
+}
+
+template <int D>
+void PressurePoisson<D>::reassemble_rows(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                         const std::vector<Vec<D>>& v_ext,
+                                         const std::vector<std::uint8_t>& faces_fluid,
+                                         const std::vector<std::uint8_t>& changed, double dt,
+                                         PressureStats& st) {
+  auto& P = c.particles;
+  auto& I = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  // The changed walls' rows and those of the fluid beside them, which lose or gain the wall.
+  std::vector<std::uint8_t> dirty(P.size(), 0);
+  for (std::size_t w = 0; w < P.size(); ++w) {
+    if (!changed[w]) continue;
+    I.index[w] = P.surface[w] ? -1 : static_cast<int>(w);
+    dirty[w] = 1;
+    c.for_each_pair(w, [&](const Pair<D>& q) { dirty[q.j] |= I.coupled[q.j]; });
+  }
+  std::vector<int> rows;
+  for (std::size_t r = 0; r < P.size(); ++r)
+    if (dirty[r]) rows.push_back(static_cast<int>(r));
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    fill_row(c, v_star, v_ext, dt, rows[k]);
+  finish_assembly(P, faces_fluid, st);
+  I.amg_pattern_kept = true;
+  st.assemble_seconds += seconds_since(t0);
+}
+
+template <int D>
+void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                  const std::vector<Vec<D>>& v_ext, double dt, int r) {
+  auto& P = c.particles;
+  auto& I = *impl_;
+  const std::size_t i = r;
+  const int k0 = I.A.outerIndexPtr()[r];
+  int* col = I.A.innerIndexPtr();
+  double* val = I.A.valuePtr();
+  I.anchored[r] = 0;
+  const bool unknown = I.index[i] >= 0;
+  if (!unknown) {
+    I.b[r] = 0.0;
+    I.p[r] = 0.0;
+    I.diagonal[r] = 0.0;
+  }
+  if (!I.coupled[i]) {
+    col[k0] = r;
+    I.diag_at[r] = k0;
+    return;
+  }
+  const bool fluid = is_fluid(P.phase[i]);
+  int k = k0;
+  int diag_pos = -1;
+  double diag = 0.0, rhs = 0.0, div = 0.0, number = c.volume(i) * c.kernel.W(0.0);
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    const std::uint32_t j = q.j;
+    // The density sees every wall, dry or not: a dry wall is still there, and leaving it out
+    // would turn the density-invariance term into suction along it.
+    if (fluid) number += c.volume(j) * q.W; // rho0_i times it: Eq. 27, several materials
+    if (!fluid && !is_fluid(P.phase[j])) return;
+    // A held wall (or every neighbour of a held wall's row) keeps its place, at 0.
+    const bool coupling = unknown && !c.dry_wall(j);
+    if (I.coupled[j] && diag_pos < 0 && static_cast<int>(j) > r) diag_pos = k++;
+    if (!coupling) {
+      if (I.coupled[j]) col[k] = static_cast<int>(j), val[k++] = 0.0;
+      return;
+    }
+    const double cij = laplacian_coefficient(c, i, q);
+    diag += cij;
+    if (fluid) {
+      div += c.volume(j) * (v_ext[j] - v_ext[i]).dot(q.gradW());
+    } else {
+      rhs += cij * wall_target(c, v_star, I.normal, I.sees_one_body, i, q, dt);
+    }
+    if (!I.coupled[j]) { // Dirichlet neighbour (the free surface), p_j = 0
+      I.anchored[r] = 1;
+      return;
+    }
+    col[k] = static_cast<int>(j);
+    val[k++] = -cij;
+  });
+  if (diag_pos < 0) diag_pos = k++;
+  col[diag_pos] = r;
+  I.diag_at[r] = diag_pos;
+  if (!unknown) return; // a held wall: its diagonal is set with the identity rows'
+  val[diag_pos] = diag;
+  I.diagonal[r] = diag;
+  if (fluid) {
+    // Eq. 18: div((1/rho) grad p) = s  <=>  sum_j c_ij (p_i - p_j) = -s.
+    const double rho = P.rho0[i] * number / c.full_support_sum;
+    rhs = -(div / dt + settings_.gamma * (P.rho0[i] - rho) / (P.rho0[i] * dt * dt));
+    P.rho[i] = rho;
+  }
+  I.b[r] = rhs;
+  if (!I.have_solution) I.p[r] = P.p[i];
+}
+
+template <int D>
+void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
+                                         const std::vector<std::uint8_t>& faces_fluid,
+                                         PressureStats& st) {
+  auto& I = *impl_;
+  const int rows = static_cast<int>(I.b.size());
+  int unknowns = 0, fixed = 0;
+  double diagonal_sum = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : diagonal_sum, unknowns, fixed)
+  for (int r = 0; r < rows; ++r) {
+    unknowns += I.index[r] >= 0;
+    fixed += P.surface[r] && (is_fluid(P.phase[r]) || faces_fluid[r]);
+    diagonal_sum += I.diagonal[r];
+  }
+  st.unknowns = unknowns;
+  I.amg_has_A = false;
+  const double scale = unknowns > 0 ? diagonal_sum / unknowns : 1.0;
+  double* val = I.A.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r)
+    if (I.index[r] < 0) val[I.diag_at[r]] = scale;
   // A closed domain (no free surface, no dry wall) leaves p defined up to a constant: the matrix
   // has the constant vector (over the unknowns) as its null space, so the right-hand side is
   // projected onto the range (zero mean over the unknowns), which CG then keeps; the direct
   // solvers get the pressure at its mean fixed by a tiny diagonal shift. A constant in p changes
   // no pressure gradient.
-  std::size_t fixed = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    fixed += P.surface[i] && (is_fluid(P.phase[i]) || faces_fluid[i]);
   I.closed = fixed == 0 && unknowns > 0;
   I.b_scale = I.b.norm();
   if (I.closed) {
@@ -415,7 +495,6 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
     for (int r = 0; r < rows; ++r)
       if (I.index[r] >= 0) I.b[r] -= mean;
   }
-  st.assemble_seconds += seconds_since(t0);
 }
 
 template <int D>
@@ -436,7 +515,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
       anchored = anchored || I.anchored[r];
       if (fluid_row < 0 && is_fluid(P.phase[r])) fluid_row = r;
       for (RowMatrix::InnerIterator it(I.A, r); it; ++it)
-        if (component[it.col()] < 0) {
+        if (component[it.col()] < 0 && I.index[it.col()] >= 0) { // not through held walls
           component[it.col()] = seed;
           stack.push_back(static_cast<int>(it.col()));
         }
@@ -474,12 +553,19 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
             I.setup_amg(I.A);
             ++st.amg_setups;
           }
-          if (!I.amg_has_A) I.amg.use(I.A), I.amg_has_A = true;
+          if (!I.amg_has_A) {
+            if (I.amg_pattern_kept)
+              I.amg.refresh(I.A);
+            else
+              I.amg.use(I.A);
+            I.amg_has_A = true;
+          }
           int used = 0;
           for (int pass = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
             const auto r =
                 I.amg.solve(I.b, I.p, std::min(0.5, target / bn), settings_.max_iterations - used);
             used += r.iterations;
+            st.matrix_products += r.iterations * I.amg.products_per_iteration() + 1.0;
             true_residual = (I.b - I.A * I.p).norm();
             if (true_residual <= target) break;
           }
@@ -528,7 +614,11 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
       break;
     }
     }
-    const double r = true_residual >= 0.0 ? true_residual : (I.b - I.A * I.p).norm();
+    if (true_residual < 0.0) {
+      true_residual = (I.b - I.A * I.p).norm();
+      st.matrix_products += 1.0;
+    }
+    const double r = true_residual;
     st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
   }
   I.have_solution = true;

@@ -453,6 +453,7 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     s.ppe.iterations += st.iterations;
     s.ppe.solves += st.solves;
     s.ppe.amg_setups += st.amg_setups;
+    s.ppe.matrix_products += st.matrix_products;
     s.ppe.assemble_seconds += st.assemble_seconds;
     s.ppe.solve_seconds += st.solve_seconds;
     s.ppe.unknowns = st.unknowns;

@@ -14,6 +14,9 @@ struct PressureStats {
   int iterations = 0;
   int solves = 0;     ///< systems solved (more than one when the walls' active set changed)
   int amg_setups = 0; ///< AMG hierarchies built (the others reused an earlier one)
+  /// Products with the system matrix, or their cost in the AMG-CG (its V-cycles counted in fine
+  /// matrix products: AmgCg::products_per_iteration), the true-residual checks included.
+  double matrix_products = 0.0;
   double residual =
       0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
   double assemble_seconds = 0.0;
@@ -62,14 +65,29 @@ public:
   void restore(StateReader& r, const std::vector<std::uint32_t>& ids);
 
 private:
+  /// Assembles the system: its pattern (every row that can couple this step), then every row.
   void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
                 const std::vector<Vec<D>>& v_ext, const std::vector<std::uint8_t>& faces_fluid,
                 double dt, PressureStats& st);
+  /// Assembles again, in the same pattern, the rows of the walls `changed` (held or released)
+  /// and of the fluid beside them.
+  void reassemble_rows(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                       const std::vector<Vec<D>>& v_ext,
+                       const std::vector<std::uint8_t>& faces_fluid,
+                       const std::vector<std::uint8_t>& changed, double dt, PressureStats& st);
+  /// Row r of A, b and the warm start, in the pattern assemble() laid out.
+  void fill_row(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                const std::vector<Vec<D>>& v_ext, double dt, int r);
+  /// The rows held at p = 0 at the mean diagonal, the closed-domain test and projection.
+  void finish_assembly(const Particles<D>& P, const std::vector<std::uint8_t>& faces_fluid,
+                       PressureStats& st);
   /// One update of the walls held at p = 0 from the pressure just solved: holds the walls at the
   /// water line whose pressure is negative and, with `release`, releases held walls whose
-  /// extrapolated pressure is clearly positive. Returns whether the set changed.
+  /// extrapolated pressure is clearly positive. Marks the walls that changed in `changed`;
+  /// returns whether any did.
   bool update_held_walls(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
-                         const std::vector<std::uint8_t>& faces_fluid, double dt, bool release);
+                         const std::vector<std::uint8_t>& faces_fluid, double dt, bool release,
+                         std::vector<std::uint8_t>& changed);
   /// Water cut off from every free surface (trapped between a structure and the floor, say) makes
   /// an island of the system with only Neumann conditions: singular, and its right-hand side in
   /// general inconsistent, which breaks the solvers. One fluid particle of each such island is
