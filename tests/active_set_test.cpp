@@ -51,7 +51,7 @@ TEST(ActiveSet, HeldWallsCarryNoPressureAndTheDamBreakToeStaysOnTheFloor) {
 // with the wall's own normal in the condition, before boundary_normal). Traced now: at the toe
 // the floor's walls under a submerged particle are held one by one (a free-surface particle is
 // always within their reach in a flow three particles thick), its pressure gradient turns
-// one-sided and its 13-37 kPa push it up, to 3.7 m/s in ten steps (README, "Weak"). Traced
+// one-sided and its 13-37 kPa push it up, to 3.7 m/s in ten steps (docs/status.md, "Weak"). Traced
 // with the wall's own normal, without the fixed walls' clamp (PressurePoisson::solve), +5.8 J/m
 // at 0.252 s: one particle near the floor at
 // x = 0.48 m, in tension (its pressure clamped to 0 from t = 0.236 s), sinks from 2.9 to 1.2 mm

@@ -1,6 +1,6 @@
-// hypre's AMG-CG as the PPE uses it (libisph/src/hypre_amg.hpp): solutions against a direct
+// hypre's AMG-CG as the PPE uses it (libisph/src/linear/hypre_amg.hpp): solutions against a direct
 // solve, a hierarchy preconditioning a later matrix, and the cost count the benchmark reports.
-#include "hypre_amg.hpp"
+#include "linear/hypre_amg.hpp"
 #include <Eigen/SparseCholesky>
 #include <gtest/gtest.h>
 

@@ -1,6 +1,9 @@
-// Bingham plane Poiseuille flow (README of the validation data; Eq. 19-21 with phi = 0, so that the
-// yield stress is the cohesion): walls at y = 0 and y = 2h, driving G = rho g_x, plastic viscosity
-// mu_p, yield stress tau_y = Bn G h. The steady profile must be within 3 % of its maximum (the plug
+// Bingham plane Poiseuille flow (Eq. 19-21 with phi = 0, so that the yield stress is the
+// cohesion): walls at y = 0 and y = 2h, driving G = rho g_x, plastic viscosity mu_p, yield stress
+// tau_y = Bn G h. The closed form (tests/reference/bingham_plane_poiseuille_analytic_profiles.csv),
+// from tau = G |y - h| and tau = tau_y + mu_p |du/dy| where tau > tau_y, with e = |y - h| and
+// y0 = tau_y / G: u = G / (2 mu_p) ((h^2 - e^2) - 2 y0 (h - e)) for e >= y0, and the plug
+// u = G (h - y0)^2 / (2 mu_p) for e < y0. The steady profile must be within 3 % of its maximum (the plug
 // velocity) everywhere, and the plug 2 y0 = 2 tau_y / G wide within 2 dx. The plug edge is where
 // the sheared profile stops shearing: the vertex of the parabola u = a + b |y| + c y^2 fitted to
 // the particles of the sheared layers (u between 20 % and 90 % of the plug velocity), exact for
@@ -11,7 +14,7 @@
 // error of first order in dx (Bn = 0.5: 7 % at h = 20 dx, 2.8 % at 40 dx, 1.6 % at 60 dx). For the
 // same reason hardly a particle reaches the viscosity cap (a smoothed shear rate below
 // tau_y / mu_max); their extent is reported too.
-#include "isph/bingham.hpp"
+#include "isph/soil/bingham.hpp"
 #include "support.hpp"
 #include <Eigen/Dense>
 #include <fmt/format.h>

@@ -3,7 +3,7 @@
 // the run that was never stopped, bit for bit: the whole state of both is compared byte for byte
 // after the same number of steps. The watch must stop a run on each unphysical state with a
 // diagnosis that says where and what to try.
-#include "isph/state_archive.hpp"
+#include "isph/core/state_archive.hpp"
 #include "support.hpp"
 #include <filesystem>
 #include <fmt/format.h>

@@ -3,8 +3,8 @@
 // over 0.06 m, rho = 1000 kg/m^3, E = 2 MPa, nu = 0.3975, started with the first bending mode's
 // velocity. Thin plate theory (plane strain): period 0.254 s. Also Hooke's law on the Green strain,
 // the deformation gradient of a linear motion, and the forces of a uniform stretch.
-#include "isph/elastic.hpp"
-#include "isph/operators.hpp"
+#include "isph/core/operators.hpp"
+#include "isph/soil/elastic.hpp"
 #include "support.hpp"
 #include <cmath>
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 // Kernel tests: W integrates to 1 (2D and 3D, both kernels), grad W agrees with dW/dr, and the
 // quintic's 3D constant is 1/(120 pi h^3) (the seed paper's 3/(358 pi h^3) is a misprint).
-#include "isph/kernel.hpp"
+#include "isph/core/kernel.hpp"
 #include <gtest/gtest.h>
 #include <numbers>
 

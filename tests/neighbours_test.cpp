@@ -1,6 +1,6 @@
 // The cell-linked-list search finds exactly the pairs a brute-force search finds, with and without
 // periodic axes, in 2D and 3D, and the Morton reordering keeps every particle.
-#include "isph/neighbours.hpp"
+#include "isph/core/neighbours.hpp"
 #include <algorithm>
 #include <gtest/gtest.h>
 #include <random>

@@ -1,6 +1,6 @@
 // SPH operators on a regular lattice, at particles whose support lies inside the lattice:
 // the gradient of a linear field and the Laplacian of a quadratic field against their exact values.
-#include "isph/operators.hpp"
+#include "isph/core/operators.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <numbers>

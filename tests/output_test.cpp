@@ -1,8 +1,8 @@
 // Run output read back: what FrameWriter writes (particles.h5, particles.xmf) is what
 // read_frame() returns, field by field, and the profile of a frame read back is the store's.
-#include "isph/frame_reader.hpp"
-#include "isph/output.hpp"
-#include "isph/profiles.hpp"
+#include "isph/io/frame_reader.hpp"
+#include "isph/io/output.hpp"
+#include "isph/io/profiles.hpp"
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The profile measurements on particle sets whose free surface, bed and front are known.
-#include "isph/profiles.hpp"
+#include "isph/io/profiles.hpp"
 #include <cmath>
 #include <gtest/gtest.h>
 

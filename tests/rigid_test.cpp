@@ -203,7 +203,7 @@ TEST(RigidBody, HeavyBoxStandsStillOnTheFloor) {
 // comes to rest on the floor: no deeper than the floor's particle roughness (a particle nested
 // between two floor particles sits 0.134 dx low), at rest with under 10 % of its landing speed. It
 // does not rest as still as the box placed on the floor: a few water particles stay trapped under
-// it and rattle (README, "Structures": weak points).
+// it and rattle (docs/method.md, "Structures": weak points).
 TEST(RigidBody, HeavyBoxSinksAndComesToRestOnTheFloor) {
   auto sim = testing_support::make_simulation<2>(
       heavy_box_scene, {"bodies.0.box={lo: [0.25, 0.03], hi: [0.35, 0.13]}",
@@ -233,7 +233,7 @@ TEST(RigidBody, HeavyBoxSinksAndComesToRestOnTheFloor) {
 // and water stays what it was to round-off: the water's pressure load on the body (water_load) and
 // its viscous force (viscous_reaction) are the reactions of what the body does to the water. With
 // the paper's symmetric pressure gradient; the default kernel-corrected one is not pairwise
-// momentum-conserving (measured here: 13 % of the momentum drifts in 0.5 s; README, "Structures").
+// momentum-conserving (measured here: 13 % of the momentum drifts in 0.5 s; docs/method.md, "Structures").
 TEST(RigidBody, MomentumOfBoxAndWaterIsConserved) {
   const char* scene = R"(
 dimension: 2

@@ -1,7 +1,7 @@
 #pragma once
 /// \file support.hpp
 /// Helpers shared by the tests: build a simulation from scene text, run it, write measured curves.
-#include "isph/simulation.hpp"
+#include "isph/scheme/simulation.hpp"
 #include "scene.hpp"
 #include <filesystem>
 #include <fstream>

@@ -1,7 +1,7 @@
 // The suspension-layer viscosity (Eq. 22-23): the three-regime blend is continuous and reaches the
 // water's and the soil's viscosities at the layer's edges; the Chezy viscosity is the stress
 // rho_s C_f |v|^2 over the shear rate, capped where the shear rate vanishes.
-#include "isph/suspension.hpp"
+#include "isph/soil/suspension.hpp"
 #include <gtest/gtest.h>
 
 namespace {

@@ -5,7 +5,7 @@
 /// iterations; peak memory. Case seed-2m times the seeding of about 2M particles from a closed mesh
 /// of about 50k faces. Not a test: run by hand, figures go to docs/performance.md.
 #include "geom/mesh_seed.hpp"
-#include "isph/simulation.hpp"
+#include "isph/scheme/simulation.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
 #include <CLI/CLI.hpp>

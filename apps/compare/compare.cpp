@@ -1,5 +1,5 @@
 #include "compare.hpp"
-#include "isph/types.hpp"
+#include "isph/core/types.hpp"
 #include "line_plot.hpp"
 #include "metrics.hpp"
 #include "render_run.hpp"

@@ -5,10 +5,10 @@
 /// lost from each column since t = 0, isph::soil_loss), the structure's displacement and rotation,
 /// the largest water force and pressure on it, and the water that went over it. Measurements of the
 /// particle store and the simulation's bodies; no physics.
-#include "isph/output.hpp"
-#include "isph/profiles.hpp"
-#include "isph/simulation.hpp"
-#include "isph/state_archive.hpp"
+#include "isph/core/state_archive.hpp"
+#include "isph/io/output.hpp"
+#include "isph/io/profiles.hpp"
+#include "isph/scheme/simulation.hpp"
 #include "scene.hpp"
 #include <filesystem>
 #include <fstream>

@@ -7,7 +7,7 @@
 
 namespace app {
 
-/// Process exit codes (documented in README.md).
+/// Process exit codes (documented in docs/usage.md).
 enum ExitCode : int {
   Ok = 0,
   RuntimeFailure = 1,

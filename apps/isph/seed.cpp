@@ -1,7 +1,7 @@
 #include "seed.hpp"
 #include "geom/mass_properties.hpp"
 #include "geom/mesh_check.hpp"
-#include "isph/output.hpp"
+#include "isph/io/output.hpp"
 #include "run.hpp"
 #include "scene.hpp"
 #include <chrono>

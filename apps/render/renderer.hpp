@@ -2,8 +2,8 @@
 /// \file renderer.hpp
 /// Off-screen OSMesa renderer of particle frames: no X server, no DISPLAY.
 #include "font.hpp"
-#include "isph/frame_reader.hpp"
-#include "isph/profiles.hpp"
+#include "isph/io/frame_reader.hpp"
+#include "isph/io/profiles.hpp"
 #include "structures.hpp"
 #include <array>
 #include <filesystem>

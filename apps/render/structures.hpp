@@ -3,7 +3,7 @@
 /// The structures of a run drawn from their meshes: the meshes a run wrote at t = 0
 /// (DIR/structures/body_<k>.obj) and each body's pose in a frame, fitted to its particles.
 #include "geom/mesh.hpp"
-#include "isph/frame_reader.hpp"
+#include "isph/io/frame_reader.hpp"
 #include <Eigen/Core>
 #include <filesystem>
 #include <vector>

@@ -4,8 +4,8 @@
 /// overrides, and seeding of the particles on the global lattice (through libgeom).
 #include "geom/lattice.hpp"
 #include "geom/mesh.hpp"
-#include "isph/config.hpp"
-#include "isph/particles.hpp"
+#include "isph/core/config.hpp"
+#include "isph/core/particles.hpp"
 #include <filesystem>
 #include <optional>
 #include <stdexcept>

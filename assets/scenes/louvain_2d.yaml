@@ -1,11 +1,11 @@
 # Louvain erosional dam break (Fraccarollo & Capart 2002; seed paper Section 4.1, Fig. 3-4): a flume
 # 2 m long with a saturated bed of PVC pellets 0.06 m thick along its whole length, water 0.1 m
-# deep above the bed upstream of a gate at x = 1 m, removed at t = 0 (shared/validation/
-# louvain_setup.md has the sources of every number). The soil is a Bingham fluid with a
+# deep above the bed upstream of a gate at x = 1 m, removed at t = 0 (docs/method.md, "The Louvain
+# erosional dam break", has the sources of every number). The soil is a Bingham fluid with a
 # Mohr-Coulomb yield stress (phi = 38 deg, no cohesion); its post-yield viscosity, cap and Chezy
-# coefficient are not given by the paper: README.md ("Louvain") has the choices and their effect.
+# coefficient are not given by the paper: docs/method.md has the choices and their effect.
 dimension: 2
-dx: 0.005            # 20 particles over the water depth; 0.0025 is one --set away (README)
+dx: 0.005            # 20 particles over the water depth; 0.0025 is one --set away (docs/method.md)
 h_over_dx: 1.0
 kernel: quintic
 gravity: [0, -9.81]

@@ -1,7 +1,7 @@
 # Louvain erosional dam break in 3D (the seed paper's Section 4.1 runs it in 3D): the 2D scene's
 # flume (louvain_2d.yaml) as a slab 0.1 m wide between side walls (the experiment's width is not
 # given in the sources; louvain_setup.md). y is up, as in 2D, so that the profiles read alike; z is
-# across the flume. At dx = 0.01 it is a coarse run (10 particles over the water depth, README).
+# across the flume. At dx = 0.01 it is a coarse run (10 particles over the water depth, docs/method.md).
 dimension: 3
 dx: 0.01
 h_over_dx: 1.0

@@ -7,7 +7,7 @@ domain: {lo: [-0.12, -0.12], hi: [2.12, 1.5]}   # high: the splash over the wall
 materials:
   water: {density: 1000, viscosity: 1.0e-3}
   # viscosity_max: the Bingham cap, 100 times the Louvain case's, so that the unyielded soil under
-  # the wall creeps slowly (still ~9 mm/s under the free wall before the surge: README, "Structures").
+  # the wall creeps slowly (still ~9 mm/s under the free wall before the surge: docs/method.md, "Structures").
   soil: {model: bingham, density: 1540, viscosity: 0.1, viscosity_max: 1.0e5, cohesion: 0,
          friction_angle: 30}
   structure: {density: 2800}

@@ -1,0 +1,194 @@
+#pragma once
+/// \file config.hpp
+/// Every physical and numerical setting of a run, in SI units: the single source of truth that the
+/// scene file fills and the solver reads. Defaults are the ones documented in README.md ("Scenes").
+#include "isph/core/kernel.hpp"
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace isph {
+
+enum class LinearSolver { CG, BiCGSTAB, Cholmod, Umfpack };
+/// amg: one BoomerAMG V-cycle (hypre) per CG iteration.
+enum class Preconditioner { Jacobi, IncompleteCholesky, IncompleteLU, AMG };
+/// The corrector's pressure gradient: the paper's symmetric form (Eq. 29, momentum-conserving) or
+/// the kernel-corrected difference form (first-order consistent; the default, see docs/method.md).
+enum class PressureGradient { Corrected, Symmetric };
+
+struct PressureSettings {
+  LinearSolver solver = LinearSolver::CG;
+  Preconditioner preconditioner = Preconditioner::AMG;
+  double tolerance = 1e-5;   ///< relative residual |b - A p| / |b| of the iterative solvers
+  int max_iterations = 2000; ///< an iterative solve that reaches it without converging is a blow-up
+  double gamma = 0.02;       ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
+  double surface_threshold = 0.9; ///< beta: free surface where sum_j V_j W_ij < beta
+  PressureGradient gradient = PressureGradient::Corrected;
+  /// Free-surface flows: negative pressures (which pull particles together at a surge front,
+  /// the tensile instability) are set to 0 after the solve. Not applied in closed domains.
+  bool clamp_negative = true;
+  /// When the AMG hierarchy (preconditioner amg) is built anew; between setups a solve reuses it
+  /// on its own matrix (docs/performance.md). Scene keys pressure.amg_max_solves and
+  /// pressure.amg_iteration_rise.
+  struct AmgReuse {
+    int max_solves = 20;         ///< a hierarchy serves at most this many solves
+    double iteration_rise = 0.5; ///< set up again once a solve needs (1 + rise) x the first's + 1
+  } amg_reuse;
+};
+
+struct TurbulenceSettings {
+  bool enabled = true;
+  double cs = 0.2;            ///< Smagorinsky constant (Eq. 6)
+  double length_over_h = 3.0; ///< filter width Delta / h; 3 = the kernel support, as in the paper
+  bool wall_function = true;  ///< law-of-the-wall friction on no-slip walls (wall_viscosity())
+};
+
+/// Fickian particle shifting (Lind et al. 2012, J. Comput. Phys. 231:1499): each step moves fluid
+/// particles by dr = -D grad C, D = coefficient h |v| dt, down the gradient of the particle
+/// concentration C = sum_j V_j W_ij, so that the distribution stays near-isotropic (projection
+/// methods otherwise let particles line up along streamlines and open voids).
+struct ShiftingSettings {
+  bool enabled = true;
+  double coefficient = 2.0; ///< A in D = A h |v| dt (Lind et al.: 1-6)
+  double tensile = 0.2;     ///< R in the anti-clustering factor 1 + R (W_ij / W(dx))^4
+  double max_over_dx = 0.1; ///< |dr| <= max_over_dx dx per step
+};
+
+/// The coupling of elastic soil and water (Simulation::coupled_projection): the fixed point
+/// between the projection and the soil's response to its load, each step.
+struct CouplingSettings {
+  double tolerance = 0.01; ///< stop when the velocity mismatch <= tolerance |g| dt (9.81 if g = 0)
+  int max_iterations = 30; ///< beyond it, a mismatch over 10 tolerances is a blow-up
+  double relaxation = 0.1; ///< relaxation of the first iterate
+  int history = 8;         ///< iterates kept by the quasi-Newton update
+  double cfl = 1.0;        ///< dt <= cfl h / c_p (c_p the soil's P-wave speed)
+};
+
+/// Contact of the free rigid bodies with walls, fixed structures, the elastic soil and each other
+/// (contact.hpp): a spring and dashpot per pair of particles closer than dx, with Coulomb
+/// friction. The spring is set from the step, not from a modulus: the body's contact period is
+/// period_steps steps, so that the explicit contact is resolved whatever the body's mass.
+struct ContactSettings {
+  double friction = 0.5;      ///< Coulomb friction coefficient [-]
+  double period_steps = 10.0; ///< contact period of a body on its contacts, in time steps
+  double damping = 1.0; ///< damping ratio (1: critical, the body comes to rest without bounce)
+};
+
+struct TimeSettings {
+  double end = 1.0;              ///< simulated end time [s]
+  double output_interval = 0.05; ///< time between output frames [s]
+  double cfl = 0.4;              ///< dt <= cfl h / max|v|
+  double viscous = 0.125;        ///< dt <= viscous rho h^2 / mu (explicit viscosity)
+  double force = 0.05; ///< dt <= force sqrt(h / max|a|): per-step displacement by body force dt^2 a
+                       ///< <= force^2 h (0.25, the WCSPH value, lets still water in a tank drift)
+  double dt_max = 1e-2; ///< upper bound [s]
+  double dt_min = 1e-8; ///< a step below it is a blow-up [s]
+};
+
+struct NeighbourSettings {
+  int reorder_every = 20; ///< Morton reordering every this many list rebuilds (0: never)
+};
+
+/// One material (rest density, molecular viscosity).
+struct Material {
+  std::string name = "water";
+  double density = 1000.0;   ///< [kg/m^3]
+  double viscosity = 1.0e-3; ///< dynamic viscosity [Pa s]
+};
+
+/// How the soil deforms (Section 2.2): a Bingham fluid with a Mohr-Coulomb yield stress
+/// (Eq. 19-21), a Newtonian fluid of the post-yield viscosity (a reference for tests), or a Hooke
+/// elastic solid (Section 2.2.3, elastic.hpp).
+enum class SoilModel { Bingham, Newtonian, Elastic };
+
+/// Hooke's law of the elastic soil (Eq. 24-26) and Monaghan's artificial viscosity (Eq. 39-40).
+/// How the elastic soil's stress starts (ElasticSolid::prestress_geostatic).
+enum class InitialStress {
+  Geostatic,  ///< in equilibrium with its weight and the water at rest on it
+  SelfWeight, ///< with its own weight only: the water's load comes on at t = 0
+  None        ///< stress-free: the soil settles under its weight from t = 0
+};
+
+struct Elasticity {
+  double youngs_modulus = 1.0e6; ///< E [Pa]
+  double poisson_ratio = 0.3;    ///< nu (the paper writes lambda)
+  double alpha = 0.1;            ///< artificial viscosity, linear term
+  double beta = 0.0;             ///< artificial viscosity, quadratic term
+  InitialStress initial_stress = InitialStress::Geostatic;
+
+  double bulk_modulus() const { return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio)); }
+  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+};
+
+/// The soil's material. The paper gives the density ratio (1.54) only; the rest are the
+/// user's (defaults documented in docs/method.md, "Soil").
+struct Soil {
+  SoilModel model = SoilModel::Bingham;
+  double density = 1540.0;       ///< saturated bulk density [kg/m^3]
+  double viscosity = 0.1;        ///< post-yield (plastic) viscosity mu_so [Pa s] (Eq. 19)
+  double viscosity_max = 1000.0; ///< cap mu_smax of the Bingham viscosity [Pa s] (Eq. 21)
+  double cohesion = 0.0;         ///< c [Pa] (Eq. 20)
+  double friction_angle = 30.0;  ///< phi [degrees] (Eq. 20)
+  Elasticity elastic;            ///< the elastic model's moduli
+};
+
+/// Fictitious suspension layers between water and soil (Section 2.2.2, Eq. 22-23, after Ulrich et
+/// al.): particles whose support holds both (soil fraction 0 < c < 1) take a Chezy viscosity
+/// rho_s C_f |v|^2 / |S| + mu_T, blended into the water's and the soil's viscosities at the edges.
+struct SuspensionSettings {
+  bool enabled = true;
+  double friction = 0.01; ///< Chezy friction coefficient C_f [-] (the paper gives none)
+};
+
+/// The viscous part of the predictor (Eq. 12-13): explicit (dt limited by viscous h^2 rho / mu), or
+/// implicit (backward Euler, a sparse solve per component; no viscous dt limit, needed at the
+/// Bingham cap). auto: implicit where there is soil.
+enum class ViscousSolve { Auto, Explicit, Implicit };
+
+struct ViscositySettings {
+  ViscousSolve solve = ViscousSolve::Auto;
+  double tolerance = 1e-8; ///< relative residual of the implicit solve
+  int max_iterations = 500;
+};
+
+struct SimulationConfig {
+  int dim = 2;
+  double dx = 0.01;       ///< initial particle spacing [m]
+  double h_over_dx = 1.0; ///< smoothing length h = h_over_dx * dx
+  KernelType kernel = KernelType::Quintic;
+  std::array<double, 3> gravity{0.0, -9.81, 0.0}; ///< body acceleration [m/s^2]
+  std::array<double, 3> domain_lo{0, 0, 0};
+  std::array<double, 3> domain_hi{1, 1, 1};
+  std::array<bool, 3> periodic{false, false, false};
+  Material water;
+  Soil soil;
+  /// Structure density (the paper's 2800 kg/m^3); its other properties come with the rigid bodies.
+  Material structure{"structure", 2800.0, 0.0};
+  /// The scene bodies (indices as in Particles::body) of structures free to move (rigid.hpp);
+  /// the other structures are fixed boundaries.
+  std::vector<int> free_bodies;
+  PressureSettings pressure;
+  TurbulenceSettings turbulence;
+  ViscositySettings viscosity;
+  SuspensionSettings suspension;
+  ShiftingSettings shifting;
+  CouplingSettings coupling;
+  ContactSettings contact;
+  TimeSettings time;
+  NeighbourSettings neighbours;
+
+  double h() const { return h_over_dx * dx; }
+  /// The vertical: the axis of gravity's largest component (the last axis without gravity).
+  int vertical_axis() const {
+    int up = dim - 1;
+    for (int a = 0; a < dim; ++a)
+      if (std::abs(gravity[a]) > std::abs(gravity[up])) up = a;
+    return up;
+  }
+};
+
+/// Throws ConfigError naming the first impossible value.
+void validate(const SimulationConfig& cfg);
+
+} // namespace isph

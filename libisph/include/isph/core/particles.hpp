@@ -1,0 +1,79 @@
+#pragma once
+/// \file particles.hpp
+/// The particle store: one array per field (structure of arrays), shared by every physics model.
+#include "isph/core/types.hpp"
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace isph {
+
+/// Structure-of-arrays particle storage. Every per-particle field is a separate contiguous
+/// array indexed by the particle's current slot; `id` is the particle's permanent number, kept
+/// through the space-filling-curve reordering so that output can be matched across frames.
+template <int D>
+struct Particles {
+  std::vector<Vec<D>> x;             ///< position [m]
+  std::vector<Vec<D>> v;             ///< velocity [m/s]
+  std::vector<double> p;             ///< pressure [Pa]
+  std::vector<double> rho;           ///< SPH density sum_j m_j W_ij [kg/m^3]
+  std::vector<double> rho0;          ///< rest density of the particle's material [kg/m^3]
+  std::vector<double> m;             ///< mass [kg]
+  std::vector<double> mu;            ///< constitutive dynamic viscosity this step [Pa s]
+  std::vector<double> mu_t;          ///< eddy (Smagorinsky) viscosity this step [Pa s]
+  std::vector<Phase> phase;          ///< what the particle is
+  std::vector<std::uint8_t> surface; ///< 1 where the particle is on the free surface (p = 0)
+  std::vector<std::uint32_t> id;     ///< permanent particle number
+  std::vector<std::uint16_t> body;   ///< the scene body (region) the particle was seeded from
+  std::vector<Mat<D>> stress;        ///< Cauchy stress of elastic solids [Pa] (zero elsewhere)
+
+  std::size_t size() const { return x.size(); }
+
+  /// Appends one particle; derived fields (rho, p, mu, surface) start at rest values.
+  void add(const Vec<D>& pos, const Vec<D>& vel, double mass, double rest_density, Phase ph,
+           std::uint16_t from_body = 0) {
+    x.push_back(pos);
+    v.push_back(vel);
+    p.push_back(0.0);
+    rho.push_back(rest_density);
+    rho0.push_back(rest_density);
+    m.push_back(mass);
+    mu.push_back(0.0);
+    mu_t.push_back(0.0);
+    phase.push_back(ph);
+    surface.push_back(0);
+    id.push_back(static_cast<std::uint32_t>(id.size()));
+    body.push_back(from_body);
+    stress.push_back(Mat<D>::Zero());
+  }
+
+  /// Reorders every field so that new slot k holds old slot order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+
+  /// Calls f on every per-particle array, in one fixed order (the one list of the fields, for
+  /// permute() and checkpoints).
+  template <class F>
+  void for_each_field(F&& f) {
+    f(x), f(v), f(p), f(rho), f(rho0), f(m), f(mu), f(mu_t), f(phase), f(surface), f(id), f(body),
+        f(stress);
+  }
+  template <class F>
+  void for_each_field(F&& f) const {
+    const_cast<Particles*>(this)->for_each_field([&](const auto& field) { f(field); });
+  }
+};
+
+/// The store's slot of every permanent id (indexed by id), for the models that address
+/// particles by id across the store's reordering.
+template <int D>
+std::vector<std::uint32_t> slots_by_id(const Particles<D>& P) {
+  std::uint32_t top = 0;
+  for (const auto id : P.id)
+    top = std::max(top, id);
+  std::vector<std::uint32_t> slot(top + 1, 0);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    slot[P.id[i]] = static_cast<std::uint32_t>(i);
+  return slot;
+}
+
+} // namespace isph

@@ -1,0 +1,91 @@
+#pragma once
+/// \file output.hpp
+/// Run output: particles.h5 (one group per frame), particles.xmf (XDMF time series for
+/// ParaView) and diagnostics.csv (one row per step). Every file stays readable if the process is
+/// killed: HDF5 is flushed after each frame, the XDMF index is written aside and renamed into
+/// place.
+#include "isph/core/particles.hpp"
+#include "isph/scheme/step_stats.hpp"
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace isph {
+
+/// A stress tensor in the Voigt order of ParaView's Tensor6 (xx, yy, zz, xy, yz, xz), the layout of
+/// the `stress` dataset and of FrameData::stress; the missing components are 0 in 2D.
+template <int D>
+std::array<double, 6> voigt(const Mat<D>& s) {
+  constexpr int row[6] = {0, 1, 2, 0, 1, 0}, col[6] = {0, 1, 2, 1, 2, 2};
+  std::array<double, 6> out{};
+  for (int k = 0; k < 6; ++k)
+    if (row[k] < D && col[k] < D) out[k] = s(row[k], col[k]);
+  return out;
+}
+
+class FrameWriter {
+public:
+  /// Creates (truncating) DIR/particles.h5 and DIR/particles.xmf.
+  explicit FrameWriter(const std::filesystem::path& dir);
+  /// Resumes DIR/particles.h5 after its first `keep` frames (a run restarted from a checkpoint):
+  /// later frames are deleted, the next write() is frame `keep`. std::runtime_error when the file
+  /// cannot be opened or lacks one of those frames.
+  FrameWriter(const std::filesystem::path& dir, int keep);
+  ~FrameWriter();
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  /// Appends group /frame_NNNNN with datasets position, velocity (N x 3, z = 0 in 2D), pressure,
+  /// density, phase, id, body, stress (N x 6: xx, yy, zz, xy, yz, xz; the elastic soil's Cauchy
+  /// stress, zero elsewhere), concentration (when given: the soil fraction,
+  /// Simulation::soil_concentration()), and attribute `time`.
+  template <int D>
+  void write(const Particles<D>& p, double time, const std::vector<double>& concentration = {});
+
+  int frames() const { return static_cast<int>(frames_.size()); }
+  /// The time of the last frame written or kept (0 before any).
+  double last_time() const { return frames_.empty() ? 0.0 : frames_.back().time; }
+
+private:
+  void write_xdmf() const;
+  struct Frame {
+    double time;
+    std::size_t count;
+    bool concentration;
+  };
+  std::filesystem::path dir_;
+  long long file_ = -1; // hid_t
+  std::vector<Frame> frames_;
+};
+
+/// diagnostics.csv: time, dt, particles, PPE iterations, PPE residual, max |v|, kinetic energy,
+/// total mass, wall seconds, and the step's time split.
+class DiagnosticsLog {
+public:
+  explicit DiagnosticsLog(const std::filesystem::path& file);
+  /// Resumes `file` after its first `keep_bytes` bytes (what bytes() said at a checkpoint).
+  DiagnosticsLog(const std::filesystem::path& file, std::uint64_t keep_bytes);
+  ~DiagnosticsLog();
+  DiagnosticsLog(const DiagnosticsLog&) = delete;
+  DiagnosticsLog& operator=(const DiagnosticsLog&) = delete;
+  /// Rows are kept in memory and written whole by flush() (at each frame), so that a killed run
+  /// leaves no partial row.
+  void row(const StepStats& s);
+  void flush();
+  /// The file's length after flush().
+  std::uint64_t bytes() const { return bytes_; }
+
+private:
+  std::FILE* f_ = nullptr;
+  std::string pending_;
+  std::uint64_t bytes_ = 0;
+};
+
+/// Cuts `file` back to its first `bytes` bytes (a log resumed from a checkpoint loses the rows
+/// written after it); std::runtime_error when it is missing or shorter.
+void truncate_log(const std::filesystem::path& file, std::uint64_t bytes);
+
+} // namespace isph

@@ -1,0 +1,109 @@
+#pragma once
+/// \file pressure_poisson.hpp
+/// Assembly and solution of the pressure Poisson equation (Eq. 18) with its wall condition.
+#include "isph/core/config.hpp"
+#include "isph/core/sph.hpp"
+#include "isph/core/state_archive.hpp"
+#include <Eigen/SparseCore>
+#include <memory>
+
+namespace isph {
+
+struct PressureStats {
+  int unknowns = 0;
+  int iterations = 0;
+  int solves = 0;     ///< systems solved (more than one when the walls' active set changed)
+  int amg_setups = 0; ///< AMG hierarchies built (the others reused an earlier one)
+  /// Products with the system matrix, or their cost in the AMG-CG (its V-cycles counted in fine
+  /// matrix products: AmgCg::products_per_iteration), the true-residual checks included.
+  double matrix_products = 0.0;
+  double residual =
+      0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
+  double assemble_seconds = 0.0;
+  double solve_seconds = 0.0;
+  bool active_set_changed = false; ///< walls were held at p = 0 or released during the solve
+};
+
+/// What a solve may do to the walls held at p = 0 (PressurePoisson::solve).
+enum class ActiveSet {
+  Update, ///< release walls whose pressure turned positive, then hold those that turn negative
+  Keep,   ///< leave the set as it is (the coupling's last iterations end with one system)
+};
+
+/// Solves, at the predicted positions x*,
+///   div((1/rho) grad p)_i = div(v*)_i / dt + gamma (rho0 - rho*_i) / (rho0 dt^2)   (Eq. 18)
+/// for every fluid particle not on the free surface (free-surface particles: p = 0, Dirichlet).
+/// Wall particles are unknowns too; their row is the projection's Neumann condition: along the
+/// wall normal the pressure gradient must bring the predicted velocity back to the wall's,
+/// (grad p / rho) . n = (v*_f - v_w) . n / dt; along the wall it balances the predictor's
+/// acceleration. The normal n of the pair (w, f) is that of the boundary as fluid particle f
+/// sees it (from its boundary neighbours), not the wall's view of where the water is. Written as a
+/// pressure extrapolation from the fluid (the form of Adami et al. 2012, whose hydrostatic p_w =
+/// p_f + rho g . (x_w - x_f) it is at rest):
+///   sum_f c_wf (p_w - p_f) = sum_f c_wf (grad p)_wall . (x_w - x_f),
+/// weighted by the same coefficients c_ij as the fluid rows, which makes the whole matrix
+/// symmetric positive definite: CG and CHOLMOD apply. Walls above the water line are held at
+/// p = 0 (an active set, `surface` = 1 on such walls) rather than sucking the fluid. Pressures of
+/// particles outside the system are set to 0. The previous pressure is the initial guess of the
+/// iterative solvers.
+template <int D>
+class PressurePoisson {
+public:
+  explicit PressurePoisson(const PressureSettings& s);
+  ~PressurePoisson();
+
+  PressureStats solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt,
+                      ActiveSet mode = ActiveSet::Update);
+  /// The fluid particles (store-indexed, nonzero) whose negative pressure is kept when
+  /// pressure.clamp_negative clamps the others; null or empty: none. The caller keeps it alive
+  /// and current.
+  void keep_suction(const std::vector<std::uint8_t>* where) { suction_ = where; }
+  /// What carries over from one solve to the next (the last unclamped solution, the next warm
+  /// start; the matrix the AMG hierarchy was built from, so that a restored run rebuilds the very
+  /// same hierarchy), for a checkpoint. restore() takes the particle ids of the store order saved.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r, const std::vector<std::uint32_t>& ids);
+
+private:
+  /// Assembles the system: its pattern (every row that can couple this step), then every row.
+  void assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                const std::vector<Vec<D>>& v_ext, const std::vector<std::uint8_t>& faces_fluid,
+                double dt, PressureStats& st);
+  /// Assembles again, in the same pattern, the rows of the walls `changed` (held or released)
+  /// and of the fluid beside them.
+  void reassemble_rows(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                       const std::vector<Vec<D>>& v_ext,
+                       const std::vector<std::uint8_t>& faces_fluid,
+                       const std::vector<std::uint8_t>& changed, double dt, PressureStats& st);
+  /// Row r of A, b and the warm start, in the pattern assemble() laid out.
+  void fill_row(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                const std::vector<Vec<D>>& v_ext, double dt, int r);
+  /// The rows held at p = 0 at the mean diagonal, the closed-domain test and projection.
+  void finish_assembly(const Particles<D>& P, const std::vector<std::uint8_t>& faces_fluid,
+                       PressureStats& st);
+  /// One update of the walls held at p = 0 from the pressure just solved: holds the walls at the
+  /// water line whose pressure is negative and, with `release`, releases held walls whose
+  /// extrapolated pressure is clearly positive. Marks the walls that changed in `changed`;
+  /// returns whether any did.
+  bool update_held_walls(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                         const std::vector<std::uint8_t>& faces_fluid, double dt, bool release,
+                         std::vector<std::uint8_t>& changed);
+  /// Water cut off from every free surface (trapped between a structure and the floor, say) makes
+  /// an island of the system with only Neumann conditions: singular, and its right-hand side in
+  /// general inconsistent, which breaks the solvers. One fluid particle of each such island is
+  /// set to p = 0 (as a free surface), as the global closed-domain case fixes the mean. Returns
+  /// whether it pinned any (the system must then be assembled again).
+  bool pin_islands(Particles<D>& P);
+  /// Solves the assembled system to the relative residual `tolerance` (the iterative solvers;
+  /// from the last solution) and scatters the pressures (0 off the system) to the particles.
+  void solve_system(Particles<D>& P, PressureStats& st, double tolerance);
+  /// Marks the AMG hierarchy for a new setup when a solve (all its passes) needed clearly more
+  /// iterations than the first one on it, or it has served pressure.amg_reuse.max_solves solves.
+  void note_amg_iterations(int iterations);
+  struct Impl;
+  PressureSettings settings_;
+  const std::vector<std::uint8_t>* suction_ = nullptr;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace isph

@@ -1,0 +1,129 @@
+#pragma once
+/// \file simulation.hpp
+/// The ISPH time step (Section 2.1.1, Fig. 1) over the shared particle store.
+#include "isph/bodies/rigid.hpp"
+#include "isph/core/config.hpp"
+#include "isph/core/material_interface.hpp"
+#include "isph/core/sph.hpp"
+#include "isph/pressure/pressure_poisson.hpp"
+#include "isph/scheme/step_stats.hpp"
+#include "isph/soil/elastic.hpp"
+#include "isph/viscosity/implicit_viscosity.hpp"
+#include <memory>
+
+namespace isph {
+
+/// A run: owns the particles, the neighbour lists, the PPE solver and the elastic soil.
+template <int D>
+class Simulation {
+public:
+  Simulation(const SimulationConfig& cfg, Particles<D> particles);
+
+  /// Advances one step with dt no larger than dt_cap (used to land on output times).
+  /// Throws BlowUp with a diagnosis when the state becomes unphysical; std::invalid_argument
+  /// when dt_cap is not positive (a step backwards in time).
+  StepStats step(double dt_cap = 1e300);
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const Particles<D>& particles() const { return particles_; }
+  /// The water's pressure force on the particles seeded from scene body `body` (fixed or free),
+  /// summed from water_load() [N, or N/m in 2D]; with water_only, of the water alone (not the
+  /// flowing soil's, which carries a structure standing on it).
+  Vec<D> body_force(int body, bool water_only = false);
+  /// The soil volume fraction c of each particle (Eq. 22; store-indexed): Shepard's ratio of the
+  /// soil among its neighbours where water and soil meet (as of the last step), else 1 in the
+  /// soil (flowing or elastic) and 0 elsewhere.
+  std::vector<double> soil_concentration() const;
+  /// The structures free to move (empty when the scene has none).
+  const RigidBodies<D>& rigid_bodies() const { return rigid_; }
+  Particles<D>& particles() { return particles_; }
+  const Domain<D>& domain() const { return domain_; }
+  const Kernel& kernel() const { return kernel_; }
+  const SimulationConfig& config() const { return cfg_; }
+  /// The SPH context at the current positions (the neighbour lists rebuilt if the particles
+  /// moved since).
+  SphContext<D> context() {
+    update_neighbours();
+    return {particles_, neighbours_,  kernel_,
+            domain_,    lattice_sum_, interface_.present ? &interface_ : nullptr};
+  }
+  /// Everything that changes as the run goes (the particles in their current order, time, step
+  /// and rebuild counters, where the neighbour lists were built, the elastic soil, the free
+  /// bodies), for a checkpoint. restore() into a Simulation built from the same scene puts it
+  /// where save() was: the steps that follow are bit for bit those of the run saved (with the
+  /// same thread count). StateError when the state does not fit this scene.
+  void save(StateWriter& w) const;
+  void restore(StateReader& r);
+  /// Brings the neighbour lists up to date with the current positions.
+  void update_neighbours();
+
+private:
+  /// Renumbers the particles along the Morton curve every `neighbours.reorder_every` rebuilds
+  /// (at the start of a step only, so that no caller's indices change between steps).
+  void reorder_if_due();
+  /// Builds the neighbour lists at positions x (the particles' own, or a checkpoint's).
+  void build_neighbours(const std::vector<Vec<D>>& x);
+  double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
+  void check_health(const StepStats& s) const;
+  /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
+  Vec<D> pressure_step(const SphContext<D>& c, std::size_t i, double dt) const;
+  /// Flags the fluid particles on the free surface (kernel sum below pressure.surface_threshold);
+  /// walls keep their dry flag.
+  void flag_free_surface(const SphContext<D>& c);
+  /// The water's load per unit mass on each elastic-soil particle (store-indexed) with the water
+  /// at rest: what the geostatic stress must carry besides the soil's weight.
+  std::vector<Vec<D>> rest_load();
+  /// The water's pressure force on boundary particle i (elastic soil, structure), in the
+  /// symmetric (pairwise equal and opposite) form -sum_w V_i V_w (p_i + p_w) grad_i W_iw: its sum
+  /// over a flat bed is the water's weight (the corrector's difference form would give only the
+  /// local part of the gradient: its pairs do not cancel) [N, or N/m in 2D].
+  /// water_only: from the water's particles alone (not the flowing soil's).
+  Vec<D> water_load(const SphContext<D>& c, std::size_t i, bool water_only = false) const;
+  /// The projection of the water with what moves with it (elastic soil, free structures): they
+  /// are moving walls of the PPE, loaded by water_load() held over the step, and the wall
+  /// velocity the PPE sees is iterated (IQN-ILS) until it agrees, within coupling.tolerance
+  /// |g| dt, with what they do under that load. A single exchange per step is unstable: the
+  /// water's added mass exceeds the soil's mass that a load reaches within a step
+  /// (rho_s c_p dt per unit area).
+  void coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
+                          const std::vector<Vec<D>>& held, double dt, StepStats& s);
+  /// The forces on the free structures held over the step besides the water's pressure (and, in
+  /// reaction, on the elastic soil they touch): the fluid's viscous force (viscous_reaction())
+  /// and contact (contact.hpp), at x_n and v_n [N, or N/m in 2D], store-indexed; hands the
+  /// viscous drag coefficients to the bodies (RigidBodies::set_drag).
+  std::vector<Vec<D>> held_forces(const SphContext<D>& c, const std::vector<Vec<D>>& v_no_slip,
+                                  bool log_law);
+  /// The step the contact springs are set for (contact.hpp), and the largest step taken while
+  /// bodies are free: the step gravity allows fluid at rest, time.force sqrt(h / |g|) (dt_max
+  /// without gravity). A spring set from each step's own dt would shift a resting body's overlap
+  /// (proportional to dt^2) whenever the step changes.
+  double contact_dt() const;
+  /// The coupling's velocity tolerance for a step dt: coupling.tolerance |g| dt (standard gravity
+  /// without gravity) [m/s].
+  double coupling_tolerance(double dt) const;
+
+  SimulationConfig cfg_;
+  Domain<D> domain_;
+  Kernel kernel_;
+  Particles<D> particles_;
+  NeighbourList<D> neighbours_;
+  PressurePoisson<D> ppe_;
+  std::vector<std::uint8_t> boundary_; ///< per particle: 0 fluid, 1 fixed boundary, 2 free body
+  Vec<D> gravity_;
+  double time_ = 0.0;
+  long steps_ = 0;
+  long rebuilds_ = 0;
+  long rebuilds_since_reorder_ = 1L << 30;
+  double lattice_sum_ = 1.0;
+  bool has_soil_ = false;
+  bool coupled_ = false;            ///< elastic soil and water: coupled_projection()
+  bool implicit_viscosity_ = false; ///< the viscous predictor is solved (ViscousSolve)
+  HalfSpaceFraction half_space_;
+  MaterialInterface<D> interface_;
+  ElasticSolid<D> solid_;             ///< the elastic soil, empty without one
+  RigidBodies<D> rigid_;              ///< the structures free to move, empty without one
+  std::vector<std::uint8_t> suction_; ///< fluid beside a free body: p < 0 kept (flag_free_surface)
+};
+
+} // namespace isph

@@ -1,0 +1,234 @@
+#include "isph/io/output.hpp"
+#include <algorithm>
+#include <fmt/format.h>
+#include <fmt/os.h>
+#include <fstream>
+#include <hdf5.h>
+#include <stdexcept>
+
+namespace isph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void check(herr_t status, const char* what) {
+  if (status < 0) throw std::runtime_error(fmt::format("HDF5 error while writing {}", what));
+}
+
+void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
+                   hsize_t cols) {
+  const hsize_t dims[2] = {rows, cols};
+  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error(fmt::format("HDF5: cannot create dataset {}", name));
+  check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+std::string frame_name(std::size_t k) {
+  return fmt::format("frame_{:05d}", k);
+}
+
+} // namespace
+
+FrameWriter::FrameWriter(const fs::path& dir) : dir_(dir) {
+  fs::create_directories(dir_);
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  file_ = H5Fcreate((dir_ / "particles.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0)
+    throw std::runtime_error(fmt::format("cannot create {}", (dir_ / "particles.h5").string()));
+  write_xdmf();
+}
+
+FrameWriter::FrameWriter(const fs::path& dir, int keep) : dir_(dir) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const fs::path path = dir_ / "particles.h5";
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0)
+    throw std::runtime_error(fmt::format("cannot open {} to resume it", path.string()));
+  for (int k = 0; k < keep; ++k) {
+    const auto name = frame_name(k);
+    const hid_t g = H5Gopen2(file_, name.c_str(), H5P_DEFAULT);
+    hsize_t dims[2] = {0, 0};
+    double time = 0.0;
+    bool ok = false, has_c = false;
+    if (g >= 0) {
+      const hid_t set = H5Dopen2(g, "position", H5P_DEFAULT);
+      const hid_t space = set < 0 ? -1 : H5Dget_space(set);
+      const hid_t attr = H5Aopen(g, "time", H5P_DEFAULT);
+      ok = space >= 0 && H5Sget_simple_extent_dims(space, dims, nullptr) == 2 && attr >= 0 &&
+           H5Aread(attr, H5T_NATIVE_DOUBLE, &time) >= 0;
+      has_c = H5Lexists(g, "concentration", H5P_DEFAULT) > 0;
+      if (attr >= 0) H5Aclose(attr);
+      if (space >= 0) H5Sclose(space);
+      if (set >= 0) H5Dclose(set);
+      H5Gclose(g);
+    }
+    if (!ok)
+      throw std::runtime_error(
+          fmt::format("{} lacks frame {} (or it is unreadable), which the checkpoint follows",
+                      path.string(), k));
+    frames_.push_back({time, static_cast<std::size_t>(dims[0]), has_c});
+  }
+  for (std::size_t k = keep; H5Lexists(file_, frame_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
+    check(H5Ldelete(file_, frame_name(k).c_str(), H5P_DEFAULT), "a frame after the checkpoint");
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+  write_xdmf();
+}
+
+FrameWriter::~FrameWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+template <int D>
+void FrameWriter::write(const Particles<D>& p, double time,
+                        const std::vector<double>& concentration) {
+  const std::size_t n = p.size();
+  const hid_t g =
+      H5Gcreate2(file_, frame_name(frames_.size()).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) throw std::runtime_error("HDF5: cannot create frame group");
+  std::vector<double> xyz(3 * n, 0.0), uvw(3 * n, 0.0);
+  std::vector<double> stress(6 * n, 0.0);
+  std::vector<int> phase(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a) {
+      xyz[3 * i + a] = p.x[i][a];
+      uvw[3 * i + a] = p.v[i][a];
+    }
+    if (i < p.stress.size()) {
+      const auto s = voigt<D>(p.stress[i]);
+      std::copy(s.begin(), s.end(), stress.begin() + 6 * i);
+    }
+    phase[i] = static_cast<int>(p.phase[i]);
+  }
+  write_dataset(g, "position", H5T_NATIVE_DOUBLE, xyz.data(), n, 3);
+  write_dataset(g, "velocity", H5T_NATIVE_DOUBLE, uvw.data(), n, 3);
+  write_dataset(g, "pressure", H5T_NATIVE_DOUBLE, p.p.data(), n, 1);
+  write_dataset(g, "density", H5T_NATIVE_DOUBLE, p.rho.data(), n, 1);
+  write_dataset(g, "phase", H5T_NATIVE_INT, phase.data(), n, 1);
+  write_dataset(g, "id", H5T_NATIVE_UINT32, p.id.data(), n, 1);
+  write_dataset(g, "body", H5T_NATIVE_UINT16, p.body.data(), n, 1);
+  write_dataset(g, "stress", H5T_NATIVE_DOUBLE, stress.data(), n, 6);
+  const bool has_c = concentration.size() == n;
+  if (has_c) write_dataset(g, "concentration", H5T_NATIVE_DOUBLE, concentration.data(), n, 1);
+  const hid_t scalar = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(g, "time", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
+  H5Aclose(attr);
+  H5Sclose(scalar);
+  H5Gclose(g);
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+  frames_.push_back({time, n, has_c});
+  write_xdmf();
+}
+
+void FrameWriter::write_xdmf() const {
+  std::string x =
+      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (std::size_t k = 0; k < frames_.size(); ++k) {
+    const auto name = frame_name(k);
+    const auto n = frames_[k].count;
+    auto item = [&](const char* set, const char* type, int precision, int cols) {
+      const auto dims = cols == 1 ? fmt::format("{}", n) : fmt::format("{} {}", n, cols);
+      return fmt::format("<DataItem Dimensions=\"{}\" NumberType=\"{}\" Precision=\"{}\" "
+                         "Format=\"HDF\">particles.h5:/{}/{}</DataItem>",
+                         dims, type, precision, name, set);
+    };
+    x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n",
+                     name, frames_[k].time);
+    x += fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" "
+                     "NodesPerElement=\"1\"/>\n",
+                     n);
+    x += fmt::format("    <Geometry GeometryType=\"XYZ\">{}</Geometry>\n",
+                     item("position", "Float", 8, 3));
+    x += fmt::format("    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">{}"
+                     "</Attribute>\n",
+                     item("velocity", "Float", 8, 3));
+    for (auto [set, type, prec] : {std::tuple{"pressure", "Float", 8},
+                                   {"density", "Float", 8},
+                                   {"phase", "Int", 4},
+                                   {"id", "UInt", 4},
+                                   {"body", "UInt", 2}})
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">{}"
+                       "</Attribute>\n",
+                       set, item(set, type, prec, 1));
+    if (frames_[k].concentration)
+      x += fmt::format("    <Attribute Name=\"concentration\" AttributeType=\"Scalar\" "
+                       "Center=\"Node\">{}</Attribute>\n",
+                       item("concentration", "Float", 8, 1));
+    x += fmt::format("    <Attribute Name=\"stress\" AttributeType=\"Tensor6\" Center=\"Node\">{}"
+                     "</Attribute>\n",
+                     item("stress", "Float", 8, 6));
+    x += "   </Grid>\n";
+  }
+  x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const auto tmp = dir_ / "particles.xmf.tmp";
+  {
+    std::ofstream out(tmp, std::ios::trunc);
+    out << x;
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+  }
+  fs::rename(tmp, dir_ / "particles.xmf");
+}
+
+template void FrameWriter::write<2>(const Particles<2>&, double, const std::vector<double>&);
+template void FrameWriter::write<3>(const Particles<3>&, double, const std::vector<double>&);
+
+DiagnosticsLog::DiagnosticsLog(const fs::path& file, std::uint64_t keep_bytes)
+    : bytes_(keep_bytes) {
+  truncate_log(file, keep_bytes);
+  f_ = std::fopen(file.c_str(), "ab");
+  if (!f_) throw std::runtime_error(fmt::format("cannot append to {}", file.string()));
+}
+
+void truncate_log(const fs::path& file, std::uint64_t bytes) {
+  std::error_code e;
+  const auto size = fs::file_size(file, e);
+  if (e || size < bytes)
+    throw std::runtime_error(
+        fmt::format("{} is {} than the checkpoint says it was ({} bytes)", file.string(),
+                    e ? "missing or unreadable, not longer" : "shorter", bytes));
+  fs::resize_file(file, bytes);
+}
+
+DiagnosticsLog::DiagnosticsLog(const fs::path& file) {
+  f_ = std::fopen(file.c_str(), "w");
+  if (!f_) throw std::runtime_error(fmt::format("cannot create {}", file.string()));
+  pending_ = ("step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
+              "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
+              "ppe_solve_seconds,other_seconds,viscous_iterations,viscous_seconds,soil_mass,"
+              "soil_particles,solid_substeps,coupling_iterations,coupling_residual\n");
+  flush();
+}
+
+DiagnosticsLog::~DiagnosticsLog() {
+  if (!f_) return;
+  std::fwrite(pending_.data(), 1, pending_.size(), f_);
+  std::fclose(f_);
+}
+
+void DiagnosticsLog::row(const StepStats& s) {
+  fmt::format_to(
+      std::back_inserter(pending_),
+      "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.12g},{:.4g},{:.4g},{:.4g},{:.4g},{:"
+      ".4g},{},"
+      "{:.4g},{:.12g},{},{},{},{:.3e}\n",
+      s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
+      s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
+      s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds, s.viscous.iterations,
+      s.viscous.seconds, s.soil_mass, s.soil_particles, s.solid_substeps, s.coupling_iterations,
+      s.coupling_residual);
+}
+
+void DiagnosticsLog::flush() {
+  if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), f_) != pending_.size())
+    throw std::runtime_error("cannot write diagnostics.csv (disk full?)");
+  std::fflush(f_);
+  bytes_ += pending_.size();
+  pending_.clear();
+}
+
+} // namespace isph

@@ -1,0 +1,232 @@
+#include "linear/hypre_amg.hpp"
+#include <HYPRE.h>
+#include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
+#include <algorithm>
+#include <mpi.h>
+#include <stdexcept>
+
+namespace isph {
+
+namespace {
+
+/// MPI for hypre: initialised once (one process, no launcher needed), finalised at exit.
+struct MpiSession {
+  bool owned = false;
+  MpiSession() {
+    int ready = 0;
+    MPI_Initialized(&ready);
+    if (!ready) {
+      int provided = 0;
+      if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+        throw std::runtime_error("MPI could not be initialised for the hypre AMG solver");
+      owned = true;
+    }
+    HYPRE_Init();
+  }
+  ~MpiSession() {
+    HYPRE_Finalize();
+    int done = 0;
+    MPI_Finalized(&done);
+    if (owned && !done) MPI_Finalize();
+  }
+};
+
+/// hypre's serial CSR form of A: one rank owns every row, the diagonal stored first in each row
+/// (hypre's smoothers read it there).
+void copy_rows(const CsrMatrix& A, hypre_ParCSRMatrix* M) {
+  const int n = static_cast<int>(A.rows());
+  hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  int* row = hypre_CSRMatrixI(d);
+  int* col = hypre_CSRMatrixJ(d);
+  double* val = hypre_CSRMatrixData(d);
+  std::copy(outer, outer + n + 1, row);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < n; ++r) {
+    int k = outer[r] + 1;
+    for (int e = outer[r]; e < outer[r + 1]; ++e) {
+      const int at = inner[e] == r ? outer[r] : k++;
+      col[at] = inner[e];
+      val[at] = value[e];
+    }
+  }
+}
+
+hypre_ParCSRMatrix* to_parcsr(const CsrMatrix& A) {
+  const int n = static_cast<int>(A.rows());
+  HYPRE_BigInt starts[2] = {0, n};
+  hypre_ParCSRMatrix* M = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0,
+                                                   static_cast<int>(A.nonZeros()), 0);
+  hypre_ParCSRMatrixInitialize(M);
+  copy_rows(A, M);
+  hypre_ParCSRMatrixSetNumNonzeros(M);
+  hypre_ParCSRMatrixSetDNumNonzeros(M);
+  return M;
+}
+
+hypre_ParVector* make_vector(int n) {
+  HYPRE_BigInt starts[2] = {0, n};
+  hypre_ParVector* v = hypre_ParVectorCreate(MPI_COMM_SELF, n, starts);
+  hypre_ParVectorInitialize(v);
+  return v;
+}
+
+double* data(hypre_ParVector* v) {
+  return hypre_VectorData(hypre_ParVectorLocalVector(v));
+}
+
+double entries(hypre_ParCSRMatrix* M) {
+  return static_cast<double>(hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(M)) +
+                             hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixOffd(M)));
+}
+
+/// One CG iteration of the hierarchy `amg` (set up) in fine-matrix products: 1 for CG's product,
+/// and on each level l but the coarsest 3 nnz(A_l) (a sweep down, the residual, a sweep up) and
+/// 2 nnz(P_l) (restriction and interpolation), over nnz(A_0).
+double cycle_products(HYPRE_Solver amg) {
+  auto* data = reinterpret_cast<hypre_ParAMGData*>(amg);
+  const int levels = hypre_ParAMGDataNumLevels(data);
+  hypre_ParCSRMatrix** A = hypre_ParAMGDataAArray(data);
+  hypre_ParCSRMatrix** P = hypre_ParAMGDataPArray(data);
+  double visited = 0.0;
+  for (int l = 0; l + 1 < levels; ++l)
+    visited += 3.0 * entries(A[l]) + 2.0 * entries(P[l]);
+  return 1.0 + visited / entries(A[0]);
+}
+
+} // namespace
+
+void start_hypre() {
+  static MpiSession session;
+}
+
+struct AmgCg::Impl {
+  int n = 0;
+  hypre_ParCSRMatrix* A = nullptr; ///< the matrix of the last setup or solve
+  hypre_ParVector* b = nullptr;
+  hypre_ParVector* x = nullptr;
+  HYPRE_Solver pcg = nullptr;
+  HYPRE_Solver amg = nullptr;
+  double products = 0.0; ///< products_per_iteration() of the current hierarchy
+
+  void release() {
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+    if (A) hypre_ParCSRMatrixDestroy(A);
+    if (b) hypre_ParVectorDestroy(b);
+    if (x) hypre_ParVectorDestroy(x);
+    amg = pcg = nullptr;
+    products = 0.0;
+    A = nullptr;
+    b = x = nullptr;
+    n = 0;
+    HYPRE_ClearAllErrors();
+  }
+  void replace_matrix(const CsrMatrix& M) {
+    if (A) hypre_ParCSRMatrixDestroy(A);
+    A = to_parcsr(M);
+  }
+};
+
+AmgCg::AmgCg() : impl_(std::make_unique<Impl>()) {}
+
+AmgCg::~AmgCg() {
+  impl_->release();
+}
+
+int AmgCg::size() const {
+  return impl_->n;
+}
+
+void AmgCg::setup(const CsrMatrix& A) {
+  start_hypre();
+  auto& I = *impl_;
+  I.release();
+  I.n = static_cast<int>(A.rows());
+  I.replace_matrix(A);
+  I.b = make_vector(I.n);
+  I.x = make_vector(I.n);
+  HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &I.pcg);
+  HYPRE_PCGSetTwoNorm(I.pcg, 1);
+  HYPRE_BoomerAMGCreate(&I.amg);
+  HYPRE_BoomerAMGSetMaxIter(I.amg, 1); // one V-cycle per CG iteration
+  HYPRE_BoomerAMGSetTol(I.amg, 0.0);
+  HYPRE_BoomerAMGSetCoarsenType(I.amg, 10); // HMIS: cheap coarse levels for 2D/3D stencils
+  HYPRE_BoomerAMGSetInterpType(I.amg, 6);   // extended+i interpolation, the HMIS companion
+  HYPRE_BoomerAMGSetPMaxElmts(I.amg, 4);    // keeps the coarse operators sparse
+  HYPRE_BoomerAMGSetAggNumLevels(I.amg, 1); // aggressive coarsening on the first level
+  HYPRE_BoomerAMGSetStrongThreshold(I.amg, 0.25);
+  // Forward Gauss-Seidel on the way down, backward on the way up: a symmetric V-cycle (as CG
+  // needs) at half the sweeps of symmetric Gauss-Seidel at both (measured: 2d-20k's PPE solve
+  // 30.7 instead of 37.0 ms a step, 14.4 iterations instead of 12.1); the coarsest level solved
+  // directly.
+  HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 3, 1);
+  HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 4, 2);
+  HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 9, 3);
+  HYPRE_PCGSetPrecond(I.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), I.amg);
+  std::fill(data(I.b), data(I.b) + I.n, 0.0);
+  std::fill(data(I.x), data(I.x) + I.n, 0.0);
+  HYPRE_ParCSRPCGSetup(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
+                       reinterpret_cast<HYPRE_ParVector>(I.b),
+                       reinterpret_cast<HYPRE_ParVector>(I.x));
+  I.products = cycle_products(I.amg);
+}
+
+double AmgCg::products_per_iteration() const {
+  return impl_->products;
+}
+
+void AmgCg::use(const CsrMatrix& A) {
+  auto& I = *impl_;
+  if (I.n == 0 || A.rows() != I.n)
+    throw std::logic_error("AmgCg::use: matrix size differs from the setup's");
+  I.replace_matrix(A);
+}
+
+void AmgCg::refresh(const CsrMatrix& A) {
+  auto& I = *impl_;
+  if (I.n == 0 || A.rows() != I.n ||
+      A.nonZeros() != hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(I.A)))
+    throw std::logic_error("AmgCg::refresh: matrix pattern differs from the one held");
+  copy_rows(A, I.A);
+}
+
+AmgResult AmgCg::solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it) {
+  auto& I = *impl_;
+  if (I.n == 0 || b.size() != I.n || p.size() != I.n)
+    throw std::logic_error("AmgCg::solve: vector size differs from the matrix's");
+  std::copy(b.data(), b.data() + I.n, data(I.b));
+  std::copy(p.data(), p.data() + I.n, data(I.x));
+  HYPRE_PCGSetTol(I.pcg, rel_tol);
+  HYPRE_PCGSetMaxIter(I.pcg, max_it);
+  HYPRE_ParCSRPCGSolve(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
+                       reinterpret_cast<HYPRE_ParVector>(I.b),
+                       reinterpret_cast<HYPRE_ParVector>(I.x));
+  AmgResult out;
+  HYPRE_PCGGetNumIterations(I.pcg, &out.iterations);
+  double rel = 0.0;
+  HYPRE_PCGGetFinalRelativeResidualNorm(I.pcg, &rel);
+  out.converged = rel <= rel_tol;
+  std::copy(data(I.x), data(I.x) + I.n, p.data());
+  HYPRE_ClearAllErrors();
+  return out;
+}
+
+std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A,
+                                    const std::vector<const Eigen::VectorXd*>& b,
+                                    const std::vector<Eigen::VectorXd*>& p, double rel_tol,
+                                    int max_it) {
+  AmgCg solver;
+  solver.setup(A);
+  std::vector<AmgResult> out(b.size());
+  for (std::size_t k = 0; k < b.size(); ++k)
+    out[k] = solver.solve(*b[k], *p[k], rel_tol, max_it);
+  return out;
+}
+
+} // namespace isph

@@ -1,0 +1,701 @@
+#include "isph/pressure/pressure_poisson.hpp"
+#include "isph/core/operators.hpp"
+#include "linear/hypre_amg.hpp"
+#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/UmfPackSupport>
+#include <chrono>
+#include <omp.h>
+
+namespace isph {
+
+using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+using ColMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+template <int D>
+struct PressurePoisson<D>::Impl {
+  RowMatrix A;
+  Eigen::VectorXd b, p;
+  std::vector<int> index; ///< the row of each unknown (its particle's), -1 when held at p = 0
+  /// Rows with couplings (fluid off the free surface, walls that face fluid, held or not): the
+  /// pattern of A, fixed for a step.
+  std::vector<std::uint8_t> coupled;
+  std::vector<std::uint8_t> anchored; ///< unknowns coupled to a p = 0 (free-surface) neighbour
+  std::vector<double> diagonal;       ///< each unknown's diagonal (0 for rows held at p = 0)
+  std::vector<int> diag_at;           ///< where each row's diagonal is stored in A
+  /// Unit normals pointing into the fluid: of each wall particle that faces fluid, towards the
+  /// fluid; of each fluid particle next to a boundary, that boundary's (boundary_normal).
+  std::vector<Vec<D>> normal;
+  std::vector<std::uint8_t> sees_one_body; ///< fluid whose boundary neighbours are of one body
+  bool closed = false;                     ///< no Dirichlet condition anywhere: p up to a constant
+  double b_scale = 0.0;                    ///< |b| before the projection: the residual's reference
+  /// The system has a row for every particle, in store order, so that its size and numbering
+  /// change only when the store is reordered (Morton): the AMG hierarchy of one step then
+  /// preconditions the next ones, and p (unclamped) warm-starts the next solve.
+  AmgCg amg;
+  std::vector<std::uint32_t> ids; ///< particle ids in the numbering of p and of the hierarchy
+  bool have_solution = false;     ///< p holds the last solve's pressures in that numbering
+  bool amg_stale = true;          ///< set the hierarchy up again before the next solve
+  int setup_iterations = -1;      ///< iterations of the first solve after the last setup
+  int solves_since_setup = 0;
+  RowMatrix setup_matrix; ///< the matrix the hierarchy was built from (a checkpoint rebuilds it)
+  bool amg_has_A = false; ///< the AMG solver holds the current A (cleared by each assembly)
+  bool amg_pattern_kept = false; ///< A changed its values only since the AMG solver last took it
+
+  void setup_amg(const RowMatrix& M) {
+    setup_matrix = M;
+    amg.setup(setup_matrix);
+    amg_has_A = true; // M is the matrix to solve until the next assembly clears this
+    amg_stale = false;
+    setup_iterations = -1;
+    solves_since_setup = 0;
+  }
+
+  /// The unclamped pressure of particle j in the last solution (0 off the system).
+  double solution(std::size_t j) const {
+    return index[j] >= 0 ? p[static_cast<Eigen::Index>(j)] : 0.0;
+  }
+};
+
+namespace {
+/// Whether the settings solve with hypre's AMG-CG (the default).
+bool uses_amg(const PressureSettings& s) {
+  return s.solver == LinearSolver::CG && s.preconditioner == Preconditioner::AMG;
+}
+} // namespace
+
+template <int D>
+PressurePoisson<D>::PressurePoisson(const PressureSettings& s)
+    : settings_(s), impl_(std::make_unique<Impl>()) {
+  // MPI and hypre start here, with the run, not inside the first (timed) solve.
+  if (uses_amg(s)) start_hypre();
+}
+
+template <int D>
+PressurePoisson<D>::~PressurePoisson() = default;
+
+namespace {
+
+/// The relative residual to which the first pass of an active-set update is solved (its
+/// pressures only decide which walls are held; docs/performance.md).
+constexpr double kSetTolerance = 1e-3;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Iterates to |b - A p| <= tolerance * b_scale (b_scale = |b| but in a closed domain, where the
+/// projected b may be far smaller than the equation's scale).
+template <class Solver, class Matrix>
+void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p,
+             const PressureSettings& s, double tolerance, double b_scale, PressureStats& st) {
+  const double bn = b.norm();
+  if (bn <= 1e-14 * b_scale || bn == 0.0) {
+    p.setZero();
+    return;
+  }
+  solver.setTolerance(std::min(0.5, tolerance * b_scale / bn));
+  solver.setMaxIterations(s.max_iterations);
+  solver.compute(A);
+  p = solver.solveWithGuess(b, p);
+  st.iterations += static_cast<int>(solver.iterations());
+  st.matrix_products += static_cast<double>(solver.iterations()) + 1.0; // and the first residual
+}
+
+} // namespace
+
+/// The unit normal of the boundary next to fluid particle i, pointing from the boundary into the
+/// fluid: -sum_b V_b grad_i W_ib over its non-fluid neighbours b (into `normal`; left untouched
+/// where there are none). Returns whether those neighbours all belong to one scene body.
+/// Seen from the fluid, the normal is that of the boundary's geometry: a floor's is vertical
+/// wherever the water is. Seen from a wall (sum_f V_f grad_w W_wf), it tilts towards where the
+/// water is, and at a wet front or a water line the flow along the wall then reads as flow into
+/// it (measured in the dry dam break at a / 40: the floor ahead of the surge's tip at 45 degrees,
+/// 6 kPa pushing the tip back and up; at the far wall's foot particles thrown back at 4.0 m/s at
+/// 126 degrees, out of the tank).
+template <int D>
+bool boundary_normal(const SphContext<D>& c, std::size_t i, Vec<D>& normal) {
+  const auto& P = c.particles;
+  Vec<D> g = Vec<D>::Zero();
+  int body = -1;
+  bool one_body = true;
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    if (is_fluid(P.phase[q.j])) return;
+    g += c.volume(q.j) * q.gradW();
+    if (body >= 0 && P.body[q.j] != body) one_body = false;
+    body = P.body[q.j];
+  });
+  if (body < 0 || g.squaredNorm() == 0.0) return false;
+  normal = -g.normalized();
+  return one_body;
+}
+
+/// The wall-row target of fluid neighbour f: the pressure rise grad p . (x_w - x_f) from f to wall
+/// particle w, with the pressure gradient the projection needs at the wall (the pair's density
+/// times an acceleration, pair_density()): along the boundary's normal n (pointing into the
+/// fluid), the one that stops the flow through the wall, rho ((v*_f - v_w) . n) / dt; along the
+/// wall, where the flow is free, the one that balances the predictor's acceleration
+/// a*_f = (v*_f - v_f) / dt (gravity and viscosity; at rest this is the hydrostatic extrapolation
+/// of Adami et al. 2012). The normal is the one f sees (boundary_normal) where f borders one
+/// body only; between bodies (water between a structure and the floor), where f's normal is that
+/// of neither, the wall's own.
+template <int D>
+double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                   const std::vector<Vec<D>>& normal,
+                   const std::vector<std::uint8_t>& sees_one_body, std::size_t w, const Pair<D>& q,
+                   double dt) {
+  const auto& P = c.particles;
+  const std::uint32_t f = q.j;
+  const Vec<D>& n = sees_one_body[f] ? normal[f] : normal[w];
+  const double rn = n.dot(q.rij);
+  const Vec<D> r_tangential = q.rij - rn * n;
+  return pair_density(c, w, q) *
+         ((v_star[f] - v_star[w]).dot(n) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
+}
+
+/// Whether wall particle w has a free-surface fluid particle within its kernel support.
+template <int D>
+bool at_water_line(const SphContext<D>& c, std::size_t w) {
+  const auto& P = c.particles;
+  bool found = false;
+  c.for_each_pair(
+      w, [&](const Pair<D>& q) { found = found || (is_fluid(P.phase[q.j]) && P.surface[q.j]); });
+  return found;
+}
+
+template <int D>
+PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                        double dt, ActiveSet mode) {
+  auto& P = c.particles;
+  auto& I = *impl_;
+  const std::size_t n = P.size();
+  PressureStats st;
+
+  // Walls that face fluid, and the fluid's predicted velocity extended into them (Shepard
+  // average): the velocity divergence sees the fluid's own field there, so that the wall acts on
+  // the pressure through the wall rows only, never twice.
+  std::vector<std::uint8_t> faces_fluid(n, 0);
+  std::vector<Vec<D>> v_ext(v_star);
+  I.normal.assign(n, Vec<D>::Zero());
+  I.sees_one_body.assign(n, 0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_fluid(P.phase[i])) {
+      I.sees_one_body[i] = boundary_normal(c, i, I.normal[i]);
+    } else if (c.fluid_average(i, v_star, v_ext[i])) {
+      faces_fluid[i] = 1;
+      Vec<D> normal = Vec<D>::Zero();
+      c.for_each_pair(i, [&](const Pair<D>& q) {
+        if (is_fluid(P.phase[q.j])) normal += c.volume(q.j) * q.gradW();
+      });
+      I.normal[i] = normal.normalized();
+    }
+  }
+
+  // A new numbering (a Morton reorder) starts afresh: the last solution and the hierarchy belong
+  // to the old one.
+  if (!I.have_solution || I.ids.size() != n ||
+      !std::equal(I.ids.begin(), I.ids.end(), P.id.begin())) {
+    I.ids.assign(P.id.begin(), P.id.end());
+    I.have_solution = false;
+    I.amg_stale = true;
+  }
+
+  // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
+  // (sucking) pressure; it is held at p = 0 instead. The set carries over between steps in
+  // `surface` (so usually one pass). Within a solve it only grows after the first pass (walls are
+  // released only there): an update that may also release cycles, and did (the floor under a
+  // dam-break toe flipped between 73 and 180 held walls, pass after pass, with -7 MPa on the walls
+  // about to be held, which the corrector then applied: the free seawall on the elastic hump blew
+  // up at t = 0.043 s with coupling.cfl = 0.5). Growing, the set settles in a few passes; the
+  // last solve is always that of the final set, so that pressure and set agree. A pass after the
+  // first starts from the previous pass's unclamped solution, on the same AMG hierarchy. (Deciding
+  // the set before the solve from the last step's pressures, one solve a step, made model 2's
+  // water gain 7.0 J/m instead of 4.8: docs/performance.md.)
+  constexpr int max_solves = 6;
+  const bool update = mode == ActiveSet::Update;
+  // The first pass of an update decides the set only: it is solved to a rough tolerance, then
+  // either solved on (the set stood) or the next pass starts from it, so that a step costs about
+  // one solve's iterations whether or not the set changed.
+  const bool iterative =
+      settings_.solver == LinearSolver::CG || settings_.solver == LinearSolver::BiCGSTAB;
+  const double rough = std::max(settings_.tolerance, kSetTolerance);
+  std::vector<std::uint8_t> changed;
+  for (int pass = 0;; ++pass) {
+    if (pass == 0)
+      assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    else
+      reassemble_rows(c, v_star, v_ext, faces_fluid, changed, dt, st);
+    // Islands appear only with the step's new free surface: a later pass holds walls (Dirichlet
+    // rows, which anchor what they touch) or releases walls beside anchored water.
+    if (pass == 0 && !I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    ++st.solves;
+    const bool first = update && iterative && pass == 0 && !I.closed;
+    solve_system(P, st, first ? rough : settings_.tolerance);
+    if (I.closed || !update || pass + 1 == max_solves) break; // closed: no water line
+    if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0, changed)) {
+      if (first) solve_system(P, st, settings_.tolerance);
+      break;
+    }
+    st.active_set_changed = true;
+  }
+  if (uses_amg(settings_) && !I.closed) note_amg_iterations(st.iterations);
+  // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the
+  // solution's values; only what the corrector applies is clamped, as for the fluid). Here, once
+  // the set is final, not beside the fluid's clamp in solve_system: the hold test of every pass
+  // reads the walls' unclamped pressures (and the fluid's clamped ones warm-start the next pass,
+  // which moving that clamp here would change). Deep walls
+  // are not held (update_held_walls), so water that leaves a fixed wall bodily met the wall's
+  // suction: the reservoir released at 1.5 m/s away from its back wall blew up at t = 0.002 s,
+  // and the dry dam break's column clung to its back wall (residual height 0.04-0.08 of the
+  // initial height too high from tau = 2.0 to 3.44). Structures and the elastic soil keep their
+  // suction (the soil beside a free body keeps its own, flag_free_surface). With the wall's own
+  // normal in the condition (before boundary_normal) the dry dam break's far wall threw its
+  // run-up back out of the tank over the left wall (dam_break_2d.yaml stopped at t = 0.506 s).
+  if (!I.closed && settings_.clamp_negative) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (P.phase[i] == Phase::Wall) P.p[i] = std::max(0.0, P.p[i]);
+  }
+  return st;
+}
+
+template <int D>
+bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
+                                           const std::vector<Vec<D>>& v_star,
+                                           const std::vector<std::uint8_t>& faces_fluid, double dt,
+                                           bool release, std::vector<std::uint8_t>& changed) {
+  auto& P = c.particles;
+  const auto& I = *impl_;
+  const std::size_t n = P.size();
+  changed.assign(n, 0);
+  bool any = false;
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (std::size_t w = 0; w < n; ++w) {
+    if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
+    if (!P.surface[w]) {
+      // Only a wall at the water line (a free-surface particle within its support) is held. Deep
+      // under water a negative wall pressure is the wall condition's normal term amplifying the
+      // noise of the fluid's normal velocity (rho v_n r_n / dt, 2e4 Pa per m/s at dx = 0.02),
+      // not water leaving the wall: held, such walls carried no pressure and kept the water next
+      // to them in tension, which kept them held. Measured (with the wall's own normal in the
+      // condition, before boundary_normal), before / with this rule: walls more than 1 cm under a
+      // still tank's water line held at once beside a floating slab, up to 876 / 372 (those within
+      // reach of the surface), the slab's mean draft +6.0 / +1.6 % (+2.7 % with the fixed walls'
+      // clamp in solve); model 2's fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
+      if (I.solution(w) < 0.0 && at_water_line(c, w)) {
+        P.surface[w] = 1;
+        changed[w] = 1;
+        any = true;
+      }
+      continue;
+    }
+    if (!release) continue;
+    // Released with hysteresis (its extrapolated pressure must exceed the hydrostatic pressure of
+    // half a smoothing length), so that walls at the water line do not flicker wet and dry. The
+    // fluid's pressures are the solution's, before pressure.clamp_negative: water in tension next
+    // to a held wall would extrapolate a positive pressure from the clamped zeros and the wall's
+    // own hydrostatic rise, and the released wall would then solve at tens of kPa of suction
+    // (measured: 150 walls of the reservoir's floor and side released and held again every step).
+    double num = 0.0, den = 0.0, accel = 0.0;
+    c.for_each_pair(w, [&](const Pair<D>& q) {
+      if (!is_fluid(P.phase[q.j])) return;
+      const double cwf = laplacian_coefficient(c, w, q);
+      num += cwf * (I.solution(q.j) + wall_target(c, v_star, I.normal, I.sees_one_body, w, q, dt));
+      den += cwf;
+      accel = std::max(accel, P.rho0[q.j] * (v_star[q.j] - P.v[q.j]).norm() / dt);
+    });
+    if (den > 0.0 && num > 0.5 * c.kernel.h() * accel * den) {
+      P.surface[w] = 0;
+      changed[w] = 1;
+      any = true;
+    }
+  }
+  return any;
+}
+
+template <int D>
+void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                  const std::vector<Vec<D>>& v_ext,
+                                  const std::vector<std::uint8_t>& faces_fluid, double dt,
+                                  PressureStats& st) {
+  auto& P = c.particles;
+  auto& I = *impl_;
+  const std::size_t n = P.size();
+  const auto t0 = std::chrono::steady_clock::now();
+
+  // Rows with couplings: fluid off the free surface and every wall that faces fluid, held at
+  // p = 0 or not, so that holding or releasing a wall changes values only (reassemble_rows).
+  // Every other particle keeps a row of its own, p = 0 (the diagonal at the mean scale, so that
+  // it neither helps nor hurts the solvers), which fixes the system's size and numbering.
+  I.coupled.assign(n, 0);
+  I.index.assign(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    I.coupled[i] = is_fluid(P.phase[i]) ? !P.surface[i] : faces_fluid[i];
+    if (I.coupled[i] && !P.surface[i]) I.index[i] = static_cast<int>(i);
+  }
+
+  // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
+  // couples to fluid only; a fluid row to every coupled neighbour.
+  const int rows = static_cast<int>(n);
+  std::vector<int> row_nnz(rows + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r) {
+    int k = 1;
+    if (I.coupled[r])
+      c.for_each_pair(r, [&](const Pair<D>& q) {
+        k += I.coupled[q.j] && (is_fluid(P.phase[r]) || is_fluid(P.phase[q.j]));
+      });
+    row_nnz[r + 1] = k;
+  }
+  for (int r = 0; r < rows; ++r)
+    row_nnz[r + 1] += row_nnz[r];
+  I.A.resize(rows, rows);
+  I.A.resizeNonZeros(row_nnz[rows]);
+  std::copy(row_nnz.begin(), row_nnz.end(), I.A.outerIndexPtr());
+  I.b.resize(rows);
+  I.diagonal.resize(rows);
+  I.diag_at.resize(rows);
+  I.anchored.assign(rows, 0);
+  if (I.p.size() != rows) I.p = Eigen::VectorXd::Zero(rows);
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r)
+    fill_row(c, v_star, v_ext, dt, r);
+  finish_assembly(P, faces_fluid, st);
+  I.amg_pattern_kept = false;
+  st.assemble_seconds += seconds_since(t0);
+}
+
+template <int D>
+void PressurePoisson<D>::reassemble_rows(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                         const std::vector<Vec<D>>& v_ext,
+                                         const std::vector<std::uint8_t>& faces_fluid,
+                                         const std::vector<std::uint8_t>& changed, double dt,
+                                         PressureStats& st) {
+  auto& P = c.particles;
+  auto& I = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  // The changed walls' rows and those of the fluid beside them, which lose or gain the wall.
+  std::vector<std::uint8_t> dirty(P.size(), 0);
+  for (std::size_t w = 0; w < P.size(); ++w) {
+    if (!changed[w]) continue;
+    I.index[w] = P.surface[w] ? -1 : static_cast<int>(w);
+    dirty[w] = 1;
+    c.for_each_pair(w, [&](const Pair<D>& q) { dirty[q.j] |= I.coupled[q.j]; });
+  }
+  std::vector<int> rows;
+  for (std::size_t r = 0; r < P.size(); ++r)
+    if (dirty[r]) rows.push_back(static_cast<int>(r));
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    fill_row(c, v_star, v_ext, dt, rows[k]);
+  finish_assembly(P, faces_fluid, st);
+  I.amg_pattern_kept = true;
+  st.assemble_seconds += seconds_since(t0);
+}
+
+template <int D>
+void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                  const std::vector<Vec<D>>& v_ext, double dt, int r) {
+  auto& P = c.particles;
+  auto& I = *impl_;
+  const std::size_t i = r;
+  const int k0 = I.A.outerIndexPtr()[r];
+  int* col = I.A.innerIndexPtr();
+  double* val = I.A.valuePtr();
+  I.anchored[r] = 0;
+  const bool unknown = I.index[i] >= 0;
+  if (!unknown) {
+    I.b[r] = 0.0;
+    I.p[r] = 0.0;
+    I.diagonal[r] = 0.0;
+  }
+  if (!I.coupled[i]) {
+    col[k0] = r;
+    I.diag_at[r] = k0;
+    return;
+  }
+  const bool fluid = is_fluid(P.phase[i]);
+  int k = k0;
+  int diag_pos = -1;
+  double diag = 0.0, rhs = 0.0, div = 0.0, number = c.volume(i) * c.kernel.W(0.0);
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    const std::uint32_t j = q.j;
+    // The density sees every wall, dry or not: a dry wall is still there, and leaving it out
+    // would turn the density-invariance term into suction along it.
+    if (fluid) number += c.volume(j) * q.W; // rho0_i times it: Eq. 27, several materials
+    if (!fluid && !is_fluid(P.phase[j])) return;
+    // A held wall (or every neighbour of a held wall's row) keeps its place, at 0.
+    const bool coupling = unknown && !c.dry_wall(j);
+    if (I.coupled[j] && diag_pos < 0 && static_cast<int>(j) > r) diag_pos = k++;
+    if (!coupling) {
+      if (I.coupled[j]) col[k] = static_cast<int>(j), val[k++] = 0.0;
+      return;
+    }
+    const double cij = laplacian_coefficient(c, i, q);
+    diag += cij;
+    if (fluid) {
+      div += c.volume(j) * (v_ext[j] - v_ext[i]).dot(q.gradW());
+    } else {
+      rhs += cij * wall_target(c, v_star, I.normal, I.sees_one_body, i, q, dt);
+    }
+    if (!I.coupled[j]) { // Dirichlet neighbour (the free surface), p_j = 0
+      I.anchored[r] = 1;
+      return;
+    }
+    col[k] = static_cast<int>(j);
+    val[k++] = -cij;
+  });
+  if (diag_pos < 0) diag_pos = k++;
+  col[diag_pos] = r;
+  I.diag_at[r] = diag_pos;
+  if (!unknown) return; // a held wall: its diagonal is set with the identity rows'
+  val[diag_pos] = diag;
+  I.diagonal[r] = diag;
+  if (fluid) {
+    // Eq. 18: div((1/rho) grad p) = s  <=>  sum_j c_ij (p_i - p_j) = -s.
+    const double rho = P.rho0[i] * number / c.full_support_sum;
+    rhs = -(div / dt + settings_.gamma * (P.rho0[i] - rho) / (P.rho0[i] * dt * dt));
+    P.rho[i] = rho;
+  }
+  I.b[r] = rhs;
+  if (!I.have_solution) I.p[r] = P.p[i];
+}
+
+template <int D>
+void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
+                                         const std::vector<std::uint8_t>& faces_fluid,
+                                         PressureStats& st) {
+  auto& I = *impl_;
+  const int rows = static_cast<int>(I.b.size());
+  int unknowns = 0, fixed = 0;
+  double diagonal_sum = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : diagonal_sum, unknowns, fixed)
+  for (int r = 0; r < rows; ++r) {
+    unknowns += I.index[r] >= 0;
+    fixed += P.surface[r] && (is_fluid(P.phase[r]) || faces_fluid[r]);
+    diagonal_sum += I.diagonal[r];
+  }
+  st.unknowns = unknowns;
+  I.amg_has_A = false;
+  const double scale = unknowns > 0 ? diagonal_sum / unknowns : 1.0;
+  double* val = I.A.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < rows; ++r)
+    if (I.index[r] < 0) val[I.diag_at[r]] = scale;
+  // A closed domain (no free surface, no dry wall) leaves p defined up to a constant: the matrix
+  // has the constant vector (over the unknowns) as its null space, so the right-hand side is
+  // projected onto the range (zero mean over the unknowns), which CG then keeps; the direct
+  // solvers get the pressure at its mean fixed by a tiny diagonal shift. A constant in p changes
+  // no pressure gradient.
+  I.closed = fixed == 0 && unknowns > 0;
+  I.b_scale = I.b.norm();
+  if (I.closed) {
+    const double mean = I.b.sum() / unknowns;
+    for (int r = 0; r < rows; ++r)
+      if (I.index[r] >= 0) I.b[r] -= mean;
+  }
+}
+
+template <int D>
+bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
+  auto& I = *impl_;
+  const int rows = static_cast<int>(I.b.size());
+  std::vector<int> component(rows, -1), stack;
+  bool pinned = false;
+  for (int seed = 0; seed < rows; ++seed) {
+    if (component[seed] >= 0 || I.index[seed] < 0) continue;
+    bool anchored = false;
+    int fluid_row = -1;
+    component[seed] = seed;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const int r = stack.back();
+      stack.pop_back();
+      anchored = anchored || I.anchored[r];
+      if (fluid_row < 0 && is_fluid(P.phase[r])) fluid_row = r;
+      for (RowMatrix::InnerIterator it(I.A, r); it; ++it)
+        if (component[it.col()] < 0 && I.index[it.col()] >= 0) { // not through held walls
+          component[it.col()] = seed;
+          stack.push_back(static_cast<int>(it.col()));
+        }
+    }
+    if (!anchored && fluid_row >= 0) {
+      P.surface[fluid_row] = 1;
+      pinned = true;
+    }
+  }
+  return pinned;
+}
+
+template <int D>
+void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double tolerance) {
+  auto& I = *impl_;
+  const int rows = static_cast<int>(I.b.size());
+  const auto t1 = std::chrono::steady_clock::now();
+  if (rows > 0) {
+    double true_residual = -1.0; // |b - A p| where a solver path already computed it
+    switch (settings_.solver) {
+    case LinearSolver::CG:
+      // AMG's coarsest level is solved directly and breaks down on the singular matrix of a
+      // closed domain (p up to a constant); there Jacobi-CG, which keeps the projected b, is used.
+      if (settings_.preconditioner == Preconditioner::AMG && !I.closed) {
+        const double bn = I.b.norm();
+        if (bn <= 1e-14 * I.b_scale || bn == 0.0) {
+          I.p.setZero();
+          true_residual = bn;
+        } else {
+          // CG's recursive residual can drift from the true one on the stiffest systems (water
+          // thrown against a wall): hypre then reports convergence at a true residual tens of
+          // times the tolerance. Restarted from where it stopped, it finishes the job.
+          const double target = tolerance * I.b_scale;
+          if (I.amg_stale || I.amg.size() != rows) {
+            I.setup_amg(I.A);
+            ++st.amg_setups;
+          }
+          if (!I.amg_has_A) {
+            if (I.amg_pattern_kept)
+              I.amg.refresh(I.A);
+            else
+              I.amg.use(I.A);
+            I.amg_has_A = true;
+          }
+          int used = 0;
+          for (int pass = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
+            const auto r =
+                I.amg.solve(I.b, I.p, std::min(0.5, target / bn), settings_.max_iterations - used);
+            used += r.iterations;
+            st.matrix_products += r.iterations * I.amg.products_per_iteration() + 1.0;
+            true_residual = (I.b - I.A * I.p).norm();
+            if (true_residual <= target) break;
+          }
+          st.iterations += used;
+        }
+      } else if (settings_.preconditioner == Preconditioner::IncompleteCholesky) {
+        Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper,
+                                 Eigen::IncompleteCholesky<double>>
+            cg;
+        ColMatrix Ac = I.A;
+        iterate(cg, Ac, I.b, I.p, settings_, tolerance, I.b_scale, st);
+      } else {
+        Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper> cg;
+        iterate(cg, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
+      }
+      break;
+    case LinearSolver::BiCGSTAB:
+      if (settings_.preconditioner == Preconditioner::IncompleteLU) {
+        Eigen::BiCGSTAB<RowMatrix, Eigen::IncompleteLUT<double>> bi;
+        iterate(bi, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
+      } else {
+        Eigen::BiCGSTAB<RowMatrix> bi;
+        iterate(bi, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
+      }
+      break;
+    case LinearSolver::Cholmod: {
+      // The matrix is symmetric, so its row-major storage read column-major is itself.
+      Eigen::Map<const ColMatrix> Ac(rows, rows, I.A.nonZeros(), I.A.outerIndexPtr(),
+                                     I.A.innerIndexPtr(), I.A.valuePtr());
+      Eigen::CholmodSupernodalLLT<ColMatrix, Eigen::Lower> llt;
+      if (I.closed) llt.setShift(1e-10 * I.A.diagonal().maxCoeff());
+      llt.compute(Ac);
+      if (llt.info() != Eigen::Success) throw BlowUp("CHOLMOD could not factorise the PPE matrix");
+      I.p = llt.solve(I.b);
+      st.iterations += 1;
+      break;
+    }
+    case LinearSolver::Umfpack: {
+      ColMatrix Ac = I.A;
+      if (I.closed) Ac.diagonal().array() += 1e-10 * Ac.diagonal().maxCoeff();
+      Eigen::UmfPackLU<ColMatrix> lu;
+      lu.compute(Ac);
+      if (lu.info() != Eigen::Success) throw BlowUp("UMFPACK could not factorise the PPE matrix");
+      I.p = lu.solve(I.b);
+      st.iterations += 1;
+      break;
+    }
+    }
+    if (true_residual < 0.0) {
+      true_residual = (I.b - I.A * I.p).norm();
+      st.matrix_products += 1.0;
+    }
+    const double r = true_residual;
+    st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
+  }
+  I.have_solution = true;
+  st.solve_seconds += seconds_since(t1);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i)
+    P.p[i] = I.solution(i);
+  if (!I.closed && settings_.clamp_negative) {
+    const bool keep = suction_ && suction_->size() == P.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (is_fluid(P.phase[i]) && !(keep && (*suction_)[i])) P.p[i] = std::max(0.0, P.p[i]);
+  }
+}
+
+template <int D>
+void PressurePoisson<D>::note_amg_iterations(int iterations) {
+  auto& I = *impl_;
+  ++I.solves_since_setup;
+  if (I.setup_iterations < 0) I.setup_iterations = iterations;
+  const auto& reuse = settings_.amg_reuse;
+  if (iterations > (1.0 + reuse.iteration_rise) * I.setup_iterations + 1.0 ||
+      I.solves_since_setup >= reuse.max_solves)
+    I.amg_stale = true;
+}
+
+template <int D>
+void PressurePoisson<D>::save(StateWriter& w) const {
+  const auto& I = *impl_;
+  w.section("pressure");
+  w.value<std::uint8_t>(I.have_solution);
+  if (!I.have_solution) return;
+  w.array(std::vector<double>(I.p.data(), I.p.data() + I.p.size()));
+  const bool hierarchy = !I.amg_stale && I.amg.size() > 0;
+  w.value<std::uint8_t>(hierarchy);
+  if (!hierarchy) return;
+  const RowMatrix& M = I.setup_matrix;
+  w.value<std::int64_t>(M.rows());
+  w.array(std::vector<int>(M.outerIndexPtr(), M.outerIndexPtr() + M.rows() + 1));
+  w.array(std::vector<int>(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros()));
+  w.array(std::vector<double>(M.valuePtr(), M.valuePtr() + M.nonZeros()));
+  w.value(I.setup_iterations), w.value(I.solves_since_setup);
+}
+
+template <int D>
+void PressurePoisson<D>::restore(StateReader& r, const std::vector<std::uint32_t>& ids) {
+  auto& I = *impl_;
+  r.expect("pressure");
+  I.have_solution = r.value<std::uint8_t>() != 0;
+  I.amg_stale = true;
+  I.ids = ids;
+  if (!I.have_solution) return;
+  std::vector<double> p;
+  r.array(p, ids.size(), "the last PPE solution");
+  I.p = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
+  if (r.value<std::uint8_t>() == 0) return;
+  // The hierarchy is rebuilt from the matrix it was built from: the same bits as the saved run's.
+  const auto rows = r.value<std::int64_t>();
+  if (rows != static_cast<std::int64_t>(ids.size()))
+    throw StateError(r.fmt("the saved AMG matrix does not fit the particles"));
+  std::vector<int> outer, inner;
+  std::vector<double> values;
+  r.array(outer, ids.size() + 1, "the AMG matrix's rows");
+  r.array(inner);
+  r.array(values, inner.size(), "the AMG matrix's values");
+  if (outer.front() != 0 || outer.back() != static_cast<int>(inner.size()))
+    throw StateError(r.fmt("the saved AMG matrix is inconsistent"));
+  RowMatrix M(rows, rows);
+  M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
+  std::copy(values.begin(), values.end(), M.valuePtr());
+  I.setup_amg(M);
+  r.value(I.setup_iterations), r.value(I.solves_since_setup);
+}
+
+template class PressurePoisson<2>;
+template class PressurePoisson<3>;
+
+} // namespace isph

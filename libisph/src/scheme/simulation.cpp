@@ -1,0 +1,558 @@
+#include "isph/scheme/simulation.hpp"
+#include "isph/bodies/contact.hpp"
+#include "isph/core/operators.hpp"
+#include "isph/scheme/particle_shifting.hpp"
+#include "isph/soil/bingham.hpp"
+#include "isph/soil/suspension.hpp"
+#include "isph/viscosity/implicit_viscosity.hpp"
+#include "isph/viscosity/viscosity.hpp"
+#include <Eigen/QR>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <stdexcept>
+
+namespace isph {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+} // namespace
+
+template <int D>
+Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
+    : cfg_(cfg), kernel_(cfg.kernel, D, cfg.h()), particles_(std::move(particles)),
+      ppe_(cfg.pressure), lattice_sum_(lattice_kernel_sum(kernel_, cfg.dx)),
+      half_space_(kernel_, cfg.dx) {
+  validate(cfg_);
+  if (cfg_.dim != D)
+    throw ConfigError(fmt::format("simulation built for {}D, scene is {}D", D, cfg_.dim));
+  for (int a = 0; a < D; ++a) {
+    domain_.lo[a] = cfg_.domain_lo[a];
+    domain_.hi[a] = cfg_.domain_hi[a];
+    domain_.periodic[a] = cfg_.periodic[a];
+    gravity_[a] = cfg_.gravity[a];
+  }
+  for (auto& x : particles_.x)
+    domain_.wrap(x);
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.phase[i] == Phase::Water)
+      particles_.mu[i] = cfg_.water.viscosity;
+    else if (particles_.phase[i] == Phase::Soil)
+      particles_.mu[i] = cfg_.soil.viscosity;
+  const auto has = [&](Phase ph) {
+    return std::find(particles_.phase.begin(), particles_.phase.end(), ph) !=
+           particles_.phase.end();
+  };
+  has_soil_ = has(Phase::Soil);
+  rigid_ = RigidBodies<D>(particles_, cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
+  coupled_ = has(Phase::Water) && (has(Phase::Solid) || !rigid_.empty());
+  interface_.present = has(Phase::Water) && has_soil_;
+  implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
+                        (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
+  interface_.water_density = cfg_.water.density;
+  interface_.soil_density = cfg_.soil.density;
+  solid_ = ElasticSolid<D>(particles_, kernel_, domain_, {cfg_.soil.elastic, cfg_.soil.density});
+  update_neighbours();
+  const InitialStress start = cfg_.soil.elastic.initial_stress;
+  if (start != InitialStress::None && solid_.solid_count() > 0)
+    solid_.prestress_geostatic(
+        particles_, gravity_, cfg_.dx,
+        coupled_ && start == InitialStress::Geostatic ? rest_load() : std::vector<Vec<D>>{});
+}
+
+template <int D>
+std::vector<Vec<D>> Simulation<D>::rest_load() {
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  const SphContext<D> c = context();
+  // The projection of water at rest: v* = v + g dt (the pressure does not depend on dt then).
+  const double dt = cfg_.time.dt_max;
+  std::vector<Vec<D>> v_star(P.v);
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) v_star[i] += dt * gravity_;
+  flag_free_surface(c);
+  ppe_.solve(c, v_star, dt);
+  std::vector<Vec<D>> load(n, Vec<D>::Zero());
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.phase[i] == Phase::Solid) load[i] = water_load(c, i) / P.m[i];
+  return load;
+}
+
+template <int D>
+void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
+  auto& P = particles_;
+  const double beta = cfg_.pressure.surface_threshold;
+  if (!rigid_.empty()) {
+    suction_.resize(P.size());
+    ppe_.keep_suction(&suction_);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    P.surface[i] = kernel_sum(c, i) < beta;
+    if (rigid_.empty()) continue;
+    suction_[i] = 0;
+    if (P.surface[i]) continue;
+    // Fluid pinched between a free body and another boundary, in a gap narrower than 1.8 dx
+    // (the sum of its distances to the nearest particle of each), holds less than one particle
+    // layer: its pressure is not resolved there, and solved for, it lifted a body that had landed
+    // on the floor off its contacts (measured: 16 kPa under a box where the water's depth gives
+    // 3.4 kPa). It is held at p = 0, as under a body sealed on the floor.
+    double to_body = 1e300, to_other = 1e300;
+    int body = -1;
+    c.for_each_pair(i, [&](const Pair<D>& q) {
+      if (is_fluid(P.phase[q.j])) return;
+      const int b = rigid_.body_of(q.j);
+      if (b >= 0 && (body < 0 || b == body)) {
+        body = b;
+        to_body = std::min(to_body, q.r);
+      } else {
+        to_other = std::min(to_other, q.r);
+      }
+    });
+    if (to_body + to_other < 1.8 * cfg_.dx) P.surface[i] = 1;
+    // Beside a free body the soil keeps its suction: clamped to p >= 0, the soil under a tilting
+    // slab could not follow it up and opened voids under it, and the slab flew off (measured:
+    // extended structure on the Bingham bed, 0.09 rad within 0.1 s; 1.2e-3 rad in 0.3 s without).
+    // Not the water: the suction behind a box moving through water pulled the water into it
+    // (blow-up within 17 steps).
+    suction_[i] = body >= 0 && P.phase[i] == Phase::Soil;
+  }
+}
+
+template <int D>
+void Simulation<D>::update_neighbours() {
+  if (neighbours_.current(particles_.x)) return;
+  build_neighbours(particles_.x);
+  ++rebuilds_;
+  ++rebuilds_since_reorder_;
+}
+
+template <int D>
+void Simulation<D>::build_neighbours(const std::vector<Vec<D>>& x) {
+  // Fixed boundary particles' pairs among themselves are read by no operator (the walls' rows,
+  // normals and velocities look at the fluid; contact at a free body's particles): left out,
+  // they were most of the 3D lists (walls are 68 % of the 3D dam break's particles).
+  const auto& P = particles_;
+  boundary_.resize(P.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i)
+    boundary_[i] = is_fluid(P.phase[i]) ? 0
+                   : std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
+                           cfg_.free_bodies.end()
+                       ? 2
+                       : 1;
+  neighbours_.build(x, domain_, kernel_, &boundary_);
+}
+
+template <int D>
+void Simulation<D>::reorder_if_due() {
+  const int every = cfg_.neighbours.reorder_every;
+  if (every <= 0 || rebuilds_since_reorder_ < every) return;
+  particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
+  rebuilds_since_reorder_ = 0;
+  build_neighbours(particles_.x);
+}
+
+template <int D>
+void Simulation<D>::save(StateWriter& w) const {
+  w.section("simulation");
+  w.value(D);
+  w.value<std::uint64_t>(particles_.size());
+  w.value(time_), w.value(steps_), w.value(rebuilds_), w.value(rebuilds_since_reorder_);
+  particles_.for_each_field([&](const auto& field) { w.array(field); });
+  w.array(neighbours_.built_at());
+  solid_.save(w);
+  rigid_.save(w);
+  ppe_.save(w);
+}
+
+template <int D>
+void Simulation<D>::restore(StateReader& r) {
+  r.expect("simulation");
+  if (r.value<int>() != D) throw StateError(r.fmt("saved from a run of another dimension"));
+  const std::size_t n = particles_.size();
+  if (r.value<std::uint64_t>() != n)
+    throw StateError(r.fmt(fmt::format("saved with another particle count than the scene's {}: "
+                                       "not a checkpoint of this scene",
+                                       n)));
+  r.value(time_), r.value(steps_), r.value(rebuilds_), r.value(rebuilds_since_reorder_);
+  particles_.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
+  std::vector<Vec<D>> built;
+  r.array(built, n, "the neighbour lists' positions");
+  // The lists as they were: where they were built decides whether the next step rebuilds them
+  // (and so when the next Morton reorder comes), as in the saved run.
+  build_neighbours(built);
+  solid_.restore(r);
+  rigid_.restore(r);
+  ppe_.restore(r, particles_.id);
+}
+
+template <int D>
+double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const {
+  const auto& P = particles_;
+  double vmax = 0.0, amax = 0.0, numax = 0.0;
+#pragma omp parallel for reduction(max : vmax, amax, numax) schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    vmax = std::max(vmax, P.v[i].norm());
+    amax = std::max(amax, acc[i].norm());
+    if (!implicit_viscosity_) numax = std::max(numax, (P.mu[i] + P.mu_t[i]) / P.rho0[i]);
+  }
+  const double h = kernel_.h();
+  const auto& t = cfg_.time;
+  double dt = t.dt_max;
+  if (vmax > 0.0) dt = std::min(dt, t.cfl * h / vmax);
+  if (amax > 0.0) dt = std::min(dt, t.force * std::sqrt(h / amax));
+  if (numax > 0.0) dt = std::min(dt, t.viscous * h * h / numax);
+  // With elastic soil the step must resolve the soil's surface rows, whose own period is about
+  // 2 pi dx / c_p: the load is held over the step, and at c_p dt > 3 h the coupled steps grow
+  // (measured: still water over a layer, docs/method.md, "Elastic soil and water").
+  if (coupled_ && solid_.solid_count() > 0)
+    dt = std::min(dt, cfg_.coupling.cfl * h / solid_.material().wave_speed());
+  if (!rigid_.empty()) dt = std::min(dt, contact_dt());
+  // Land on dt_cap (an output time) in at most two equal steps rather than one tiny one: the
+  // projection's wall condition divides by dt.
+  if (dt_cap <= dt) return dt_cap;
+  if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
+  return dt;
+}
+
+template <int D>
+double Simulation<D>::coupling_tolerance(double dt) const {
+  const double g = gravity_.norm();
+  return cfg_.coupling.tolerance * (g > 0.0 ? g : 9.81) * dt;
+}
+
+template <int D>
+double Simulation<D>::contact_dt() const {
+  const double g = gravity_.norm();
+  const double dt = cfg_.time.dt_max;
+  return g > 0.0 ? std::min(dt, cfg_.time.force * std::sqrt(kernel_.h() / g)) : dt;
+}
+
+template <int D>
+StepStats Simulation<D>::step(double dt_cap) {
+  if (!(dt_cap > 0.0))
+    throw std::invalid_argument(fmt::format("Simulation::step: dt_cap = {:g} s at t = {:g} s; a "
+                                            "step must go forward in time",
+                                            dt_cap, time_));
+  const auto t0 = std::chrono::steady_clock::now();
+  StepStats s;
+  auto& P = particles_;
+  const std::size_t n = P.size();
+
+  reorder_if_due();
+  update_neighbours();
+  rigid_.locate(P);
+  s.neighbour_seconds = seconds_since(t0);
+  if (interface_.present) locate_interface(context(), half_space_, interface_);
+  const SphContext<D> c = context();
+
+  // Viscosity and predictor velocity (Eq. 12-13).
+  const WallVelocities<D> wall_v = wall_velocities(c);
+  water_viscosity(c, wall_v.slip, cfg_.water, cfg_.turbulence);
+  if (has_soil_) soil_viscosity(c, wall_v.no_slip, cfg_.soil);
+  if (interface_.present && cfg_.suspension.enabled)
+    suspension_viscosity(c, wall_v.no_slip, interface_, cfg_);
+  const bool log_law = cfg_.turbulence.enabled && cfg_.turbulence.wall_function;
+  std::vector<Vec<D>> acc(n, Vec<D>::Zero());
+  double dt = 0.0;
+  std::vector<Vec<D>> v_star;
+  if (implicit_viscosity_) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_fluid(P.phase[i])) acc[i] = gravity_;
+    dt = choose_dt(acc, dt_cap);
+    s.viscous = implicit_predictor(c, gravity_, dt, log_law, cfg_.dx, cfg_.viscosity, v_star);
+  } else {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_fluid(P.phase[i]))
+        acc[i] = viscous_acceleration(c, wall_v.no_slip, i, log_law, cfg_.dx) + gravity_;
+    dt = choose_dt(acc, dt_cap);
+    v_star = P.v;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
+  }
+
+  const std::vector<Vec<D>> held = held_forces(c, wall_v.no_slip, log_law);
+
+  // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. The projection is done
+  // at x_n, not at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g,
+  // which puts spurious sources along them (docs/method.md, "Choices that differ").
+  flag_free_surface(c);
+  if (coupled_) {
+    coupled_projection(c, v_star, held, dt, s);
+  } else {
+    s.ppe = ppe_.solve(c, v_star, dt);
+  }
+
+  // Corrector (Eq. 15): v_{n+1} = v* - dt grad p / rho; then x_{n+1} = x_n + dt v_{n+1}.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) P.v[i] = v_star[i] + pressure_step(c, i, dt);
+  // Shifting (from the distribution at x_n, with this step's surface flags) rides on the move.
+  const std::vector<Vec<D>> shift = cfg_.shifting.enabled
+                                        ? particle_shift(c, cfg_.shifting, cfg_.dx, dt)
+                                        : std::vector<Vec<D>>(n, Vec<D>::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    P.x[i] += dt * P.v[i] + shift[i];
+    domain_.wrap(P.x[i]);
+  }
+  // The elastic soil and the free bodies: with water, as they responded to the projection's
+  // load; without, the soil's explicit sub-steps over the same dt and the bodies under gravity
+  // and what is held (predict() keeps the start of the step that respond() goes from).
+  if (coupled_) {
+    solid_.commit(P);
+  } else {
+    s.solid_substeps = solid_.advance(P, gravity_, dt);
+    rigid_.predict(gravity_, dt);
+    rigid_.respond(gravity_, held, dt);
+  }
+  rigid_.commit(P);
+
+  time_ += dt;
+  ++steps_;
+  s.step = steps_;
+  s.time = time_;
+  s.dt = dt;
+  s.particles = n;
+  double vmax = 0.0, ke = 0.0, mass = 0.0, soil_mass = 0.0;
+  std::size_t soil_count = 0;
+#pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass, soil_mass, soil_count)      \
+    schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.phase[i] == Phase::Soil || P.phase[i] == Phase::Solid) { // flowing or elastic
+      soil_mass += P.m[i];
+      ++soil_count;
+    }
+    if (!is_fluid(P.phase[i])) continue;
+    const double v2 = P.v[i].squaredNorm();
+    vmax = std::max(vmax, std::sqrt(v2));
+    ke += 0.5 * P.m[i] * v2;
+    mass += P.m[i];
+  }
+  s.max_speed = vmax;
+  s.kinetic_energy = ke;
+  s.total_mass = mass;
+  s.soil_mass = soil_mass;
+  s.soil_particles = soil_count;
+  s.wall_seconds = seconds_since(t0);
+  s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds -
+                    s.ppe.solve_seconds - s.viscous.seconds;
+  check_health(s);
+  return s;
+}
+
+template <int D>
+Vec<D> Simulation<D>::pressure_step(const SphContext<D>& c, std::size_t i, double dt) const {
+  return -dt * (cfg_.pressure.gradient == PressureGradient::Symmetric
+                    ? pressure_acceleration(c, particles_.p, i)
+                    : corrected_pressure_acceleration(c, particles_.p, i));
+}
+
+template <int D>
+Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i, bool water_only) const {
+  const auto& P = particles_;
+  Vec<D> f = Vec<D>::Zero();
+  if (c.dry_wall(i)) return f; // the fluid's pressure gradient leaves dry walls out
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    if (water_only ? P.phase[q.j] == Phase::Water : is_fluid(P.phase[q.j]))
+      f -= c.volume(q.j) * (P.p[i] + P.p[q.j]) * q.gradW();
+  });
+  return c.volume(i) * f;
+}
+
+template <int D>
+std::vector<Vec<D>> Simulation<D>::held_forces(const SphContext<D>& c,
+                                               const std::vector<Vec<D>>& v_no_slip, bool log_law) {
+  std::vector<Vec<D>> f(particles_.size(), Vec<D>::Zero());
+  if (rigid_.empty()) return f;
+  const std::vector<std::size_t> slots = rigid_.slots();
+  std::vector<double> drag(particles_.size(), 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < slots.size(); ++k)
+    f[slots[k]] = viscous_reaction(c, v_no_slip, slots[k], log_law, cfg_.dx, drag[slots[k]]);
+  // The drag is taken implicitly where the fluid's viscous term is (with soil); with explicit
+  // viscosity both sides take it at v_n, which keeps action and reaction equal.
+  if (!implicit_viscosity_) std::fill(drag.begin(), drag.end(), 0.0);
+  rigid_.set_drag(drag);
+  add_contact_forces(c, rigid_, cfg_.contact, cfg_.dx, contact_dt(), f);
+  return f;
+}
+
+template <int D>
+std::vector<double> Simulation<D>::soil_concentration() const {
+  const auto& P = particles_;
+  std::vector<double> c(P.size(), 0.0);
+  const bool mixed = interface_.present && interface_.soil_fraction.size() == P.size();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool soil = P.phase[i] == Phase::Soil || P.phase[i] == Phase::Solid;
+    c[i] = mixed && is_fluid(P.phase[i]) ? interface_.soil_fraction[i] : (soil ? 1.0 : 0.0);
+  }
+  return c;
+}
+
+template <int D>
+Vec<D> Simulation<D>::body_force(int body, bool water_only) {
+  const SphContext<D> c = context();
+  const auto& P = particles_;
+  Vec<D> f = Vec<D>::Zero();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.body[i] == body && !is_fluid(P.phase[i])) f += water_load(c, i, water_only);
+  return f;
+}
+
+template <int D>
+void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
+                                       const std::vector<Vec<D>>& held, double dt, StepStats& s) {
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  s.solid_substeps = solid_.predict(P, gravity_, dt);
+  rigid_.predict(gravity_, dt);
+  // What moves with the water: the elastic soil and the free structures' particles.
+  std::vector<std::size_t> moving;
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.phase[i] == Phase::Solid) moving.push_back(i);
+  const std::vector<std::size_t> rigid = rigid_.slots();
+  std::vector<char> is_rigid(n, 0);
+  for (const std::size_t i : rigid)
+    is_rigid[i] = 1;
+  moving.insert(moving.end(), rigid.begin(), rigid.end());
+  const Eigen::Index m = static_cast<Eigen::Index>(moving.size()) * D;
+  const auto flatten = [&](const std::vector<Vec<D>>& v) {
+    Eigen::VectorXd x(m);
+    for (std::size_t k = 0; k < moving.size(); ++k)
+      x.template segment<D>(k * D) = v[moving[k]];
+    return x;
+  };
+  std::vector<Vec<D>> load(n, Vec<D>::Zero()), force(n, Vec<D>::Zero()), v_end(n, Vec<D>::Zero());
+  solid_.velocity(v_end);
+  rigid_.velocity(v_end);
+  // x: the soil velocity the projection sees (its wall velocity); x~ = S(x): what the soil does
+  // under the load of that projection; the step is done when they agree.
+  Eigen::VectorXd x = flatten(v_end);
+  std::vector<Eigen::VectorXd> outputs, residuals;
+  const double tolerance = coupling_tolerance(dt);
+  for (int k = 0; k < cfg_.coupling.max_iterations; ++k) {
+    for (std::size_t q = 0; q < moving.size(); ++q)
+      v_star[moving[q]] = x.template segment<D>(q * D);
+    // The walls held at p = 0 may change in the first iterations (the soil's surface rows wet or
+    // dry), which restarts the quasi-Newton history; then they are kept, so that it converges.
+    // (Releases only in the first iteration settled the elastic layer under water 16 % short and
+    // blew up the heavy box landing on the floor: the set must follow the moving soil and body.)
+    const PressureStats st = ppe_.solve(c, v_star, dt, k < 3 ? ActiveSet::Update : ActiveSet::Keep);
+    s.ppe.iterations += st.iterations;
+    s.ppe.solves += st.solves;
+    s.ppe.amg_setups += st.amg_setups;
+    s.ppe.matrix_products += st.matrix_products;
+    s.ppe.assemble_seconds += st.assemble_seconds;
+    s.ppe.solve_seconds += st.solve_seconds;
+    s.ppe.unknowns = st.unknowns;
+    s.ppe.residual = st.residual;
+#pragma omp parallel for schedule(static)
+    for (std::size_t q = 0; q < moving.size(); ++q) {
+      const std::size_t i = moving[q];
+      if (is_rigid[i])
+        force[i] = water_load(c, i) + held[i];
+      else
+        load[i] = (water_load(c, i) + held[i]) / P.m[i];
+    }
+    s.solid_substeps += solid_.respond(gravity_, load, dt);
+    rigid_.respond(gravity_, force, dt);
+    solid_.velocity(v_end);
+    rigid_.velocity(v_end);
+    ++s.coupling_iterations;
+    const Eigen::VectorXd out = flatten(v_end), r = out - x;
+    double worst = 0.0;
+    for (Eigen::Index q = 0; q < m; q += D)
+      worst = std::max(worst, r.template segment<D>(q).norm());
+    s.coupling_residual = worst;
+    if (worst <= tolerance) break;
+    if (st.active_set_changed) outputs.clear(), residuals.clear();
+    outputs.push_back(out);
+    residuals.push_back(r);
+    if (outputs.size() == 1) {
+      x += cfg_.coupling.relaxation * r;
+      continue;
+    }
+    // Interface quasi-Newton with an inverse Jacobian from least squares (IQN-ILS, Degroote et
+    // al. 2009): the water's added mass, many times the soil's mass a load reaches within a step,
+    // makes plain (even Aitken-relaxed) iteration diverge or crawl.
+    const int last = static_cast<int>(outputs.size()) - 1;
+    const int columns = std::min(last, cfg_.coupling.history);
+    Eigen::MatrixXd V(m, columns), W(m, columns);
+    for (int col = 0; col < columns; ++col) {
+      V.col(col) = residuals[last - col] - residuals[last - col - 1];
+      W.col(col) = outputs[last - col] - outputs[last - col - 1];
+    }
+    const Eigen::VectorXd alpha = V.colPivHouseholderQr().solve(-r);
+    x = out + W * alpha;
+  }
+}
+
+template <int D>
+void Simulation<D>::check_health(const StepStats& s) const {
+  const auto& P = particles_;
+  const auto where = [&](std::size_t i) {
+    std::string pos;
+    for (int a = 0; a < D; ++a)
+      pos += fmt::format("{}{:.4g}", a ? ", " : "", P.x[i][a]);
+    return fmt::format("particle id {} at ({}) with |v| = {:.3g} m/s", P.id[i], pos, P.v[i].norm());
+  };
+  const auto context = fmt::format("step {}, t = {:.6g} s, dt = {:.3g} s", s.step, s.time, s.dt);
+  // The state first: a NaN makes the solvers fail too, and is the cause to report.
+  std::size_t nan = 0, escaped = 0, first_nan = 0, first_escaped = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid && rigid_.body_of(i) < 0) continue;
+    if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i])) {
+      if (nan++ == 0) first_nan = i;
+    } else if (!domain_.contains(P.x[i]) && escaped++ == 0) {
+      first_escaped = i;
+    }
+  }
+  if (nan > 0)
+    throw BlowUp(fmt::format("{}: NaN or Inf in {} particle(s), the first {}; lower time.cfl or "
+                             "check the scene",
+                             context, nan, where(first_nan)));
+  if (escaped > 0)
+    throw BlowUp(
+        fmt::format("{}: {} particle(s) left the domain, the first {}; enlarge `domain` or check "
+                    "that walls enclose the fluid (wall layers must cover the kernel support)",
+                    context, escaped, where(first_escaped)));
+  if (s.dt < cfg_.time.dt_min)
+    throw BlowUp(
+        fmt::format("{}: time step fell below time.dt_min = {:.3g} s (max |v| = {:.3g} m/s); "
+                    "the flow is becoming singular: refine dx or lower time.cfl",
+                    context, cfg_.time.dt_min, s.max_speed));
+  const bool iterative =
+      cfg_.pressure.solver == LinearSolver::CG || cfg_.pressure.solver == LinearSolver::BiCGSTAB;
+  if (!std::isfinite(s.ppe.residual) ||
+      (iterative && s.ppe.residual > 10.0 * cfg_.pressure.tolerance))
+    throw BlowUp(
+        fmt::format("{}: pressure Poisson equation not converging (relative residual {:.3g} "
+                    "after {} iterations, tolerance {:.3g}); try pressure.solver: cholmod, a "
+                    "larger pressure.max_iterations, or a smaller time.cfl",
+                    context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
+  if (coupled_ && s.coupling_iterations >= cfg_.coupling.max_iterations &&
+      s.coupling_residual > 10.0 * coupling_tolerance(s.dt))
+    throw BlowUp(fmt::format(
+        "{}: the coupling of the water and what moves with it (elastic soil, free structures) "
+        "is not converging (velocity mismatch "
+        "{:.3g} m/s after {} iterations); try a smaller coupling.cfl or a larger "
+        "coupling.max_iterations",
+        context, s.coupling_residual, s.coupling_iterations));
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+} // namespace isph
