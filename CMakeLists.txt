@@ -14,7 +14,7 @@ option(ISPH_NATIVE "Optimise for the build machine (-march=native)" ON)
 option(ISPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ISPH_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 
-add_compile_options(-Wall -Wextra)
+add_compile_options(-Wall -Wextra -Wshadow)
 if(ISPH_NATIVE)
   # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings in its intrinsics
   # under Eigen, and 256-bit vectors are as fast for these memory-bound loops.

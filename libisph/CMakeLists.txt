@@ -13,6 +13,7 @@ add_library(isph_core
   src/pressure/pressure_poisson.cpp
   src/scheme/particle_shifting.cpp
   src/scheme/simulation.cpp
+  src/scheme/time_loop.cpp
   src/soil/bingham.cpp
   src/soil/elastic.cpp
   src/soil/suspension.cpp

@@ -147,11 +147,11 @@ PlateResult oscillating_plate(double dx, double end) {
   r.periods = static_cast<int>(half / 2);
   if (half >= 2) r.period = 2.0 * (crossings.back() - crossings.front()) / double(half - 1);
   if (half >= 2) r.first_period = crossings[1];
-  for (std::size_t k = 0; k < half; ++k)
-    fmt::print("  tip crossing {:.4f} s after a swing of {:.4f} m\n", crossings[k], peaks[k]);
+  for (std::size_t c = 0; c < half; ++c)
+    fmt::print("  tip crossing {:.4f} s after a swing of {:.4f} m\n", crossings[c], peaks[c]);
   r.first_amplitude = peaks.empty() ? 0.0 : peaks.front();
-  for (std::size_t k = 2; k < peaks.size(); ++k) // a swing against the swing a period before
-    r.worst_decay = std::max(r.worst_decay, 1.0 - peaks[k] / peaks[k - 2]);
+  for (std::size_t c = 2; c < peaks.size(); ++c) // a swing against the swing a period before
+    r.worst_decay = std::max(r.worst_decay, 1.0 - peaks[c] / peaks[c - 2]);
   double dmin = 1e9;
   isph::NeighbourList<2> nl;
   nl.build(P.x, domain, kernel);

@@ -49,8 +49,8 @@ render::Style style(int width, int height, double dx) {
 struct PlotAxis {
   int plot_w;
   double scale, centre;
-  PlotAxis(const render::Style& s, double span, double centre)
-      : plot_w(s.width - render::legend_width), scale(plot_w / span), centre(centre) {}
+  PlotAxis(const render::Style& s, double span, double at)
+      : plot_w(s.width - render::legend_width), scale(plot_w / span), centre(at) {}
   int column(double x) const { return static_cast<int>(plot_w / 2 + (x - centre) * scale); }
 };
 

@@ -88,6 +88,21 @@ TEST(Scene, OutOfRangeValuesRejectedBeforeAnyWork) {
   EXPECT_TRUE(has(out, "time.output_interval")) << out;
 }
 
+TEST(Scene, TheValidatorsVerdictPointsAtTheKeysLine) {
+  // The values are checked once, by isph::validate; the scene reader points at the line of the
+  // key it names, or of the nearest map the scene gives when the key took its default.
+  const auto angle = error_of(std::string(good) + "materials:\n  soil: {friction_angle: 95}\n");
+  EXPECT_NE(angle.find("s.yaml:8:26: key 'materials.soil.friction_angle': must lie in [0, 90)"),
+            std::string::npos)
+      << angle;
+  const auto cap = error_of(std::string(good) + "materials:\n  soil: {viscosity: 5000}\n");
+  EXPECT_NE(cap.find("s.yaml:8:9: key 'materials.soil.viscosity_max': must be at least"),
+            std::string::npos)
+      << cap;
+  const auto cfl = error_of(good, {"time.cfl=2"});
+  EXPECT_NE(cfl.find("--set time.cfl: key 'time.cfl'"), std::string::npos) << cfl;
+}
+
 TEST(Scene, OverridesApplyAndAreNamed) {
   auto s = scene::parse_scene(
       good, "s.yaml", {"time.end=2", "bodies.1.velocity=[1, 0]", "pressure.solver=cholmod"});

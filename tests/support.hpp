@@ -1,7 +1,7 @@
 #pragma once
 /// \file support.hpp
 /// Helpers shared by the tests: build a simulation from scene text, run it, write measured curves.
-#include "isph/scheme/simulation.hpp"
+#include "isph/scheme/time_loop.hpp"
 #include "scene.hpp"
 #include <filesystem>
 #include <fstream>
@@ -34,14 +34,14 @@ std::unique_ptr<isph::Simulation<D>> scene_simulation(const std::string& name,
 }
 #endif
 
-/// Steps to time `end`, calling `each` after every step.
+/// Steps to time `end` by the run's own time loop, calling `each` after every step.
 template <int D>
 void run_until(isph::Simulation<D>& sim, double end,
                const std::function<void(const isph::StepStats&)>& each = {}) {
-  while (sim.time() < end * (1 - 1e-12)) {
-    const auto s = sim.step(end - sim.time());
+  isph::run_until<D>(sim, end, [&](const isph::StepStats& s) {
     if (each) each(s);
-  }
+    return isph::Continue::Yes;
+  });
 }
 
 /// Where tests write their measured curves (next to the reference), for the validation report.

@@ -5,7 +5,7 @@
 /// iterations; peak memory. Case seed-2m times the seeding of about 2M particles from a closed mesh
 /// of about 50k faces. Not a test: run by hand, figures go to docs/performance.md.
 #include "geom/mesh_seed.hpp"
-#include "isph/scheme/simulation.hpp"
+#include "isph/scheme/time_loop.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
 #include <CLI/CLI.hpp>
@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <omp.h>
@@ -62,8 +63,8 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   long iters = 0, solves = 0, setups = 0, count = 0;
   double products = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  while ((sim_time > 0 && sim.time() < sim_time) || (sim_time <= 0 && count < steps)) {
-    const auto s = sim.step();
+  const double end = sim_time > 0 ? sim_time : std::numeric_limits<double>::infinity();
+  isph::run_until<D>(sim, end, [&](const isph::StepStats& s) {
     nb += s.neighbour_seconds;
     as += s.ppe.assemble_seconds;
     so += s.ppe.solve_seconds;
@@ -74,7 +75,8 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
     setups += s.ppe.amg_setups;
     products += s.ppe.matrix_products;
     ++count;
-  }
+    return sim_time > 0 || count < steps ? isph::Continue::Yes : isph::Continue::Stop;
+  });
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);

@@ -2,7 +2,7 @@
 #include "isph/core/state_archive.hpp"
 #include "isph/io/output.hpp"
 #include "isph/io/profiles.hpp"
-#include "isph/scheme/simulation.hpp"
+#include "isph/scheme/time_loop.hpp"
 #include "metrics.hpp"
 #include "render_run.hpp"
 #include "scene.hpp"
@@ -383,20 +383,12 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
   auto last_checkpoint = t0;
   const StopSignals signals;
   try {
-    while (sim.time() < cfg.time.end * (1 - 1e-12)) {
-      s = sim.step(outputs.next_output() - sim.time());
+    const auto after = [&](const isph::StepStats& step) {
+      s = step;
       outputs.step(s);
       progress.update(s);
+      if (stop_signal) return isph::Continue::Stop;
       const auto now = std::chrono::steady_clock::now();
-      if (stop_signal) {
-        outputs.checkpoint();
-        progress.done();
-        fmt::print(stderr,
-                   "isph: stopped by signal {} at t = {:.6g} s; checkpoint written; continue "
-                   "with: isph run --restart {}\n",
-                   static_cast<int>(stop_signal), sim.time(), out.string());
-        return Interrupted;
-      }
       if ((every.every_steps > 0 && sim.steps() % every.every_steps == 0) ||
           (every.every_minutes > 0 &&
            std::chrono::duration<double>(now - last_checkpoint).count() >=
@@ -404,6 +396,17 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
         outputs.checkpoint();
         last_checkpoint = now;
       }
+      return isph::Continue::Yes;
+    };
+    isph::run_until<D>(sim, cfg.time.end, after, [&] { return outputs.next_output(); });
+    if (stop_signal) {
+      outputs.checkpoint();
+      progress.done();
+      fmt::print(stderr,
+                 "isph: stopped by signal {} at t = {:.6g} s; checkpoint written; continue "
+                 "with: isph run --restart {}\n",
+                 static_cast<int>(stop_signal), sim.time(), out.string());
+      return Interrupted;
     }
   } catch (const isph::BlowUp& e) {
     progress.done();

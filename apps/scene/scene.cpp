@@ -99,6 +99,18 @@ public:
     fail(n, key, fmt::format("'{}' is not one of: {}", s, list));
   }
 
+  /// The value of enum E that the word at n names (the table isph::Words<E>); an error listing
+  /// the words otherwise.
+  template <class E>
+  E choice(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail(n, key, "expected a word");
+    if (const auto e = isph::from_word<E>(n.Scalar())) return *e;
+    std::string list;
+    for (const auto& w : isph::words_of<E>())
+      list += fmt::format("{}{}", list.empty() ? "" : ", ", w);
+    fail(n, key, fmt::format("'{}' is not one of: {}", n.Scalar(), list));
+  }
+
   /// A vector of exactly `dim` numbers.
   std::array<double, 3> vec(const YAML::Node& n, const std::string& key, int dim) const {
     if (!n.IsSequence() || static_cast<int>(n.size()) != dim)
@@ -166,18 +178,28 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
   return path;
 }
 
-isph::LinearSolver solver_of(const std::string& s) {
-  if (s == "cg") return isph::LinearSolver::CG;
-  if (s == "bicgstab") return isph::LinearSolver::BiCGSTAB;
-  if (s == "cholmod") return isph::LinearSolver::Cholmod;
-  return isph::LinearSolver::Umfpack;
-}
-
-isph::Preconditioner preconditioner_of(const std::string& s) {
-  if (s == "jacobi") return isph::Preconditioner::Jacobi;
-  if (s == "ic") return isph::Preconditioner::IncompleteCholesky;
-  if (s == "amg") return isph::Preconditioner::AMG;
-  return isph::Preconditioner::IncompleteLU;
+/// The node of dotted key `key` ("materials.soil.viscosity_max", "bodies.1.velocity") in `root`,
+/// or of the longest prefix of it that the scene gives (a default value has no node of its own).
+YAML::Node nearest_node(const YAML::Node& root, const std::string& key) {
+  // Read through const nodes and move with reset(): a lookup or an assignment would change the
+  // scene (yaml-cpp's operator= writes into the tree).
+  YAML::Node at;
+  at.reset(root);
+  std::size_t from = 0;
+  while (from <= key.size()) {
+    const std::size_t dot = std::min(key.find('.', from), key.size());
+    const std::string part = key.substr(from, dot - from);
+    const YAML::Node here = at;
+    const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
+    const YAML::Node next = here.IsMap() ? here[part]
+                            : here.IsSequence() && index && std::stoul(part) < here.size()
+                                ? here[std::stoul(part)]
+                                : YAML::Node(YAML::NodeType::Undefined);
+    if (!next.IsDefined()) break;
+    at.reset(next);
+    from = dot + 1;
+  }
+  return at;
 }
 
 /// Loads, places and checks the mesh of body `path` (mesh: {file, unit, scale, rotate, translate,
@@ -266,10 +288,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   r.number(root, "", "dx", c.dx);
   if (!(c.dx > 0)) r.fail(root["dx"], "dx", "must be positive");
   r.number(root, "", "h_over_dx", c.h_over_dx);
-  if (const auto k = root["kernel"])
-    c.kernel = r.word(k, "kernel", {"quintic", "wendland"}) == "quintic"
-                   ? isph::KernelType::Quintic
-                   : isph::KernelType::WendlandC2;
+  if (const auto k = root["kernel"]) c.kernel = r.choice<isph::KernelType>(k, "kernel");
   if (const auto g = root["gravity"])
     c.gravity = r.vec(g, "gravity", c.dim);
   else
@@ -309,10 +328,6 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       r.keys(w, "materials.water", {"density", "viscosity"});
       r.number(w, "materials.water", "density", c.water.density);
       r.number(w, "materials.water", "viscosity", c.water.viscosity);
-      if (!(c.water.density > 0))
-        r.fail(w["density"], "materials.water.density", "must be positive");
-      if (!(c.water.viscosity >= 0))
-        r.fail(w["viscosity"], "materials.water.viscosity", "must not be negative");
     }
     if (const auto w = m["soil"]) {
       const std::string p = "materials.soil";
@@ -320,12 +335,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       r.keys(w, p,
              {"model", "density", "viscosity", "viscosity_max", "cohesion", "friction_angle",
               "youngs_modulus", "poisson_ratio", "artificial_viscosity", "initial_stress"});
-      if (w["model"]) {
-        const auto model = r.word(w["model"], p + ".model", {"bingham", "newtonian", "elastic"});
-        so.model = model == "bingham"     ? isph::SoilModel::Bingham
-                   : model == "newtonian" ? isph::SoilModel::Newtonian
-                                          : isph::SoilModel::Elastic;
-      }
+      if (w["model"]) so.model = r.choice<isph::SoilModel>(w["model"], p + ".model");
       r.number(w, p, "density", so.density);
       r.number(w, p, "viscosity", so.viscosity);
       r.number(w, p, "viscosity_max", so.viscosity_max);
@@ -335,34 +345,14 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
       r.number(w, p, "poisson_ratio", so.elastic.poisson_ratio);
       r.number(w, p, "artificial_viscosity", so.elastic.alpha);
       if (w["initial_stress"]) {
-        const auto s = r.word(w["initial_stress"], p + ".initial_stress",
-                              {"geostatic", "self_weight", "none"});
-        so.elastic.initial_stress = s == "geostatic"     ? isph::InitialStress::Geostatic
-                                    : s == "self_weight" ? isph::InitialStress::SelfWeight
-                                                         : isph::InitialStress::None;
+        so.elastic.initial_stress =
+            r.choice<isph::InitialStress>(w["initial_stress"], p + ".initial_stress");
       }
-      if (!(so.elastic.youngs_modulus > 0))
-        r.fail(w["youngs_modulus"], p + ".youngs_modulus", "must be positive");
-      if (!(so.elastic.poisson_ratio >= 0 && so.elastic.poisson_ratio < 0.5))
-        r.fail(w["poisson_ratio"], p + ".poisson_ratio",
-               "must lie in [0, 0.5) (0.5 would be incompressible)");
-      if (!(so.elastic.alpha >= 0))
-        r.fail(w["artificial_viscosity"], p + ".artificial_viscosity", "must not be negative");
-      if (!(so.density > 0)) r.fail(w["density"], p + ".density", "must be positive");
-      if (!(so.viscosity >= 0)) r.fail(w["viscosity"], p + ".viscosity", "must not be negative");
-      if (!(so.viscosity_max >= so.viscosity))
-        r.fail(w["viscosity_max"].IsDefined() ? w["viscosity_max"] : w, p + ".viscosity_max",
-               fmt::format("must be at least the post-yield viscosity ({} Pa s)", so.viscosity));
-      if (!(so.cohesion >= 0)) r.fail(w["cohesion"], p + ".cohesion", "must not be negative");
-      if (!(so.friction_angle >= 0 && so.friction_angle < 90))
-        r.fail(w["friction_angle"], p + ".friction_angle",
-               "must lie in [0, 90) degrees (tan(phi) is the yield stress per unit pressure)");
     }
     if (const auto w = m["structure"]) {
       const std::string p = "materials.structure";
       r.keys(w, p, {"density"});
       r.number(w, p, "density", c.structure.density);
-      if (!(c.structure.density > 0)) r.fail(w["density"], p + ".density", "must be positive");
     }
   }
 
@@ -384,16 +374,12 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
             "gradient", "clamp_negative", "amg_max_solves", "amg_iteration_rise"});
     r.boolean(t, p, "clamp_negative", c.pressure.clamp_negative);
     if (t["gradient"])
-      c.pressure.gradient =
-          r.word(t["gradient"], "pressure.gradient", {"corrected", "symmetric"}) == "corrected"
-              ? isph::PressureGradient::Corrected
-              : isph::PressureGradient::Symmetric;
+      c.pressure.gradient = r.choice<isph::PressureGradient>(t["gradient"], "pressure.gradient");
     if (t["solver"])
-      c.pressure.solver = solver_of(
-          r.word(t["solver"], "pressure.solver", {"cg", "bicgstab", "cholmod", "umfpack"}));
+      c.pressure.solver = r.choice<isph::LinearSolver>(t["solver"], "pressure.solver");
     if (t["preconditioner"])
-      c.pressure.preconditioner = preconditioner_of(
-          r.word(t["preconditioner"], "pressure.preconditioner", {"jacobi", "ic", "ilu", "amg"}));
+      c.pressure.preconditioner =
+          r.choice<isph::Preconditioner>(t["preconditioner"], "pressure.preconditioner");
     r.number(t, p, "tolerance", c.pressure.tolerance);
     r.integer(t, p, "max_iterations", c.pressure.max_iterations);
     r.number(t, p, "gamma", c.pressure.gamma);
@@ -412,12 +398,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (const auto t = root["viscosity"]) {
     const std::string p = "viscosity";
     r.keys(t, p, {"solve", "tolerance", "max_iterations"});
-    if (t["solve"]) {
-      const auto w = r.word(t["solve"], "viscosity.solve", {"auto", "explicit", "implicit"});
-      c.viscosity.solve = w == "auto"       ? isph::ViscousSolve::Auto
-                          : w == "explicit" ? isph::ViscousSolve::Explicit
-                                            : isph::ViscousSolve::Implicit;
-    }
+    if (t["solve"]) c.viscosity.solve = r.choice<isph::ViscousSolve>(t["solve"], "viscosity.solve");
     r.number(t, p, "tolerance", c.viscosity.tolerance);
     r.integer(t, p, "max_iterations", c.viscosity.max_iterations);
   }
@@ -426,8 +407,6 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     r.keys(t, p, {"enabled", "friction"});
     r.boolean(t, p, "enabled", c.suspension.enabled);
     r.number(t, p, "friction", c.suspension.friction);
-    if (!(c.suspension.friction >= 0))
-      r.fail(t["friction"], "suspension.friction", "must not be negative");
   }
   if (const auto t = root["shifting"]) {
     const std::string p = "shifting";
@@ -570,8 +549,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     const auto kind =
         r.word(b["kind"], path + ".kind", {"water", "soil", "wall", "container", "structure"});
     using K = Body::Kind;
-    for (const K k : {K::Water, K::Soil, K::Wall, K::Container, K::Structure})
-      if (kind == kind_name(k)) body.kind = k;
+    for (const K each : {K::Water, K::Soil, K::Wall, K::Container, K::Structure})
+      if (kind == kind_name(each)) body.kind = each;
     if (b["motion"]) {
       if (body.kind != Body::Kind::Structure)
         r.fail(b["motion"], path + ".motion", "only a structure moves (fixed or free)");
@@ -634,7 +613,9 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     }
     isph::validate(bounded);
   } catch (const isph::ConfigError& e) {
-    throw SceneError(fmt::format("{}: {}", name, e.what()));
+    // The one validator's verdict, pointed at the key's line (or its nearest given parent's).
+    if (e.key().empty()) throw SceneError(fmt::format("{}: {}", name, e.what()));
+    r.fail(nearest_node(root, e.key()), e.key(), e.why());
   }
   YAML::Emitter out;
   out << root;

@@ -6,9 +6,7 @@
 namespace isph {
 
 void validate(const SimulationConfig& c) {
-  auto fail = [](const std::string& key, const std::string& why) {
-    throw ConfigError(fmt::format("{}: {}", key, why));
-  };
+  auto fail = [](const std::string& key, const std::string& why) { throw ConfigError(key, why); };
   if (c.dim != 2 && c.dim != 3) fail("dimension", "must be 2 or 3");
   if (!(c.dx > 0)) fail("dx", "must be positive");
   if (!(c.h_over_dx >= 0.8 && c.h_over_dx <= 2.0)) fail("h_over_dx", "must lie in [0.8, 2]");
@@ -35,10 +33,13 @@ void validate(const SimulationConfig& c) {
   if (!(so.density > 0)) fail("materials.soil.density", "must be positive");
   if (!(so.viscosity >= 0)) fail("materials.soil.viscosity", "must not be negative");
   if (!(so.viscosity_max >= so.viscosity))
-    fail("materials.soil.viscosity_max", "must be at least materials.soil.viscosity");
+    fail("materials.soil.viscosity_max",
+         fmt::format("must be at least the post-yield viscosity materials.soil.viscosity ({} Pa s)",
+                     so.viscosity));
   if (!(so.cohesion >= 0)) fail("materials.soil.cohesion", "must not be negative");
   if (!(so.friction_angle >= 0 && so.friction_angle < 90))
-    fail("materials.soil.friction_angle", "must lie in [0, 90) degrees");
+    fail("materials.soil.friction_angle",
+         "must lie in [0, 90) degrees (tan(phi) is the yield stress per unit pressure)");
   const auto& el = so.elastic;
   if (!(el.youngs_modulus > 0)) fail("materials.soil.youngs_modulus", "must be positive");
   if (!(el.poisson_ratio >= 0 && el.poisson_ratio < 0.5))

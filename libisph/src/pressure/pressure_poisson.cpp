@@ -217,8 +217,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // The first pass of an update decides the set only: it is solved to a rough tolerance, then
   // either solved on (the set stood) or the next pass starts from it, so that a step costs about
   // one solve's iterations whether or not the set changed.
-  const bool iterative =
-      settings_.solver == LinearSolver::CG || settings_.solver == LinearSolver::BiCGSTAB;
+  const bool iterative = is_iterative(settings_.solver);
   const double rough = std::max(settings_.tolerance, kSetTolerance);
   std::vector<std::uint8_t> changed;
   for (int pass = 0;; ++pass) {
@@ -620,6 +619,8 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
     }
     const double r = true_residual;
     st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
+    st.converged = std::isfinite(st.residual) &&
+                   (!is_iterative(settings_.solver) || st.residual <= 10.0 * tolerance);
   }
   I.have_solution = true;
   st.solve_seconds += seconds_since(t1);

@@ -458,6 +458,7 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     s.ppe.solve_seconds += st.solve_seconds;
     s.ppe.unknowns = st.unknowns;
     s.ppe.residual = st.residual;
+    s.ppe.converged = st.converged;
 #pragma omp parallel for schedule(static)
     for (std::size_t q = 0; q < moving.size(); ++q) {
       const std::size_t i = moving[q];
@@ -533,10 +534,7 @@ void Simulation<D>::check_health(const StepStats& s) const {
         fmt::format("{}: time step fell below time.dt_min = {:.3g} s (max |v| = {:.3g} m/s); "
                     "the flow is becoming singular: refine dx or lower time.cfl",
                     context, cfg_.time.dt_min, s.max_speed));
-  const bool iterative =
-      cfg_.pressure.solver == LinearSolver::CG || cfg_.pressure.solver == LinearSolver::BiCGSTAB;
-  if (!std::isfinite(s.ppe.residual) ||
-      (iterative && s.ppe.residual > 10.0 * cfg_.pressure.tolerance))
+  if (!s.ppe.converged)
     throw BlowUp(
         fmt::format("{}: pressure Poisson equation not converging (relative residual {:.3g} "
                     "after {} iterations, tolerance {:.3g}); try pressure.solver: cholmod, a "

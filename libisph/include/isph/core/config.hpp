@@ -5,12 +5,19 @@
 #include "isph/core/kernel.hpp"
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace isph {
 
 enum class LinearSolver { CG, BiCGSTAB, Cholmod, Umfpack };
+/// Whether the solver iterates to a tolerance (the others factorise).
+constexpr bool is_iterative(LinearSolver s) {
+  return s == LinearSolver::CG || s == LinearSolver::BiCGSTAB;
+}
 /// amg: one BoomerAMG V-cycle (hypre) per CG iteration.
 enum class Preconditioner { Jacobi, IncompleteCholesky, IncompleteLU, AMG };
 /// The corrector's pressure gradient: the paper's symmetric form (Eq. 29, momentum-conserving) or
@@ -190,5 +197,83 @@ struct SimulationConfig {
 
 /// Throws ConfigError naming the first impossible value.
 void validate(const SimulationConfig& cfg);
+
+/// The scene's word for each value of an enum: one table per enum, read by the scene reader (its
+/// error lists the words) and written back wherever a value is named. `Words<E>::table` pairs
+/// each word with its value.
+template <class E>
+struct Words;
+template <>
+struct Words<KernelType> {
+  static constexpr std::array<std::pair<const char*, KernelType>, 2> table{
+      {{"quintic", KernelType::Quintic}, {"wendland", KernelType::WendlandC2}}};
+};
+template <>
+struct Words<LinearSolver> {
+  static constexpr std::array<std::pair<const char*, LinearSolver>, 4> table{
+      {{"cg", LinearSolver::CG},
+       {"bicgstab", LinearSolver::BiCGSTAB},
+       {"cholmod", LinearSolver::Cholmod},
+       {"umfpack", LinearSolver::Umfpack}}};
+};
+template <>
+struct Words<Preconditioner> {
+  static constexpr std::array<std::pair<const char*, Preconditioner>, 4> table{
+      {{"jacobi", Preconditioner::Jacobi},
+       {"ic", Preconditioner::IncompleteCholesky},
+       {"ilu", Preconditioner::IncompleteLU},
+       {"amg", Preconditioner::AMG}}};
+};
+template <>
+struct Words<PressureGradient> {
+  static constexpr std::array<std::pair<const char*, PressureGradient>, 2> table{
+      {{"corrected", PressureGradient::Corrected}, {"symmetric", PressureGradient::Symmetric}}};
+};
+template <>
+struct Words<SoilModel> {
+  static constexpr std::array<std::pair<const char*, SoilModel>, 3> table{
+      {{"bingham", SoilModel::Bingham},
+       {"newtonian", SoilModel::Newtonian},
+       {"elastic", SoilModel::Elastic}}};
+};
+template <>
+struct Words<InitialStress> {
+  static constexpr std::array<std::pair<const char*, InitialStress>, 3> table{
+      {{"geostatic", InitialStress::Geostatic},
+       {"self_weight", InitialStress::SelfWeight},
+       {"none", InitialStress::None}}};
+};
+template <>
+struct Words<ViscousSolve> {
+  static constexpr std::array<std::pair<const char*, ViscousSolve>, 3> table{
+      {{"auto", ViscousSolve::Auto},
+       {"explicit", ViscousSolve::Explicit},
+       {"implicit", ViscousSolve::Implicit}}};
+};
+
+/// The value named by `word`, or nothing when no entry of the table has that word.
+template <class E>
+std::optional<E> from_word(std::string_view word) {
+  for (const auto& [w, e] : Words<E>::table)
+    if (word == w) return e;
+  return std::nullopt;
+}
+
+/// The word of value e.
+template <class E>
+const char* word_of(E e) {
+  for (const auto& [w, v] : Words<E>::table)
+    if (v == e) return w;
+  return "?";
+}
+
+/// Every word of E's table, in order.
+template <class E>
+std::vector<std::string> words_of() {
+  std::vector<std::string> out;
+  for (const auto& [w, e] : Words<E>::table)
+    out.emplace_back(w);
+  return out;
+}
 
 } // namespace isph

@@ -34,8 +34,18 @@ struct BlowUp : std::runtime_error {
 };
 
 /// Raised for a configuration that is impossible (negative density, dx larger than the domain...).
+/// An impossible setting: what() is "key: why"; key() names the scene key (dotted, as
+/// "materials.soil.friction_angle"; empty when the error is not of one key), why() says what is
+/// wrong, so that a scene reader can point at the key's line.
 struct ConfigError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit ConfigError(const std::string& what) : std::runtime_error(what) {}
+  ConfigError(std::string key, std::string why)
+      : std::runtime_error(key + ": " + why), key_(std::move(key)), why_(std::move(why)) {}
+  const std::string& key() const { return key_; }
+  const std::string& why() const { return why_; }
+
+private:
+  std::string key_, why_;
 };
 
 } // namespace isph

@@ -19,6 +19,9 @@ struct PressureStats {
   double matrix_products = 0.0;
   double residual =
       0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
+  /// The last system's verdict: its residual is finite and, for the iterative solvers, within 10
+  /// times its tolerance (CG's recursive residual may stop a little above the true one's target).
+  bool converged = true;
   double assemble_seconds = 0.0;
   double solve_seconds = 0.0;
   bool active_set_changed = false; ///< walls were held at p = 0 or released during the solve
