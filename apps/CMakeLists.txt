@@ -8,8 +8,8 @@ target_include_directories(isph_metrics PUBLIC isph)
 target_link_libraries(isph_metrics PUBLIC isph_scene isph_core PRIVATE fmt::fmt)
 
 add_executable(isph isph/main.cpp isph/run.cpp isph/seed.cpp isph/mesh_check_cmd.cpp
-                    compare/compare.cpp compare/line_plot.cpp report/report.cpp)
-target_include_directories(isph PRIVATE isph compare report)
+                    isph/compare.cpp isph/report.cpp)
+target_include_directories(isph PRIVATE isph)
 target_link_libraries(isph PRIVATE isph_metrics)
 target_link_libraries(isph PRIVATE isph_scene isph_core isph_geom CLI11::CLI11 fmt::fmt)
 
@@ -21,8 +21,8 @@ target_link_libraries(isph-bench PRIVATE isph_render)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-add_library(isph_render render/font.cpp render/renderer.cpp render/render_run.cpp
-                        render/structures.cpp)
+add_library(isph_render render/font.cpp render/line_plot.cpp render/renderer.cpp
+                        render/render_run.cpp render/structures.cpp)
 target_include_directories(isph_render PUBLIC render)
 target_link_libraries(isph_render PUBLIC isph_core isph_geom PRIVATE PkgConfig::OSMESA PNG::PNG yaml-cpp fmt::fmt)
 target_link_libraries(isph PRIVATE isph_render)

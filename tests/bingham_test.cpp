@@ -3,10 +3,10 @@
 // tau_y = Bn G h. The closed form (tests/reference/bingham_plane_poiseuille_analytic_profiles.csv),
 // from tau = G |y - h| and tau = tau_y + mu_p |du/dy| where tau > tau_y, with e = |y - h| and
 // y0 = tau_y / G: u = G / (2 mu_p) ((h^2 - e^2) - 2 y0 (h - e)) for e >= y0, and the plug
-// u = G (h - y0)^2 / (2 mu_p) for e < y0. The steady profile must be within 3 % of its maximum (the plug
-// velocity) everywhere, and the plug 2 y0 = 2 tau_y / G wide within 2 dx. The plug edge is where
-// the sheared profile stops shearing: the vertex of the parabola u = a + b |y| + c y^2 fitted to
-// the particles of the sheared layers (u between 20 % and 90 % of the plug velocity), exact for
+// u = G (h - y0)^2 / (2 mu_p) for e < y0. The steady profile must be within 3 % of its maximum (the
+// plug velocity) everywhere, and the plug 2 y0 = 2 tau_y / G wide within 2 dx. The plug edge is
+// where the sheared profile stops shearing: the vertex of the parabola u = a + b |y| + c y^2 fitted
+// to the particles of the sheared layers (u between 20 % and 90 % of the plug velocity), exact for
 // the closed form. Also reported: the width of the particles moving within 0.1 % of the plug
 // velocity.
 // Run at h = 60 dx: the kernel smooths the kink of the profile at the plug edge, so the shear rate

@@ -42,7 +42,7 @@ TEST(ElasticSoilValidation, LayerStaysInGeostaticEquilibrium) {
     double m = 0.0, top = 0.0, sy = 0.0, ss = 0.0, syy = 0.0, sys = 0.0, sxx = 0.0;
     int n_mid = 0, n_top = 0, n = 0;
     for (std::size_t i = 0; i < P.size(); ++i) {
-      if (P.phase[i] != isph::Phase::Solid) continue;
+      if (P.phase[i] != isph::Phase::ElasticSoil) continue;
       vmax = std::max(vmax, P.v[i].norm());
       const double y = y0[P.id[i]], s_yy = P.stress[i](1, 1);
       if (std::abs(y - 0.5 * Hs) < 0.6 * dx) m += s_yy, sxx += P.stress[i](0, 0), ++n_mid;
@@ -98,7 +98,7 @@ TEST(ElasticSoil, StillWaterOnTheLayerStaysStill) {
     double y = 0.0;
     int n = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.phase[i] == isph::Phase::Solid && P.x[i][1] > 0.1 - dx) y += P.x[i][1], ++n;
+      if (P.phase[i] == isph::Phase::ElasticSoil && P.x[i][1] > 0.1 - dx) y += P.x[i][1], ++n;
     return y / n;
   };
   top0 = top_row();
@@ -159,7 +159,7 @@ TEST(ElasticSoil, WaterLoadSettlesTheLayerAtTheLoadedPeriod) {
     double y = 0.0;
     int n = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.phase[i] == isph::Phase::Solid && P.x[i][1] > Hs - dx) y += P.x[i][1], ++n;
+      if (P.phase[i] == isph::Phase::ElasticSoil && P.x[i][1] > Hs - dx) y += P.x[i][1], ++n;
     return y / n;
   };
   const double top0 = top_row();

@@ -12,13 +12,13 @@
 
 namespace {
 
-/// A block of solid particles (phase Solid) on a lattice, centred at the origin.
+/// A block of solid particles (phase ElasticSoil) on a lattice, centred at the origin.
 isph::Particles<2> block(double dx, int nx, int ny, double rho) {
   isph::Particles<2> P;
   for (int a = 0; a < nx; ++a)
     for (int b = 0; b < ny; ++b)
       P.add({(a - 0.5 * (nx - 1)) * dx, (b - 0.5 * (ny - 1)) * dx}, isph::Vec<2>::Zero(),
-            rho * dx * dx, rho, isph::Phase::Solid);
+            rho * dx * dx, rho, isph::Phase::ElasticSoil);
   return P;
 }
 
@@ -114,7 +114,7 @@ PlateResult oscillating_plate(double dx, double end) {
                                    Q
                              : 0.0;
       P.add({x, y}, {0.0, vy}, mat.density * dx * dx, mat.density,
-            free ? isph::Phase::Solid : isph::Phase::Wall);
+            free ? isph::Phase::ElasticSoil : isph::Phase::Wall);
       if (free && std::abs(y) < dx &&
           (tip == 0 || x > P.x[tip][0] + 1e-12 ||
            (std::abs(x - P.x[tip][0]) < 1e-12 && y > P.x[tip][1])))

@@ -1,9 +1,9 @@
 // The Louvain erosional dam break (assets/scenes/louvain_2d.yaml; Fraccarollo & Capart 2002, the
-// setup in docs/method.md). No measured profiles are public (the seed paper compares with photographs),
-// so the tests check what must hold of any run: it goes without blow-up, the soil's particles and
-// mass are conserved exactly, the dry bed far downstream stays put, and the water erodes the bed
-// behind the gate. The full runs (both variants, to 1 s, at the scene's resolution) are labelled
-// validation and write their fronts and erosion to validation-results/.
+// setup in docs/method.md). No measured profiles are public (the seed paper compares with
+// photographs), so the tests check what must hold of any run: it goes without blow-up, the soil's
+// particles and mass are conserved exactly, the dry bed far downstream stays put, and the water
+// erodes the bed behind the gate. The full runs (both variants, to 1 s, at the scene's resolution)
+// are labelled validation and write their fronts and erosion to validation-results/.
 #include "isph/io/profiles.hpp"
 #include "support.hpp"
 #include <fmt/format.h>

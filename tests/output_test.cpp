@@ -16,7 +16,7 @@ TEST(Output, FrameReadBackFieldByField) {
   isph::Particles<2> P;
   for (int k = 0; k < 6; ++k)
     P.add({0.1 * k, 0.05 * k}, {1.0 * k, -1.0}, 1.0, k < 3 ? 1000.0 : 1540.0,
-          k < 3 ? isph::Phase::Water : isph::Phase::Solid, static_cast<std::uint16_t>(k % 2));
+          k < 3 ? isph::Phase::Water : isph::Phase::ElasticSoil, static_cast<std::uint16_t>(k % 2));
   P.stress[4] << -100.0, 25.0, 25.0, -300.0; // xx, xy; yx, yy
   std::vector<double> c{0, 0.1, 0.2, 1, 1, 1};
   const fs::path dir = fs::temp_directory_path() / "isph_output_test";
@@ -32,7 +32,7 @@ TEST(Output, FrameReadBackFieldByField) {
   EXPECT_EQ(f.v[2][0], 2.0);
   EXPECT_EQ(f.id[3], 3u);
   EXPECT_EQ(f.body[3], 1u);
-  EXPECT_EQ(f.phase[4], static_cast<int>(isph::Phase::Solid));
+  EXPECT_EQ(f.phase[4], static_cast<int>(isph::Phase::ElasticSoil));
   EXPECT_EQ(f.concentration, c);
   // Voigt order xx, yy, zz, xy, yz, xz (ParaView's Tensor6); zz = 0 in 2D.
   EXPECT_EQ(f.stress[4], (std::array<double, 6>{-100, -300, 0, 25, 0, 0}));

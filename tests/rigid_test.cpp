@@ -233,7 +233,8 @@ TEST(RigidBody, HeavyBoxSinksAndComesToRestOnTheFloor) {
 // and water stays what it was to round-off: the water's pressure load on the body (water_load) and
 // its viscous force (viscous_reaction) are the reactions of what the body does to the water. With
 // the paper's symmetric pressure gradient; the default kernel-corrected one is not pairwise
-// momentum-conserving (measured here: 13 % of the momentum drifts in 0.5 s; docs/method.md, "Structures").
+// momentum-conserving (measured here: 13 % of the momentum drifts in 0.5 s; docs/method.md,
+// "Structures").
 TEST(RigidBody, MomentumOfBoxAndWaterIsConserved) {
   const char* scene = R"(
 dimension: 2

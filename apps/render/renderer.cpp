@@ -107,7 +107,7 @@ bool coloured_by_field(int phase, ColorBy c) {
   case ColorBy::Concentration:
     return ph == isph::Phase::Water || ph == isph::Phase::Soil;
   case ColorBy::Stress:
-    return ph == isph::Phase::Solid;
+    return ph == isph::Phase::ElasticSoil;
   case ColorBy::Phase:
     break;
   }

@@ -744,8 +744,9 @@ isph::Particles<D> seed_particles(Scene& s) {
       // Walls and structures stand in for water in the kernel sums: they carry
       // the water's rest density; the structure's own density enters its mass properties.
       const bool elastic = c.soil.model == isph::SoilModel::Elastic;
-      const auto phase = kind == K::Water  ? isph::Phase::Water
-                         : kind == K::Soil ? (elastic ? isph::Phase::Solid : isph::Phase::Soil)
+      const auto phase = kind == K::Water ? isph::Phase::Water
+                         : kind == K::Soil
+                             ? (elastic ? isph::Phase::ElasticSoil : isph::Phase::Soil)
                          : kind == K::Wall ? isph::Phase::Wall
                                            : isph::Phase::Structure;
       add(nodes, phase, b.velocity, kind == K::Soil ? c.soil.density : c.water.density, k);

@@ -24,7 +24,7 @@ void add_contact_forces(const SphContext<D>& c, const RigidBodies<D>& bodies,
   const auto share = [&](std::size_t i) {
     const int b = bodies.body_of(i);
     if (b >= 0) return bodies.mass(b) / std::max(contacts[b], 1);
-    return P.phase[i] == Phase::Solid ? P.m[i] : std::numeric_limits<double>::infinity();
+    return P.phase[i] == Phase::ElasticSoil ? P.m[i] : std::numeric_limits<double>::infinity();
   };
   for (const std::size_t i : members)
     c.for_each_pair(i, [&](const Pair<D>& q) {
@@ -44,7 +44,7 @@ void add_contact_forces(const SphContext<D>& c, const RigidBodies<D>& bodies,
       if (speed_t > 0.0) f -= std::min(s.friction * f_n, damper * speed_t) / speed_t * v_t;
       force[i] += f;
       // A body's partner body gets its share when its own particles are visited.
-      if (P.phase[q.j] == Phase::Solid) force[q.j] -= f;
+      if (P.phase[q.j] == Phase::ElasticSoil) force[q.j] -= f;
     });
 }
 

@@ -49,7 +49,7 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
   };
   has_soil_ = has(Phase::Soil);
   rigid_ = RigidBodies<D>(particles_, cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
-  coupled_ = has(Phase::Water) && (has(Phase::Solid) || !rigid_.empty());
+  coupled_ = has(Phase::Water) && (has(Phase::ElasticSoil) || !rigid_.empty());
   interface_.present = has(Phase::Water) && has_soil_;
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
@@ -78,7 +78,7 @@ std::vector<Vec<D>> Simulation<D>::rest_load() {
   ppe_.solve(c, v_star, dt);
   std::vector<Vec<D>> load(n, Vec<D>::Zero());
   for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Solid) load[i] = water_load(c, i) / P.m[i];
+    if (P.phase[i] == Phase::ElasticSoil) load[i] = water_load(c, i) / P.m[i];
   return load;
 }
 
@@ -330,7 +330,7 @@ StepStats Simulation<D>::step(double dt_cap) {
 #pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass, soil_mass, soil_count)      \
     schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.phase[i] == Phase::Soil || P.phase[i] == Phase::Solid) { // flowing or elastic
+    if (P.phase[i] == Phase::Soil || P.phase[i] == Phase::ElasticSoil) { // flowing or elastic
       soil_mass += P.m[i];
       ++soil_count;
     }
@@ -395,7 +395,7 @@ std::vector<double> Simulation<D>::soil_concentration() const {
   std::vector<double> c(P.size(), 0.0);
   const bool mixed = interface_.present && interface_.soil_fraction.size() == P.size();
   for (std::size_t i = 0; i < P.size(); ++i) {
-    const bool soil = P.phase[i] == Phase::Soil || P.phase[i] == Phase::Solid;
+    const bool soil = P.phase[i] == Phase::Soil || P.phase[i] == Phase::ElasticSoil;
     c[i] = mixed && is_fluid(P.phase[i]) ? interface_.soil_fraction[i] : (soil ? 1.0 : 0.0);
   }
   return c;
@@ -421,7 +421,7 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
   // What moves with the water: the elastic soil and the free structures' particles.
   std::vector<std::size_t> moving;
   for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Solid) moving.push_back(i);
+    if (P.phase[i] == Phase::ElasticSoil) moving.push_back(i);
   const std::vector<std::size_t> rigid = rigid_.slots();
   std::vector<char> is_rigid(n, 0);
   for (const std::size_t i : rigid)
@@ -513,7 +513,8 @@ void Simulation<D>::check_health(const StepStats& s) const {
   // The state first: a NaN makes the solvers fail too, and is the cause to report.
   std::size_t nan = 0, escaped = 0, first_nan = 0, first_escaped = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::Solid && rigid_.body_of(i) < 0) continue;
+    if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::ElasticSoil && rigid_.body_of(i) < 0)
+      continue;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i])) {
       if (nan++ == 0) first_nan = i;
     } else if (!domain_.contains(P.x[i]) && escaped++ == 0) {

@@ -23,7 +23,7 @@ ElasticSolid<D>::ElasticSolid(const Particles<D>& P, const Kernel& kernel, const
   // The solid first, then the walls within its support (the clamp).
   std::vector<std::size_t> slots;
   for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::Solid) slots.push_back(i);
+    if (P.phase[i] == Phase::ElasticSoil) slots.push_back(i);
   solid_count_ = slots.size();
   if (slots.empty()) return;
   NeighbourList<D> all;
@@ -142,7 +142,7 @@ void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& g
   load_.assign(solid_count_, Vec<D>::Zero());
   for (std::size_t i = 0; i < P.size(); ++i) {
     const bool clamp = P.phase[i] == Phase::Wall && compact[i] >= 0;
-    if (P.phase[i] != Phase::Solid && !clamp) continue;
+    if (P.phase[i] != Phase::ElasticSoil && !clamp) continue;
     const double m = mat_.density * V0_[compact[i]];
     double w = m * g;
     if (!clamp && !load.empty()) {

@@ -18,9 +18,9 @@ template <int D>
 using Mat = Eigen::Matrix<double, D, D>;
 
 /// What a particle is. The numeric values are written to the output files (dataset `phase`).
-/// Soil is the flowing (Bingham or Newtonian) soil; Solid the elastic soil, which for the water is
-/// a moving boundary like a wall.
-enum class Phase : std::uint8_t { Water = 0, Wall = 1, Soil = 2, Structure = 3, Solid = 4 };
+/// Soil is the flowing (Bingham or Newtonian) soil; ElasticSoil the elastic soil, which for the
+/// water is a moving boundary like a wall.
+enum class Phase : std::uint8_t { Water = 0, Wall = 1, Soil = 2, Structure = 3, ElasticSoil = 4 };
 
 /// True for the phases whose velocity is solved for (not fixed boundaries).
 inline bool is_fluid(Phase p) {

@@ -45,15 +45,15 @@ struct ElasticMaterial {
 template <int D>
 Mat<D> hooke_pk2(const ElasticMaterial& mat, const Mat<D>& F);
 
-/// The elastic soil (phase Solid) and the wall particles within its kernel support, which clamp
-/// it (they keep their places and take part in its deformation gradient and forces, so the soil
-/// sticks to the walls it was seeded on). Keeps its own compact arrays and reference neighbour
+/// The elastic soil (phase ElasticSoil) and the wall particles within its kernel support, which
+/// clamp it (they keep their places and take part in its deformation gradient and forces, so the
+/// soil sticks to the walls it was seeded on). Keeps its own compact arrays and reference neighbour
 /// lists, addressed by permanent particle id, so that the store's reordering does not matter.
 template <int D>
 class ElasticSolid {
 public:
   ElasticSolid() = default;
-  /// Takes the particles of phase Solid in `P` as the initial (stress-free) configuration.
+  /// Takes the particles of phase ElasticSoil in `P` as the initial (stress-free) configuration.
   ElasticSolid(const Particles<D>& P, const Kernel& kernel, const Domain<D>& domain,
                const ElasticMaterial& mat);
 

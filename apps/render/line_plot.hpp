@@ -1,12 +1,13 @@
 #pragma once
 /// \file line_plot.hpp
 /// Line plots of time series into an image (axes, ticks with values, a legend), for
-/// `isph compare`; drawn with the frames' bitmap font, written with render::write_png.
+/// `isph compare` and `isph report`; drawn with the frames' bitmap font, written with
+/// render::write_png.
 #include "font.hpp"
 #include <string>
 #include <vector>
 
-namespace comparison {
+namespace render {
 
 struct Series {
   std::string name;
@@ -19,4 +20,4 @@ render::Image line_plot(const std::string& title, const std::string& x_label,
                         const std::string& y_label, const std::vector<Series>& series,
                         int width = 800, int height = 480);
 
-} // namespace comparison
+} // namespace render

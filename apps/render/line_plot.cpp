@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <limits>
 
-namespace comparison {
+namespace render {
 
 namespace {
 
@@ -80,4 +80,4 @@ render::Image line_plot(const std::string& title, const std::string& x_label,
   return img;
 }
 
-} // namespace comparison
+} // namespace render

@@ -200,10 +200,10 @@ void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
   const auto& names = app::metric_names();
   const auto unit = units(runs.front().dim);
   for (std::size_t k = 0; k < names.size(); ++k) {
-    std::vector<Series> series;
+    std::vector<render::Series> series;
     for (const auto& r : runs) {
       if (r.dx != dx) continue;
-      Series s{r.design, {}, {}};
+      render::Series s{r.design, {}, {}};
       for (const auto& row : r.over_time)
         if (row.size() > k + 1) {
           s.x.push_back(row[0]);
@@ -211,9 +211,9 @@ void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
         }
       series.push_back(std::move(s));
     }
-    render::write_png(
-        out / "plots" / (names[k] + ".png"),
-        line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]", unit[k], series));
+    render::write_png(out / "plots" / (names[k] + ".png"),
+                      render::line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]",
+                                        unit[k], series));
   }
 }
 

@@ -106,13 +106,13 @@ Section profile_case(const fs::path& dir, const fs::path& out, const std::string
   for (std::size_t i = 0; i < order.size(); ++i)
     order[i] = i;
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return y[a] < y[b]; });
-  comparison::Series a{"simulation", {}, {}}, b{"exact", {}, {}};
+  render::Series a{"simulation", {}, {}}, b{"exact", {}, {}};
   for (auto i : order) {
     a.x.push_back(y[i]), a.y.push_back(sim[i]);
     b.x.push_back(y[i]), b.y.push_back(exact[i]);
   }
   const auto png = fmt::format("validation/{}.png", stem);
-  render::write_png(out / png, comparison::line_plot(title, "y [m]", "u [m/s]", {a, b}));
+  render::write_png(out / png, render::line_plot(title, "y [m]", "u [m/s]", {a, b}));
   s.markdown =
       fmt::format("### {}\n\n{}\n\nLargest error {:.2f} % of the peak velocity, rms {:.2f} "
                   "%.\n\n![{}]({})\n\n",
@@ -139,7 +139,7 @@ Section dam_break_case(const fs::path& dir, const fs::path& out) {
   for (const auto& [name, x, y, label, q] :
        {std::tuple{"front", "T", "Z", "front x/a against t sqrt(2g/a)", "front"},
         {"height", "tau", "H", "column height h/2a against t sqrt(g/a)", "height"}}) {
-    comparison::Series a{"simulation", {}, {}}, b{"experiment", {}, {}};
+    render::Series a{"simulation", {}, {}}, b{"experiment", {}, {}};
     std::string rows =
         fmt::format("| {} | experiment | simulation | error |\n|---|---|---|---|\n", x);
     double worst = 0.0;
@@ -159,9 +159,9 @@ Section dam_break_case(const fs::path& dir, const fs::path& out) {
     const auto png = fmt::format("validation/dam_break_{}.png", name);
     const bool front = name == std::string("front");
     render::write_png(out / png,
-                      comparison::line_plot(front ? "dam-break front" : "residual column height",
-                                            front ? "t sqrt(2g/a)" : "t sqrt(g/a)",
-                                            front ? "x/a" : "h/2a", {a, b}));
+                      render::line_plot(front ? "dam-break front" : "residual column height",
+                                        front ? "t sqrt(2g/a)" : "t sqrt(g/a)",
+                                        front ? "x/a" : "h/2a", {a, b}));
     s.markdown += fmt::format("#### {}\n\n![{}]({})\n\nLargest relative error {:.1f} %.\n\n{}\n",
                               label, label, png, 100 * worst, rows);
   }
@@ -205,7 +205,7 @@ Section scalar_checks(const fs::path& dir) {
 /// without the suspension layers) are drawn against each other.
 Section louvain_case(const fs::path& dir, const fs::path& out) {
   Section s;
-  std::vector<comparison::Series> front, eroded;
+  std::vector<render::Series> front, eroded;
   std::string about;
   for (const auto* stem : {"louvain_2d_suspension", "louvain_2d_no_suspension"}) {
     Table t;
@@ -218,9 +218,9 @@ Section louvain_case(const fs::path& dir, const fs::path& out) {
   if (front.empty()) return s;
   s.found = true;
   render::write_png(out / "validation/louvain_front.png",
-                    comparison::line_plot("Louvain: wave front", "time [s]", "x [m]", front));
+                    render::line_plot("Louvain: wave front", "time [s]", "x [m]", front));
   render::write_png(out / "validation/louvain_eroded.png",
-                    comparison::line_plot("Louvain: eroded area", "time [s]", "m^2/m", eroded));
+                    render::line_plot("Louvain: eroded area", "time [s]", "m^2/m", eroded));
   s.markdown = fmt::format(
       "### Louvain erosional dam break (Fraccarollo & Capart 2002)\n\n{}. No digitized "
       "measured profiles were found in public sources (the seed paper compares with the "
