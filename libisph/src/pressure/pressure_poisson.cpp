@@ -110,9 +110,7 @@ void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::V
 /// Seen from the fluid, the normal is that of the boundary's geometry: a floor's is vertical
 /// wherever the water is. Seen from a wall (sum_f V_f grad_w W_wf), it tilts towards where the
 /// water is, and at a wet front or a water line the flow along the wall then reads as flow into
-/// it (measured in the dry dam break at a / 40: the floor ahead of the surge's tip at 45 degrees,
-/// 6 kPa pushing the tip back and up; at the far wall's foot particles thrown back at 4.0 m/s at
-/// 126 degrees, out of the tank).
+/// it (docs/method.md, "The wall condition's rules").
 template <int D>
 bool boundary_normal(const SphContext<D>& c, std::size_t i, Vec<D>& normal) {
   const auto& P = c.particles;
@@ -203,15 +201,11 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
 
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
   // (sucking) pressure; it is held at p = 0 instead. The set carries over between steps in
-  // `surface` (so usually one pass). Within a solve it only grows after the first pass (walls are
-  // released only there): an update that may also release cycles, and did (the floor under a
-  // dam-break toe flipped between 73 and 180 held walls, pass after pass, with -7 MPa on the walls
-  // about to be held, which the corrector then applied: the free seawall on the elastic hump blew
-  // up at t = 0.043 s with coupling.cfl = 0.5). Growing, the set settles in a few passes; the
-  // last solve is always that of the final set, so that pressure and set agree. A pass after the
-  // first starts from the previous pass's unclamped solution, on the same AMG hierarchy. (Deciding
-  // the set before the solve from the last step's pressures, one solve a step, made model 2's
-  // water gain 7.0 J/m instead of 4.8: docs/performance.md.)
+  // `surface` (so usually one pass). Walls are released only in the first pass and the set then
+  // only grows, so that it settles (an update that may also release cycles); the last solve is
+  // always that of the final set, so that pressure and set agree. A pass after the first starts
+  // from the previous pass's unclamped solution, on the same AMG hierarchy. Each rule's measured
+  // reason: docs/method.md, "The wall condition's rules".
   constexpr int max_solves = 6;
   const bool update = mode == ActiveSet::Update;
   // The first pass of an update decides the set only: it is solved to a rough tolerance, then
@@ -239,18 +233,12 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     st.active_set_changed = true;
   }
   if (uses_amg(settings_) && !I.closed) note_amg_iterations(st.iterations);
-  // With pressure.clamp_negative the fixed walls apply no suction either (their rows keep the
-  // solution's values; only what the corrector applies is clamped, as for the fluid). Here, once
-  // the set is final, not beside the fluid's clamp in solve_system: the hold test of every pass
-  // reads the walls' unclamped pressures (and the fluid's clamped ones warm-start the next pass,
-  // which moving that clamp here would change). Deep walls
-  // are not held (update_held_walls), so water that leaves a fixed wall bodily met the wall's
-  // suction: the reservoir released at 1.5 m/s away from its back wall blew up at t = 0.002 s,
-  // and the dry dam break's column clung to its back wall (residual height 0.04-0.08 of the
-  // initial height too high from tau = 2.0 to 3.44). Structures and the elastic soil keep their
-  // suction (the soil beside a free body keeps its own, flag_free_surface). With the wall's own
-  // normal in the condition (before boundary_normal) the dry dam break's far wall threw its
-  // run-up back out of the tank over the left wall (dam_break_2d.yaml stopped at t = 0.506 s).
+  // With pressure.clamp_negative the fixed walls apply no suction either: deep walls are not
+  // held, so water leaving a fixed wall bodily would meet the wall's suction. Only what the
+  // corrector applies is clamped (the rows keep the solution's values), and only once the set is
+  // final, since every pass's hold test reads the walls' unclamped pressures. Structures and the
+  // elastic soil keep their suction (flag_free_surface). Measured reasons: docs/method.md, "The
+  // wall condition's rules".
   if (!I.closed && settings_.clamp_negative) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -273,15 +261,10 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
   for (std::size_t w = 0; w < n; ++w) {
     if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
     if (!P.surface[w]) {
-      // Only a wall at the water line (a free-surface particle within its support) is held. Deep
+      // Only a wall at the water line (a free-surface particle within its support) is held: deep
       // under water a negative wall pressure is the wall condition's normal term amplifying the
-      // noise of the fluid's normal velocity (rho v_n r_n / dt, 2e4 Pa per m/s at dx = 0.02),
-      // not water leaving the wall: held, such walls carried no pressure and kept the water next
-      // to them in tension, which kept them held. Measured (with the wall's own normal in the
-      // condition, before boundary_normal), before / with this rule: walls more than 1 cm under a
-      // still tank's water line held at once beside a floating slab, up to 876 / 372 (those within
-      // reach of the surface), the slab's mean draft +6.0 / +1.6 % (+2.7 % with the fixed walls'
-      // clamp in solve); model 2's fastest water to t = 0.35 s, 18.0 / 5.3 m/s.
+      // noise of the fluid's normal velocity (rho v_n r_n / dt), not water leaving the wall
+      // (docs/method.md, "The wall condition's rules").
       if (I.solution(w) < 0.0 && at_water_line(c, w)) {
         P.surface[w] = 1;
         changed[w] = 1;
@@ -292,10 +275,8 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
     if (!release) continue;
     // Released with hysteresis (its extrapolated pressure must exceed the hydrostatic pressure of
     // half a smoothing length), so that walls at the water line do not flicker wet and dry. The
-    // fluid's pressures are the solution's, before pressure.clamp_negative: water in tension next
-    // to a held wall would extrapolate a positive pressure from the clamped zeros and the wall's
-    // own hydrostatic rise, and the released wall would then solve at tens of kPa of suction
-    // (measured: 150 walls of the reservoir's floor and side released and held again every step).
+    // fluid's pressures are the solution's, before pressure.clamp_negative: from clamped zeros
+    // beside a held wall, water in tension would read as a positive pressure and release it.
     double num = 0.0, den = 0.0, accel = 0.0;
     c.for_each_pair(w, [&](const Pair<D>& q) {
       if (!is_fluid(P.phase[q.j])) return;
