@@ -24,5 +24,5 @@ find_package(PNG REQUIRED)
 add_library(isph_render render/font.cpp render/line_plot.cpp render/renderer.cpp
                         render/render_run.cpp render/structures.cpp)
 target_include_directories(isph_render PUBLIC render)
-target_link_libraries(isph_render PUBLIC isph_core isph_geom PRIVATE PkgConfig::OSMESA PNG::PNG yaml-cpp fmt::fmt)
+target_link_libraries(isph_render PUBLIC isph_core isph_geom PRIVATE isph_scene PkgConfig::OSMESA PNG::PNG fmt::fmt)
 target_link_libraries(isph PRIVATE isph_render)

@@ -1,6 +1,8 @@
 // Scene input: every fault names the file, the line and the key; overrides apply before
 // validation; the lattice seeding tiles regions without overlap.
 #include "scene.hpp"
+#include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 
 namespace {
@@ -101,6 +103,26 @@ TEST(Scene, TheValidatorsVerdictPointsAtTheKeysLine) {
       << cap;
   const auto cfl = error_of(good, {"time.cfl=2"});
   EXPECT_NE(cfl.find("--set time.cfl: key 'time.cfl'"), std::string::npos) << cfl;
+}
+
+TEST(Scene, TheSpacingOfARunsSceneIsReadWithoutItsBodies) {
+  const auto dir = std::filesystem::temp_directory_path() / "isph-scene-dx";
+  std::filesystem::create_directories(dir);
+  // A run's scene.yaml names meshes beside the original scene, not beside the run.
+  std::ofstream(dir / "scene.yaml") << "dimension: 2\ndx: 0.0125\nbodies:\n"
+                                       "  - {kind: structure, mesh: {file: elsewhere.stl}}\n";
+  EXPECT_EQ(scene::scene_dx(dir / "scene.yaml"), 0.0125);
+  EXPECT_EQ(scene::scene_dx(dir / "missing.yaml"), std::nullopt);
+  std::ofstream(dir / "bad.yaml") << "dimension: 2\ndx: -1\n";
+  try {
+    scene::scene_dx(dir / "bad.yaml");
+    ADD_FAILURE() << "a negative dx was taken";
+  } catch (const scene::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:2:5: key 'dx': must be positive"),
+              std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Scene, OverridesApplyAndAreNamed) {

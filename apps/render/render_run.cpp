@@ -1,9 +1,9 @@
 #include "render_run.hpp"
+#include "scene.hpp"
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
 #include <limits>
-#include <yaml-cpp/yaml.h>
 
 namespace render {
 
@@ -64,11 +64,7 @@ std::pair<int, int> parse_size(const std::string& s) {
 }
 
 double run_dx(const fs::path& run_dir, const isph::FrameData& first) {
-  try {
-    const auto node = YAML::LoadFile((run_dir / "scene.yaml").string());
-    if (node["dx"]) return node["dx"].as<double>();
-  } catch (const YAML::Exception&) {
-  }
+  if (const auto dx = scene::scene_dx(run_dir / "scene.yaml")) return *dx;
   const View v = frame_view(first);
   double volume = 1.0;
   const int dims = v.three_d ? 3 : 2;

@@ -664,6 +664,21 @@ Scene parse_scene(const std::string& text, const std::string& name,
   }
 }
 
+std::optional<double> scene_dx(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception&) {
+    return std::nullopt;
+  }
+  if (!root.IsMap() || !root["dx"]) return std::nullopt;
+  const Reader r(file.string(), {});
+  double dx = 0.0;
+  r.number(root, "", "dx", dx);
+  if (!(dx > 0)) r.fail(root["dx"], "dx", "must be positive");
+  return dx;
+}
+
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file);
   if (!in)

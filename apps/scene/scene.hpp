@@ -101,6 +101,11 @@ struct Scene {
 /// before validation; list items are addressed by index (bodies.1.velocity=[1,0]).
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
+/// The particle spacing dx of a scene file (a run's scene.yaml, whose meshes lie elsewhere), read
+/// without its bodies; nothing when the file is missing or unreadable or gives no dx. Throws
+/// SceneError when the dx it gives is not a positive number.
+std::optional<double> scene_dx(const std::filesystem::path& file);
+
 /// Same, from YAML text (`name` stands for the file in messages).
 Scene parse_scene(const std::string& text, const std::string& name,
                   const std::vector<std::string>& overrides = {});
