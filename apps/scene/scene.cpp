@@ -88,11 +88,11 @@ public:
   }
 
   std::string word(const YAML::Node& n, const std::string& key,
-                   std::initializer_list<const char*> choices) const {
+                   const std::vector<std::string>& choices) const {
     if (!n.IsScalar()) fail(n, key, "expected a word");
     const auto s = n.Scalar();
     std::string list;
-    for (const char* c : choices) {
+    for (const auto& c : choices) {
       if (s == c) return s;
       list += fmt::format("{}{}", list.empty() ? "" : ", ", c);
     }
@@ -103,12 +103,16 @@ public:
   /// the words otherwise.
   template <class E>
   E choice(const YAML::Node& n, const std::string& key) const {
-    if (!n.IsScalar()) fail(n, key, "expected a word");
-    if (const auto e = isph::from_word<E>(n.Scalar())) return *e;
-    std::string list;
-    for (const auto& w : isph::words_of<E>())
-      list += fmt::format("{}{}", list.empty() ? "" : ", ", w);
-    fail(n, key, fmt::format("'{}' is not one of: {}", n.Scalar(), list));
+    return *isph::from_word<E>(word(n, key, isph::words_of<E>()));
+  }
+
+  /// The particle spacing `dx` of the scene `root` (given, positive).
+  double dx(const YAML::Node& root) const {
+    if (!root["dx"]) fail(root, "dx", "missing (the particle spacing in metres)");
+    double value = 0.0;
+    number(root, "", "dx", value);
+    if (!(value > 0)) fail(root["dx"], "dx", "must be positive");
+    return value;
   }
 
   /// A vector of exactly `dim` numbers.
@@ -284,9 +288,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (!root["dimension"]) r.fail(root, "dimension", "missing (2 or 3)");
   r.integer(root, "", "dimension", c.dim);
   if (c.dim != 2 && c.dim != 3) r.fail(root["dimension"], "dimension", "must be 2 or 3");
-  if (!root["dx"]) r.fail(root, "dx", "missing (the particle spacing in metres)");
-  r.number(root, "", "dx", c.dx);
-  if (!(c.dx > 0)) r.fail(root["dx"], "dx", "must be positive");
+  c.dx = r.dx(root);
   r.number(root, "", "h_over_dx", c.h_over_dx);
   if (const auto k = root["kernel"]) c.kernel = r.choice<isph::KernelType>(k, "kernel");
   if (const auto g = root["gravity"])
@@ -672,11 +674,7 @@ std::optional<double> scene_dx(const std::filesystem::path& file) {
     return std::nullopt;
   }
   if (!root.IsMap() || !root["dx"]) return std::nullopt;
-  const Reader r(file.string(), {});
-  double dx = 0.0;
-  r.number(root, "", "dx", dx);
-  if (!(dx > 0)) r.fail(root["dx"], "dx", "must be positive");
-  return dx;
+  return Reader(file.string(), {}).dx(root);
 }
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {

@@ -33,8 +33,8 @@ struct BlowUp : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Raised for a configuration that is impossible (negative density, dx larger than the domain...).
-/// An impossible setting: what() is "key: why"; key() names the scene key (dotted, as
+/// Raised for a configuration that is impossible (negative density, dx larger than the domain...):
+/// what() is "key: why"; key() names the scene key (dotted, as
 /// "materials.soil.friction_angle"; empty when the error is not of one key), why() says what is
 /// wrong, so that a scene reader can point at the key's line.
 struct ConfigError : std::runtime_error {

@@ -11,9 +11,9 @@ enum class Continue { Yes, Stop };
 
 /// Steps `sim` until its time reaches `end` (within 1e-12 of it), landing on every time that
 /// `next_stop()` returns on the way (output times; none when empty), and calls `after(stats)`
-/// after every step; a Stop from it ends the loop there. Returns whether the end was reached.
+/// after every step; a Stop from it ends the loop there.
 template <int D>
-bool run_until(Simulation<D>& sim, double end,
+void run_until(Simulation<D>& sim, double end,
                const std::function<Continue(const StepStats&)>& after = {},
                const std::function<double()>& next_stop = {});
 
