@@ -1,5 +1,6 @@
 add_library(isph_core
   src/bodies/contact.cpp
+  src/bodies/coupling.cpp
   src/bodies/rigid.cpp
   src/core/config.cpp
   src/core/material_interface.cpp
@@ -9,7 +10,9 @@ add_library(isph_core
   src/io/frame_reader.cpp
   src/io/output.cpp
   src/io/profiles.cpp
+  src/linear/amg_cg_solver.cpp
   src/linear/hypre_amg.cpp
+  src/linear/sparse_solver.cpp
   src/pressure/pressure_poisson.cpp
   src/scheme/particle_shifting.cpp
   src/scheme/simulation.cpp

@@ -4,11 +4,12 @@ include(GoogleTest)
 # Unit tests: fast, in the default suite.
 add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp profiles_test.cpp
                           output_test.cpp amg_test.cpp
+  sparse_solver_test.cpp coupling_test.cpp
   elastic_test.cpp
   suspension_test.cpp
   scene_test.cpp)
 target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
-# amg_test.cpp tests libisph's internal hypre wrapper.
+# amg_test.cpp and sparse_solver_test.cpp test libisph's internal linear solvers.
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
 target_compile_definitions(unit_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 gtest_discover_tests(unit_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)

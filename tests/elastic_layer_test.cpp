@@ -85,7 +85,7 @@ std::string with_water(const std::string& initial_stress) {
   return yaml;
 }
 
-// Coupled both ways (Simulation::coupled_projection): the soil is a moving wall of the water's
+// Coupled both ways (couple_to_water): the soil is a moving wall of the water's
 // projection and carries the water's pressure on it. Started in equilibrium with the water at
 // rest on it, nothing may move: the still-water criteria of the tank (hydrostatic_test.cpp).
 TEST(ElasticSoil, StillWaterOnTheLayerStaysStill) {

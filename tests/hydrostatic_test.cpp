@@ -17,28 +17,10 @@ struct Hydrostatic {
   int outside;                  ///< fluid particles outside the tank
 };
 
+/// The hydrostatic figures of a tank of water H deep and `width` wide (x, and z in 3D, from 0).
 template <int D>
-Hydrostatic run_tank(double H, double width, double dx, double end, const std::string& solver,
-                     const std::string& preconditioner = "jacobi") {
+Hydrostatic measure_tank(const isph::Particles<D>& P, double H, double width, double dx) {
   const double g = 9.81;
-  const std::string lo = D == 2 ? "[0, 0]" : "[0, 0, 0]";
-  const std::string inner_hi = D == 2 ? fmt::format("[{}, {}]", width, 1.5 * H)
-                                      : fmt::format("[{}, {}, {}]", width, width, 1.5 * H);
-  const std::string water_hi =
-      D == 2 ? fmt::format("[{}, {}]", width, H) : fmt::format("[{}, {}, {}]", width, width, H);
-  const auto yaml = fmt::format(R"(
-dimension: {}
-dx: {}
-bodies:
-  - {{kind: container, inner: {{lo: {}, hi: {}}}}}
-  - {{kind: water, box: {{lo: {}, hi: {}}}}}
-time: {{end: {}, output_interval: 1}}
-pressure: {{solver: {}, preconditioner: {}}}
-)",
-                                D, dx, lo, inner_hi, lo, water_hi, end, solver, preconditioner);
-  auto sim = testing_support::make_simulation<D>(yaml);
-  testing_support::run_until(*sim, end);
-  const auto& P = sim->particles();
   // Least-squares fit p = a + b y over fluid particles off the free surface.
   double n = 0, sy = 0, sp = 0, syy = 0, syp = 0, vmax = 0, ymin = 1e9;
   int outside = 0;
@@ -68,6 +50,29 @@ pressure: {{solver: {}, preconditioner: {}}}
           outside};
 }
 
+template <int D>
+Hydrostatic run_tank(double H, double width, double dx, double end, const std::string& solver,
+                     const std::string& preconditioner = "jacobi") {
+  const std::string lo = D == 2 ? "[0, 0]" : "[0, 0, 0]";
+  const std::string inner_hi = D == 2 ? fmt::format("[{}, {}]", width, 1.5 * H)
+                                      : fmt::format("[{}, {}, {}]", width, width, 1.5 * H);
+  const std::string water_hi =
+      D == 2 ? fmt::format("[{}, {}]", width, H) : fmt::format("[{}, {}, {}]", width, width, H);
+  const auto yaml = fmt::format(R"(
+dimension: {}
+dx: {}
+bodies:
+  - {{kind: container, inner: {{lo: {}, hi: {}}}}}
+  - {{kind: water, box: {{lo: {}, hi: {}}}}}
+time: {{end: {}, output_interval: 1}}
+pressure: {{solver: {}, preconditioner: {}}}
+)",
+                                D, dx, lo, inner_hi, lo, water_hi, end, solver, preconditioner);
+  auto sim = testing_support::make_simulation<D>(yaml);
+  testing_support::run_until(*sim, end);
+  return measure_tank(sim->particles(), H, width, dx);
+}
+
 void report(const char* name, const Hydrostatic& r, const std::string& file) {
   testing_support::write_checks(file, std::string(name) + ": still water, p = rho g (H - y)",
                                 {{"bottom pressure [Pa]", r.reference, r.bottom_pressure}});
@@ -93,6 +98,35 @@ TEST(Hydrostatic, Tank2DAmg) {
 TEST(Hydrostatic, Tank2DCholmod) {
   report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod"),
          "hydrostatic_tank_2d_cholmod");
+}
+TEST(Hydrostatic, Tank2DBuiltFromParticlesAlone) {
+  // The same tank built with libisph alone (no scene reader, no seeding from meshes): a lattice of
+  // water 0.5 m x 0.5 m in a container of three wall layers (the quintic kernel's support), so
+  // that the solver is tested without the app layer.
+  const double dx = 0.0125, H = 0.5, width = 0.5, rho = 1000.0, mass = rho * dx * dx;
+  isph::SimulationConfig cfg;
+  cfg.dx = dx;
+  cfg.time.end = 1.0;
+  cfg.pressure.preconditioner = isph::Preconditioner::Jacobi;
+  const int layers = 3, nx = static_cast<int>(width / dx + 0.5),
+            ny = static_cast<int>(H / dx + 0.5);
+  cfg.domain_lo = {-layers * dx - 3 * dx, -layers * dx - 3 * dx, 0.0};
+  cfg.domain_hi = {width + layers * dx + 3 * dx, 3 * H, 0.0};
+  isph::Particles<2> P;
+  for (int i = -layers; i < nx + layers; ++i)
+    for (int j = -layers; j < 2 * ny; ++j) {
+      const isph::Vec<2> x((i + 0.5) * dx, (j + 0.5) * dx);
+      const bool inside = i >= 0 && i < nx && j >= 0;
+      if (!inside)
+        P.add(x, isph::Vec<2>::Zero(), mass, rho, isph::Phase::Wall, 1);
+      else if (j < ny)
+        P.add(x, isph::Vec<2>::Zero(), mass, rho, isph::Phase::Water, 0);
+    }
+  isph::validate(cfg);
+  isph::Simulation<2> sim(cfg, std::move(P));
+  testing_support::run_until(sim, cfg.time.end);
+  report("2D tank from particles alone", measure_tank(sim.particles(), H, width, dx),
+         "hydrostatic_tank_2d_particles");
 }
 /// Least-squares slope dp/dy over the particles of `phase` with lo < y < hi.
 template <int D>

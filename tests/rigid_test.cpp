@@ -1,5 +1,5 @@
 // Rigid structures free to move (rigid.hpp, `motion: free`), coupled to the water like the
-// elastic soil (Simulation::coupled_projection). A box of half the water's density floats with
+// elastic soil (couple_to_water). A box of half the water's density floats with
 // half its height under the water line (Archimedes): released at that draft in a tank, it heaves
 // about it. It is twice as wide as high, so that floating level is stable (metacentric height
 // b^2 / (12 d) - (h - d) / 2 > 0 needs b > 1.22 h at this density; a square would roll over). The

@@ -15,7 +15,7 @@ void add_contact_forces(const SphContext<D>& c, const RigidBodies<D>& bodies,
   const auto touches = [&](std::size_t i, const Pair<D>& q) {
     return q.r < dx && !is_fluid(P.phase[q.j]) && bodies.body_of(q.j) != bodies.body_of(i);
   };
-  const std::vector<std::size_t> members = bodies.slots();
+  const std::vector<std::size_t> members = bodies.slots(P);
   std::vector<int> contacts(bodies.count(), 0);
   for (const std::size_t i : members)
     c.for_each_pair(i, [&](const Pair<D>& q) { contacts[bodies.body_of(i)] += touches(i, q); });

@@ -136,14 +136,16 @@ void RigidBodies<D>::restore(StateReader& r) {
 }
 
 template <int D>
-void RigidBodies<D>::predict(const Vec<D>& gravity, double dt) {
+int RigidBodies<D>::predict(const Particles<D>&, const Vec<D>& gravity, double dt) {
   start_ = bodies_;
   for (auto& b : bodies_)
     advance(b, gravity, dt);
+  return 0;
 }
 
 template <int D>
-void RigidBodies<D>::respond(const Vec<D>& gravity, const std::vector<Vec<D>>& force, double dt) {
+int RigidBodies<D>::respond(const Particles<D>&, const Vec<D>& gravity,
+                            const std::vector<Vec<D>>& force, double dt) {
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     Body& b = bodies_[k];
     b = start_[k];
@@ -156,6 +158,7 @@ void RigidBodies<D>::respond(const Vec<D>& gravity, const std::vector<Vec<D>>& f
     }
     advance(b, gravity, dt);
   }
+  return 0;
 }
 
 template <int D>
@@ -166,7 +169,7 @@ void RigidBodies<D>::velocity(std::vector<Vec<D>>& v) const {
 }
 
 template <int D>
-std::vector<std::size_t> RigidBodies<D>::slots() const {
+std::vector<std::size_t> RigidBodies<D>::slots(const Particles<D>&) const {
   std::vector<std::size_t> out;
   for (const auto& b : bodies_)
     for (const auto id : b.ids)

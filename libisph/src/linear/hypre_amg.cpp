@@ -217,16 +217,4 @@ AmgResult AmgCg::solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_
   return out;
 }
 
-std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A,
-                                    const std::vector<const Eigen::VectorXd*>& b,
-                                    const std::vector<Eigen::VectorXd*>& p, double rel_tol,
-                                    int max_it) {
-  AmgCg solver;
-  solver.setup(A);
-  std::vector<AmgResult> out(b.size());
-  for (std::size_t k = 0; k < b.size(); ++k)
-    out[k] = solver.solve(*b[k], *p[k], rel_tol, max_it);
-  return out;
-}
-
 } // namespace isph

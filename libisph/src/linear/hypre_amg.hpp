@@ -2,13 +2,11 @@
 /// \file hypre_amg.hpp
 /// Conjugate gradients preconditioned by one V-cycle of hypre's BoomerAMG (algebraic multigrid),
 /// for symmetric positive (semi-)definite matrices. Internal to libisph.
-#include <Eigen/SparseCore>
+#include "linear/sparse_solver.hpp"
 #include <memory>
 #include <vector>
 
 namespace isph {
-
-using CsrMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 struct AmgResult {
   int iterations = 0;
@@ -55,10 +53,7 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// One setup and one solve for each right-hand side b[k] of A (solutions and guesses in p[k]).
-std::vector<AmgResult> hypre_amg_cg(const CsrMatrix& A,
-                                    const std::vector<const Eigen::VectorXd*>& b,
-                                    const std::vector<Eigen::VectorXd*>& p, double rel_tol,
-                                    int max_it);
+/// AmgCg as a SparseSolver (CG with BoomerAMG, the hierarchy reused by the settings' amg_reuse).
+std::unique_ptr<SparseSolver> make_amg_cg_solver(const SolverChoice& choice);
 
 } // namespace isph

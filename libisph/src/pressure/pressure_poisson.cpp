@@ -1,20 +1,15 @@
 #include "isph/pressure/pressure_poisson.hpp"
 #include "isph/core/operators.hpp"
-#include "linear/hypre_amg.hpp"
-#include <Eigen/CholmodSupport>
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/UmfPackSupport>
+#include "linear/sparse_solver.hpp"
 #include <chrono>
 #include <omp.h>
+#include <optional>
 
 namespace isph {
 
-using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
-using ColMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
-
 template <int D>
 struct PressurePoisson<D>::Impl {
-  RowMatrix A;
+  CsrMatrix A;
   Eigen::VectorXd b, p;
   std::vector<int> index; ///< the row of each unknown (its particle's), -1 when held at p = 0
   /// Rows with couplings (fluid off the free surface, walls that face fluid, held or not): the
@@ -32,24 +27,12 @@ struct PressurePoisson<D>::Impl {
   /// The system has a row for every particle, in store order, so that its size and numbering
   /// change only when the store is reordered (Morton): the AMG hierarchy of one step then
   /// preconditions the next ones, and p (unclamped) warm-starts the next solve.
-  AmgCg amg;
+  std::unique_ptr<SparseSolver> solver; ///< pressure.solver, for a system with a free surface
+  std::unique_ptr<SparseSolver> closed_solver; ///< the same for a closed domain (singular A)
+  /// How A changed since a solver last took it (assemble(), reassemble_rows()); none: it holds A.
+  std::optional<MatrixChange> matrix_change;
   std::vector<std::uint32_t> ids; ///< particle ids in the numbering of p and of the hierarchy
   bool have_solution = false;     ///< p holds the last solve's pressures in that numbering
-  bool amg_stale = true;          ///< set the hierarchy up again before the next solve
-  int setup_iterations = -1;      ///< iterations of the first solve after the last setup
-  int solves_since_setup = 0;
-  RowMatrix setup_matrix; ///< the matrix the hierarchy was built from (a checkpoint rebuilds it)
-  bool amg_has_A = false; ///< the AMG solver holds the current A (cleared by each assembly)
-  bool amg_pattern_kept = false; ///< A changed its values only since the AMG solver last took it
-
-  void setup_amg(const RowMatrix& M) {
-    setup_matrix = M;
-    amg.setup(setup_matrix);
-    amg_has_A = true; // M is the matrix to solve until the next assembly clears this
-    amg_stale = false;
-    setup_iterations = -1;
-    solves_since_setup = 0;
-  }
 
   /// The unclamped pressure of particle j in the last solution (0 off the system).
   double solution(std::size_t j) const {
@@ -57,18 +40,14 @@ struct PressurePoisson<D>::Impl {
   }
 };
 
-namespace {
-/// Whether the settings solve with hypre's AMG-CG (the default).
-bool uses_amg(const PressureSettings& s) {
-  return s.solver == LinearSolver::CG && s.preconditioner == Preconditioner::AMG;
-}
-} // namespace
-
 template <int D>
 PressurePoisson<D>::PressurePoisson(const PressureSettings& s)
     : settings_(s), impl_(std::make_unique<Impl>()) {
-  // MPI and hypre start here, with the run, not inside the first (timed) solve.
-  if (uses_amg(s)) start_hypre();
+  // Made here, with the run (MPI and hypre start with the AMG solver), not inside the first
+  // (timed) solve.
+  const SolverChoice choice{s.solver, s.preconditioner, s.max_iterations, s.amg_reuse};
+  impl_->solver = make_sparse_solver(choice);
+  impl_->closed_solver = make_sparse_solver(choice, true);
 }
 
 template <int D>
@@ -82,24 +61,6 @@ constexpr double kSetTolerance = 1e-3;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-/// Iterates to |b - A p| <= tolerance * b_scale (b_scale = |b| but in a closed domain, where the
-/// projected b may be far smaller than the equation's scale).
-template <class Solver, class Matrix>
-void iterate(Solver& solver, const Matrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& p,
-             const PressureSettings& s, double tolerance, double b_scale, PressureStats& st) {
-  const double bn = b.norm();
-  if (bn <= 1e-14 * b_scale || bn == 0.0) {
-    p.setZero();
-    return;
-  }
-  solver.setTolerance(std::min(0.5, tolerance * b_scale / bn));
-  solver.setMaxIterations(s.max_iterations);
-  solver.compute(A);
-  p = solver.solveWithGuess(b, p);
-  st.iterations += static_cast<int>(solver.iterations());
-  st.matrix_products += static_cast<double>(solver.iterations()) + 1.0; // and the first residual
 }
 
 } // namespace
@@ -196,7 +157,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       !std::equal(I.ids.begin(), I.ids.end(), P.id.begin())) {
     I.ids.assign(P.id.begin(), P.id.end());
     I.have_solution = false;
-    I.amg_stale = true;
+    I.solver->renumbered();
   }
 
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
@@ -232,7 +193,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     }
     st.active_set_changed = true;
   }
-  if (uses_amg(settings_) && !I.closed) note_amg_iterations(st.iterations);
+  if (!I.closed) I.solver->note_solve(st.iterations);
   // With pressure.clamp_negative the fixed walls apply no suction either: deep walls are not
   // held, so water leaving a fixed wall bodily would meet the wall's suction. Only what the
   // corrector applies is clamped (the rows keep the solution's values), and only once the set is
@@ -342,7 +303,7 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
   for (int r = 0; r < rows; ++r)
     fill_row(c, v_star, v_ext, dt, r);
   finish_assembly(P, faces_fluid, st);
-  I.amg_pattern_kept = false;
+  I.matrix_change = MatrixChange::Pattern;
   st.assemble_seconds += seconds_since(t0);
 }
 
@@ -370,7 +331,7 @@ void PressurePoisson<D>::reassemble_rows(const SphContext<D>& c, const std::vect
   for (std::size_t k = 0; k < rows.size(); ++k)
     fill_row(c, v_star, v_ext, dt, rows[k]);
   finish_assembly(P, faces_fluid, st);
-  I.amg_pattern_kept = true;
+  I.matrix_change = MatrixChange::Values;
   st.assemble_seconds += seconds_since(t0);
 }
 
@@ -457,7 +418,6 @@ void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
     diagonal_sum += I.diagonal[r];
   }
   st.unknowns = unknowns;
-  I.amg_has_A = false;
   const double scale = unknowns > 0 ? diagonal_sum / unknowns : 1.0;
   double* val = I.A.valuePtr();
 #pragma omp parallel for schedule(static)
@@ -494,7 +454,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
       stack.pop_back();
       anchored = anchored || I.anchored[r];
       if (fluid_row < 0 && is_fluid(P.phase[r])) fluid_row = r;
-      for (RowMatrix::InnerIterator it(I.A, r); it; ++it)
+      for (CsrMatrix::InnerIterator it(I.A, r); it; ++it)
         if (component[it.col()] < 0 && I.index[it.col()] >= 0) { // not through held walls
           component[it.col()] = seed;
           stack.push_back(static_cast<int>(it.col()));
@@ -511,97 +471,17 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
 template <int D>
 void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double tolerance) {
   auto& I = *impl_;
-  const int rows = static_cast<int>(I.b.size());
   const auto t1 = std::chrono::steady_clock::now();
-  if (rows > 0) {
-    double true_residual = -1.0; // |b - A p| where a solver path already computed it
-    switch (settings_.solver) {
-    case LinearSolver::CG:
-      // AMG's coarsest level is solved directly and breaks down on the singular matrix of a
-      // closed domain (p up to a constant); there Jacobi-CG, which keeps the projected b, is used.
-      if (settings_.preconditioner == Preconditioner::AMG && !I.closed) {
-        const double bn = I.b.norm();
-        if (bn <= 1e-14 * I.b_scale || bn == 0.0) {
-          I.p.setZero();
-          true_residual = bn;
-        } else {
-          // CG's recursive residual can drift from the true one on the stiffest systems (water
-          // thrown against a wall): hypre then reports convergence at a true residual tens of
-          // times the tolerance. Restarted from where it stopped, it finishes the job.
-          const double target = tolerance * I.b_scale;
-          if (I.amg_stale || I.amg.size() != rows) {
-            I.setup_amg(I.A);
-            ++st.amg_setups;
-          }
-          if (!I.amg_has_A) {
-            if (I.amg_pattern_kept)
-              I.amg.refresh(I.A);
-            else
-              I.amg.use(I.A);
-            I.amg_has_A = true;
-          }
-          int used = 0;
-          for (int pass = 0; pass < 3 && used < settings_.max_iterations; ++pass) {
-            const auto r =
-                I.amg.solve(I.b, I.p, std::min(0.5, target / bn), settings_.max_iterations - used);
-            used += r.iterations;
-            st.matrix_products += r.iterations * I.amg.products_per_iteration() + 1.0;
-            true_residual = (I.b - I.A * I.p).norm();
-            if (true_residual <= target) break;
-          }
-          st.iterations += used;
-        }
-      } else if (settings_.preconditioner == Preconditioner::IncompleteCholesky) {
-        Eigen::ConjugateGradient<ColMatrix, Eigen::Lower | Eigen::Upper,
-                                 Eigen::IncompleteCholesky<double>>
-            cg;
-        ColMatrix Ac = I.A;
-        iterate(cg, Ac, I.b, I.p, settings_, tolerance, I.b_scale, st);
-      } else {
-        Eigen::ConjugateGradient<RowMatrix, Eigen::Lower | Eigen::Upper> cg;
-        iterate(cg, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
-      }
-      break;
-    case LinearSolver::BiCGSTAB:
-      if (settings_.preconditioner == Preconditioner::IncompleteLU) {
-        Eigen::BiCGSTAB<RowMatrix, Eigen::IncompleteLUT<double>> bi;
-        iterate(bi, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
-      } else {
-        Eigen::BiCGSTAB<RowMatrix> bi;
-        iterate(bi, I.A, I.b, I.p, settings_, tolerance, I.b_scale, st);
-      }
-      break;
-    case LinearSolver::Cholmod: {
-      // The matrix is symmetric, so its row-major storage read column-major is itself.
-      Eigen::Map<const ColMatrix> Ac(rows, rows, I.A.nonZeros(), I.A.outerIndexPtr(),
-                                     I.A.innerIndexPtr(), I.A.valuePtr());
-      Eigen::CholmodSupernodalLLT<ColMatrix, Eigen::Lower> llt;
-      if (I.closed) llt.setShift(1e-10 * I.A.diagonal().maxCoeff());
-      llt.compute(Ac);
-      if (llt.info() != Eigen::Success) throw BlowUp("CHOLMOD could not factorise the PPE matrix");
-      I.p = llt.solve(I.b);
-      st.iterations += 1;
-      break;
-    }
-    case LinearSolver::Umfpack: {
-      ColMatrix Ac = I.A;
-      if (I.closed) Ac.diagonal().array() += 1e-10 * Ac.diagonal().maxCoeff();
-      Eigen::UmfPackLU<ColMatrix> lu;
-      lu.compute(Ac);
-      if (lu.info() != Eigen::Success) throw BlowUp("UMFPACK could not factorise the PPE matrix");
-      I.p = lu.solve(I.b);
-      st.iterations += 1;
-      break;
-    }
-    }
-    if (true_residual < 0.0) {
-      true_residual = (I.b - I.A * I.p).norm();
-      st.matrix_products += 1.0;
-    }
-    const double r = true_residual;
-    st.residual = I.b_scale > 0.0 ? r / I.b_scale : r;
-    st.converged = std::isfinite(st.residual) &&
-                   (!is_iterative(settings_.solver) || st.residual <= 10.0 * tolerance);
+  if (I.b.size() > 0) {
+    SparseSolver& solver = I.closed ? *I.closed_solver : *I.solver;
+    if (I.matrix_change) solver.set_matrix(I.A, *I.matrix_change);
+    I.matrix_change.reset();
+    const Solution s = solver.solve(I.b, I.p, tolerance, I.b_scale);
+    st.iterations += s.iterations;
+    st.amg_setups += s.setups;
+    st.matrix_products += s.matrix_products;
+    st.residual = s.residual;
+    st.converged = s.converged;
   }
   I.have_solution = true;
   st.solve_seconds += seconds_since(t1);
@@ -617,32 +497,13 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
 }
 
 template <int D>
-void PressurePoisson<D>::note_amg_iterations(int iterations) {
-  auto& I = *impl_;
-  ++I.solves_since_setup;
-  if (I.setup_iterations < 0) I.setup_iterations = iterations;
-  const auto& reuse = settings_.amg_reuse;
-  if (iterations > (1.0 + reuse.iteration_rise) * I.setup_iterations + 1.0 ||
-      I.solves_since_setup >= reuse.max_solves)
-    I.amg_stale = true;
-}
-
-template <int D>
 void PressurePoisson<D>::save(StateWriter& w) const {
   const auto& I = *impl_;
   w.section("pressure");
   w.value<std::uint8_t>(I.have_solution);
   if (!I.have_solution) return;
   w.array(std::vector<double>(I.p.data(), I.p.data() + I.p.size()));
-  const bool hierarchy = !I.amg_stale && I.amg.size() > 0;
-  w.value<std::uint8_t>(hierarchy);
-  if (!hierarchy) return;
-  const RowMatrix& M = I.setup_matrix;
-  w.value<std::int64_t>(M.rows());
-  w.array(std::vector<int>(M.outerIndexPtr(), M.outerIndexPtr() + M.rows() + 1));
-  w.array(std::vector<int>(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros()));
-  w.array(std::vector<double>(M.valuePtr(), M.valuePtr() + M.nonZeros()));
-  w.value(I.setup_iterations), w.value(I.solves_since_setup);
+  I.solver->save(w);
 }
 
 template <int D>
@@ -650,31 +511,13 @@ void PressurePoisson<D>::restore(StateReader& r, const std::vector<std::uint32_t
   auto& I = *impl_;
   r.expect("pressure");
   I.have_solution = r.value<std::uint8_t>() != 0;
-  I.amg_stale = true;
+  I.solver->renumbered();
   I.ids = ids;
   if (!I.have_solution) return;
   std::vector<double> p;
   r.array(p, ids.size(), "the last PPE solution");
   I.p = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
-  if (r.value<std::uint8_t>() == 0) return;
-  // The hierarchy is rebuilt from the matrix it was built from: the same bits as the saved run's.
-  const auto rows = r.value<std::int64_t>();
-  if (rows != static_cast<std::int64_t>(ids.size()))
-    throw StateError(r.fmt("the saved AMG matrix does not fit the particles"));
-  std::vector<int> outer, inner;
-  std::vector<double> values;
-  r.array(outer, ids.size() + 1, "the AMG matrix's rows");
-  r.array(inner);
-  r.array(values, inner.size(), "the AMG matrix's values");
-  if (outer.front() != 0 || outer.back() != static_cast<int>(inner.size()))
-    throw StateError(r.fmt("the saved AMG matrix is inconsistent"));
-  RowMatrix M(rows, rows);
-  M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
-  std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
-  std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
-  std::copy(values.begin(), values.end(), M.valuePtr());
-  I.setup_amg(M);
-  r.value(I.setup_iterations), r.value(I.solves_since_setup);
+  I.solver->restore(r, static_cast<Eigen::Index>(ids.size()));
 }
 
 template class PressurePoisson<2>;

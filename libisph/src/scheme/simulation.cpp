@@ -6,7 +6,6 @@
 #include "isph/soil/suspension.hpp"
 #include "isph/viscosity/implicit_viscosity.hpp"
 #include "isph/viscosity/viscosity.hpp"
-#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -314,8 +313,8 @@ StepStats Simulation<D>::step(double dt_cap) {
     solid_.commit(P);
   } else {
     s.solid_substeps = solid_.advance(P, gravity_, dt);
-    rigid_.predict(gravity_, dt);
-    rigid_.respond(gravity_, held, dt);
+    rigid_.predict(P, gravity_, dt);
+    rigid_.respond(P, gravity_, held, dt);
   }
   rigid_.commit(P);
 
@@ -376,7 +375,7 @@ std::vector<Vec<D>> Simulation<D>::held_forces(const SphContext<D>& c,
                                                const std::vector<Vec<D>>& v_no_slip, bool log_law) {
   std::vector<Vec<D>> f(particles_.size(), Vec<D>::Zero());
   if (rigid_.empty()) return f;
-  const std::vector<std::size_t> slots = rigid_.slots();
+  const std::vector<std::size_t> slots = rigid_.slots(particles_);
   std::vector<double> drag(particles_.size(), 0.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < slots.size(); ++k)
@@ -414,41 +413,11 @@ Vec<D> Simulation<D>::body_force(int body, bool water_only) {
 template <int D>
 void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
                                        const std::vector<Vec<D>>& held, double dt, StepStats& s) {
-  auto& P = particles_;
-  const std::size_t n = P.size();
-  s.solid_substeps = solid_.predict(P, gravity_, dt);
-  rigid_.predict(gravity_, dt);
-  // What moves with the water: the elastic soil and the free structures' particles.
-  std::vector<std::size_t> moving;
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::ElasticSoil) moving.push_back(i);
-  const std::vector<std::size_t> rigid = rigid_.slots();
-  std::vector<char> is_rigid(n, 0);
-  for (const std::size_t i : rigid)
-    is_rigid[i] = 1;
-  moving.insert(moving.end(), rigid.begin(), rigid.end());
-  const Eigen::Index m = static_cast<Eigen::Index>(moving.size()) * D;
-  const auto flatten = [&](const std::vector<Vec<D>>& v) {
-    Eigen::VectorXd x(m);
-    for (std::size_t k = 0; k < moving.size(); ++k)
-      x.template segment<D>(k * D) = v[moving[k]];
-    return x;
-  };
-  std::vector<Vec<D>> load(n, Vec<D>::Zero()), force(n, Vec<D>::Zero()), v_end(n, Vec<D>::Zero());
-  solid_.velocity(v_end);
-  rigid_.velocity(v_end);
-  // x: the soil velocity the projection sees (its wall velocity); x~ = S(x): what the soil does
-  // under the load of that projection; the step is done when they agree.
-  Eigen::VectorXd x = flatten(v_end);
-  std::vector<Eigen::VectorXd> outputs, residuals;
-  const double tolerance = coupling_tolerance(dt);
-  for (int k = 0; k < cfg_.coupling.max_iterations; ++k) {
-    for (std::size_t q = 0; q < moving.size(); ++q)
-      v_star[moving[q]] = x.template segment<D>(q * D);
+  const auto project = [&](int k, const std::vector<std::size_t>& moving,
+                           std::vector<Vec<D>>& force) {
     // The walls held at p = 0 may change in the first iterations (the soil's surface rows wet or
     // dry), which restarts the quasi-Newton history; then they are kept, so that it converges.
-    // (Releases only in the first iteration settled the elastic layer under water 16 % short and
-    // blew up the heavy box landing on the floor: the set must follow the moving soil and body.)
+    // The set must follow the moving soil and body (docs/method.md, "The wall condition's rules").
     const PressureStats st = ppe_.solve(c, v_star, dt, k < 3 ? ActiveSet::Update : ActiveSet::Keep);
     s.ppe.iterations += st.iterations;
     s.ppe.solves += st.solves;
@@ -460,44 +429,16 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
     s.ppe.residual = st.residual;
     s.ppe.converged = st.converged;
 #pragma omp parallel for schedule(static)
-    for (std::size_t q = 0; q < moving.size(); ++q) {
-      const std::size_t i = moving[q];
-      if (is_rigid[i])
-        force[i] = water_load(c, i) + held[i];
-      else
-        load[i] = (water_load(c, i) + held[i]) / P.m[i];
-    }
-    s.solid_substeps += solid_.respond(gravity_, load, dt);
-    rigid_.respond(gravity_, force, dt);
-    solid_.velocity(v_end);
-    rigid_.velocity(v_end);
-    ++s.coupling_iterations;
-    const Eigen::VectorXd out = flatten(v_end), r = out - x;
-    double worst = 0.0;
-    for (Eigen::Index q = 0; q < m; q += D)
-      worst = std::max(worst, r.template segment<D>(q).norm());
-    s.coupling_residual = worst;
-    if (worst <= tolerance) break;
-    if (st.active_set_changed) outputs.clear(), residuals.clear();
-    outputs.push_back(out);
-    residuals.push_back(r);
-    if (outputs.size() == 1) {
-      x += cfg_.coupling.relaxation * r;
-      continue;
-    }
-    // Interface quasi-Newton with an inverse Jacobian from least squares (IQN-ILS, Degroote et
-    // al. 2009): the water's added mass, many times the soil's mass a load reaches within a step,
-    // makes plain (even Aitken-relaxed) iteration diverge or crawl.
-    const int last = static_cast<int>(outputs.size()) - 1;
-    const int columns = std::min(last, cfg_.coupling.history);
-    Eigen::MatrixXd V(m, columns), W(m, columns);
-    for (int col = 0; col < columns; ++col) {
-      V.col(col) = residuals[last - col] - residuals[last - col - 1];
-      W.col(col) = outputs[last - col] - outputs[last - col - 1];
-    }
-    const Eigen::VectorXd alpha = V.colPivHouseholderQr().solve(-r);
-    x = out + W * alpha;
-  }
+    for (std::size_t q = 0; q < moving.size(); ++q)
+      force[moving[q]] = water_load(c, moving[q]) + held[moving[q]];
+    return st.active_set_changed;
+  };
+  const CouplingStats cs =
+      couple_to_water<D>({&solid_, &rigid_}, particles_, gravity_, dt, cfg_.coupling,
+                         coupling_tolerance(dt), v_star, project);
+  s.coupling_iterations = cs.iterations;
+  s.coupling_residual = cs.residual;
+  s.solid_substeps = cs.substeps;
 }
 
 template <int D>

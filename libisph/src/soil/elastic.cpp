@@ -217,6 +217,14 @@ int ElasticSolid<D>::substeps(const Vec<D>& gravity, double dt, const std::vecto
 }
 
 template <int D>
+std::vector<std::size_t> ElasticSolid<D>::slots(const Particles<D>& P) const {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == Phase::ElasticSoil) out.push_back(i);
+  return out;
+}
+
+template <int D>
 int ElasticSolid<D>::predict(const Particles<D>& P, const Vec<D>& gravity, double dt) {
   if (empty()) return 0;
   gather(P);
@@ -233,13 +241,14 @@ void ElasticSolid<D>::velocity(std::vector<Vec<D>>& v) const {
 }
 
 template <int D>
-int ElasticSolid<D>::respond(const Vec<D>& gravity, const std::vector<Vec<D>>& acceleration,
-                             double dt) {
+int ElasticSolid<D>::respond(const Particles<D>& P, const Vec<D>& gravity,
+                             const std::vector<Vec<D>>& force, double dt) {
   if (empty()) return 0;
   load_.resize(solid_count_); // initial_stress: none leaves it unset
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < solid_count_; ++k) {
-    load_[k] = acceleration[slot_of_id_[ids_[k]]];
+    const std::size_t i = slot_of_id_[ids_[k]];
+    load_[k] = force[i] / P.m[i];
     x_[k] = x_start_[k];
     v_[k] = v_start_[k];
   }

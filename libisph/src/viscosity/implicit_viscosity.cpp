@@ -1,7 +1,6 @@
 #include "isph/viscosity/implicit_viscosity.hpp"
 #include "isph/viscosity/viscosity.hpp"
-#include "linear/hypre_amg.hpp"
-#include <Eigen/IterativeLinearSolvers>
+#include "linear/sparse_solver.hpp"
 #include <chrono>
 #include <fmt/format.h>
 
@@ -41,7 +40,7 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
   }
   for (int r = 0; r < unknowns; ++r)
     offset[r + 1] += offset[r];
-  Eigen::SparseMatrix<double, Eigen::RowMajor, int> A(unknowns, unknowns);
+  CsrMatrix A(unknowns, unknowns);
   A.resizeNonZeros(offset[unknowns]);
   std::copy(offset.begin(), offset.end(), A.outerIndexPtr());
   int* col = A.innerIndexPtr();
@@ -87,36 +86,19 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
   }
 
   ViscousStats st;
-  std::array<int, D> iterations{};
-  if (coupling >= 1.0) {
-    std::vector<const Eigen::VectorXd*> rhs;
-    std::vector<Eigen::VectorXd*> sol;
-    for (int a = 0; a < D; ++a) {
-      rhs.push_back(&b[a]);
-      sol.push_back(&x[a]);
-    }
-    const auto res = hypre_amg_cg(A, rhs, sol, s.tolerance, s.max_iterations);
-    for (int a = 0; a < D; ++a)
-      iterations[a] = res[a].iterations;
-  } else {
-    Eigen::ConjugateGradient<decltype(A), Eigen::Lower | Eigen::Upper> cg;
-    cg.setTolerance(s.tolerance);
-    cg.setMaxIterations(s.max_iterations);
-    cg.compute(A);
-    for (int a = 0; a < D; ++a) {
-      x[a] = cg.solveWithGuess(b[a], x[a]);
-      iterations[a] = static_cast<int>(cg.iterations());
-    }
-  }
+  SolverChoice choice;
+  choice.preconditioner = coupling >= 1.0 ? Preconditioner::AMG : Preconditioner::Jacobi;
+  choice.max_iterations = s.max_iterations;
+  const auto solver = make_sparse_solver(choice); // CG: the system is symmetric positive definite
+  solver->set_matrix(A, MatrixChange::Pattern);
   for (int a = 0; a < D; ++a) {
-    st.iterations += iterations[a];
-    const double bn = b[a].norm();
-    const double rel = bn > 0.0 ? (b[a] - A * x[a]).norm() / bn : 0.0;
-    if (!(rel <= 10.0 * s.tolerance))
+    const Solution sol = solver->solve(b[a], x[a], s.tolerance);
+    st.iterations += sol.iterations;
+    if (!sol.converged)
       throw BlowUp(fmt::format("implicit viscous solve not converging (component {}: relative "
                                "residual {:.3g} after {} iterations, tolerance {:.3g}); try a "
                                "smaller materials.soil.viscosity_max or time.cfl",
-                               a, rel, iterations[a], s.tolerance));
+                               a, sol.residual, sol.iterations, s.tolerance));
   }
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < unknowns; ++r)

@@ -4,9 +4,10 @@
 /// freedom in 2D, 6 in 3D), made of the particles they were seeded as. For the water they are
 /// moving walls; the water's pressure loads them particle by particle, and the load is summed to
 /// a force and a torque about the centre of mass. Coupled to the water each step like the elastic
-/// soil (Simulation::coupled_projection): locate() finds their particles, predict() moves them from
-/// x_n under gravity and their last load, respond() again under a given load, velocity() gives the
-/// particle velocities V + omega x r the projection sees, commit() writes them to the store.
+/// soil (couple_to_water): locate() finds their particles, predict() moves them from x_n under
+/// gravity and their last load, respond() again under a given load, velocity() gives the particle
+/// velocities V + omega x r the projection sees, commit() writes them to the store.
+#include "isph/bodies/coupling.hpp"
 #include "isph/core/particles.hpp"
 #include "isph/core/state_archive.hpp"
 #include "isph/core/types.hpp"
@@ -15,7 +16,7 @@
 namespace isph {
 
 template <int D>
-class RigidBodies {
+class RigidBodies final : public CoupledPartner<D> {
 public:
   RigidBodies() = default;
   /// The structure particles of the scene bodies `free` (indices as in Particles::body), each
@@ -43,18 +44,19 @@ public:
   /// m (V' - V) = dt (F - C (V' - V)).
   void set_drag(const std::vector<double>& drag);
 
-  void predict(const Vec<D>& gravity, double dt);
-  /// `force` store-indexed [N per particle, or N/m in 2D].
-  void respond(const Vec<D>& gravity, const std::vector<Vec<D>>& force, double dt);
-  void velocity(std::vector<Vec<D>>& v) const;
-  /// The store slots of the bodies' particles, as of the last predict().
-  std::vector<std::size_t> slots() const;
-  void commit(Particles<D>& P) const;
+  /// predict() and respond() take no sub-steps (they return 0); neither reads the store.
+  int predict(const Particles<D>& P, const Vec<D>& gravity, double dt) override;
+  int respond(const Particles<D>& P, const Vec<D>& gravity, const std::vector<Vec<D>>& force,
+              double dt) override;
+  void velocity(std::vector<Vec<D>>& v) const override;
+  /// The store slots of the bodies' particles, as of the last locate().
+  std::vector<std::size_t> slots(const Particles<D>& P) const override;
+  void commit(Particles<D>& P) const override;
 
   /// The bodies' motion (pose, velocities, last load, drag) for a checkpoint; restore() into
   /// bodies built from the same scene.
-  void save(StateWriter& w) const;
-  void restore(StateReader& r);
+  void save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
 
 private:
   /// 2D: the rotation is an angle and the inertia a scalar (its (0, 0) entry); 3D: a matrix.

@@ -62,7 +62,7 @@ struct ShiftingSettings {
   double max_over_dx = 0.1; ///< |dr| <= max_over_dx dx per step
 };
 
-/// The coupling of elastic soil and water (Simulation::coupled_projection): the fixed point
+/// The coupling of elastic soil and water (couple_to_water, coupling.hpp): the fixed point
 /// between the projection and the soil's response to its load, each step.
 struct CouplingSettings {
   double tolerance = 0.01; ///< stop when the velocity mismatch <= tolerance |g| dt (9.81 if g = 0)

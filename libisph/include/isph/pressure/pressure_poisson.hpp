@@ -100,9 +100,6 @@ private:
   /// Solves the assembled system to the relative residual `tolerance` (the iterative solvers;
   /// from the last solution) and scatters the pressures (0 off the system) to the particles.
   void solve_system(Particles<D>& P, PressureStats& st, double tolerance);
-  /// Marks the AMG hierarchy for a new setup when a solve (all its passes) needed clearly more
-  /// iterations than the first one on it, or it has served pressure.amg_reuse.max_solves solves.
-  void note_amg_iterations(int iterations);
   struct Impl;
   PressureSettings settings_;
   const std::vector<std::uint8_t>* suction_ = nullptr;

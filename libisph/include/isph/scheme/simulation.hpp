@@ -80,12 +80,9 @@ private:
   /// local part of the gradient: its pairs do not cancel) [N, or N/m in 2D].
   /// water_only: from the water's particles alone (not the flowing soil's).
   Vec<D> water_load(const SphContext<D>& c, std::size_t i, bool water_only = false) const;
-  /// The projection of the water with what moves with it (elastic soil, free structures): they
-  /// are moving walls of the PPE, loaded by water_load() held over the step, and the wall
-  /// velocity the PPE sees is iterated (IQN-ILS) until it agrees, within coupling.tolerance
-  /// |g| dt, with what they do under that load. A single exchange per step is unstable: the
-  /// water's added mass exceeds the soil's mass that a load reaches within a step
-  /// (rho_s c_p dt per unit area).
+  /// The projection of the water with what moves with it (elastic soil, free structures), coupled
+  /// by couple_to_water() (coupling.hpp) to within coupling.tolerance |g| dt: they are moving
+  /// walls of the PPE, loaded by water_load() and the forces `held` over the step.
   void coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
                           const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// The forces on the free structures held over the step besides the water's pressure (and, in

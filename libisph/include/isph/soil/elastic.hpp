@@ -14,6 +14,7 @@
 /// amplitude. Hooke's law is kept as the constitutive law: St Venant-Kirchhoff, S = lambda tr(E) I
 /// + 2 G E with the Green strain E = (F^T F - I) / 2, which is Eq. 24-25 for small strains and
 /// objective under the large rotations for which the paper adds the Jaumann terms.
+#include "isph/bodies/coupling.hpp"
 #include "isph/core/config.hpp"
 #include "isph/core/domain.hpp"
 #include "isph/core/kernel.hpp"
@@ -50,7 +51,7 @@ Mat<D> hooke_pk2(const ElasticMaterial& mat, const Mat<D>& F);
 /// soil sticks to the walls it was seeded on). Keeps its own compact arrays and reference neighbour
 /// lists, addressed by permanent particle id, so that the store's reordering does not matter.
 template <int D>
-class ElasticSolid {
+class ElasticSolid final : public CoupledPartner<D> {
 public:
   ElasticSolid() = default;
   /// Takes the particles of phase ElasticSoil in `P` as the initial (stress-free) configuration.
@@ -68,17 +69,17 @@ public:
   /// Returns the number of sub-steps.
   int advance(Particles<D>& P, const Vec<D>& gravity, double dt);
 
-  /// advance() for a solid coupled to the water (Simulation::coupled_projection):
-  /// predict() runs the sub-steps from x_n, v_n on the solid's own copy (the store keeps x_n,
-  /// v_n) under gravity and the last load; respond() runs them again from x_n, v_n with the load
-  /// `acceleration` (store-indexed, [m/s^2]) held over the step; velocity() writes the solid's
-  /// current end-of-step velocity into the store-indexed `v`; commit() writes the solid to the
-  /// store. predict() and respond() return the number of sub-steps.
-  int predict(const Particles<D>& P, const Vec<D>& gravity, double dt);
-  int respond(const Vec<D>& gravity, const std::vector<Vec<D>>& acceleration, double dt);
-  void velocity(std::vector<Vec<D>>& v) const;
-  void commit(Particles<D>& P) const;
-
+  /// advance() for a solid coupled to the water (couple_to_water): predict() runs the sub-steps
+  /// from x_n, v_n on the solid's own copy (the store keeps x_n, v_n) under gravity and the last
+  /// load; respond() runs them again from x_n, v_n with the load force / m held over the step;
+  /// velocity() writes the solid's current end-of-step velocity into the store-indexed `v`;
+  /// commit() writes the solid to the store. slots(): the store's ElasticSoil particles.
+  std::vector<std::size_t> slots(const Particles<D>& P) const override;
+  int predict(const Particles<D>& P, const Vec<D>& gravity, double dt) override;
+  int respond(const Particles<D>& P, const Vec<D>& gravity, const std::vector<Vec<D>>& force,
+              double dt) override;
+  void velocity(std::vector<Vec<D>>& v) const override;
+  void commit(Particles<D>& P) const override;
   /// Starts the solid in equilibrium with gravity and what lies on it (the K0 procedure of
   /// geotechnical codes): the vertical stress at each solid particle is minus the weight per unit
   /// area of the water and solid in its column above it (half its own included), the horizontal
@@ -93,8 +94,8 @@ public:
 
   /// What changes as the solid moves (positions, velocities, the last load) for a checkpoint;
   /// restore() into a solid built from the same scene (its reference configuration).
-  void save(StateWriter& w) const;
-  void restore(StateReader& r);
+  void save(StateWriter& w) const override;
+  void restore(StateReader& r) override;
 
   /// The sub-step limit at the current velocities.
   double time_step() const;

@@ -1,0 +1,123 @@
+#include "linear/hypre_amg.hpp"
+#include <algorithm>
+
+namespace isph {
+
+namespace {
+
+/// AmgCg as a SparseSolver whose hierarchy serves the matrices that follow (the PPE of the next
+/// steps) until a solve needs clearly more iterations than the first one on it, or it has served
+/// amg_reuse.max_solves solves. A solve is restarted from where CG stopped while the true
+/// residual is above the target: CG's recursive residual drifts from the true one on the
+/// stiffest systems (water thrown against a wall), where hypre reports convergence at a true
+/// residual tens of times the tolerance.
+class AmgCgSolver final : public SparseSolver {
+public:
+  explicit AmgCgSolver(const SolverChoice& choice) : choice_(choice) { start_hypre(); }
+  bool iterative() const override { return true; }
+  void renumbered() override { stale_ = true; }
+  void note_solve(int iterations) override {
+    ++solves_since_setup_;
+    if (setup_iterations_ < 0) setup_iterations_ = iterations;
+    const auto& reuse = choice_.amg_reuse;
+    if (iterations > (1.0 + reuse.iteration_rise) * setup_iterations_ + 1.0 ||
+        solves_since_setup_ >= reuse.max_solves)
+      stale_ = true;
+  }
+  void save(StateWriter& w) const override;
+  void restore(StateReader& r, Eigen::Index rows) override;
+
+private:
+  void take(MatrixChange change) override {
+    has_matrix_ = false;
+    pattern_kept_ = change == MatrixChange::Values;
+  }
+  Solution iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double relative, double target,
+                   double& true_residual) override;
+  void setup(const CsrMatrix& M) {
+    setup_matrix_ = M;
+    amg_.setup(setup_matrix_);
+    has_matrix_ = true; // M is the matrix to solve until the next set_matrix()
+    stale_ = false;
+    setup_iterations_ = -1;
+    solves_since_setup_ = 0;
+  }
+
+  SolverChoice choice_;
+  AmgCg amg_;
+  CsrMatrix setup_matrix_;    ///< the matrix the hierarchy was built from (a checkpoint's)
+  bool stale_ = true;         ///< set the hierarchy up again before the next solve
+  bool has_matrix_ = false;   ///< amg_ holds the matrix of the last set_matrix()
+  bool pattern_kept_ = false; ///< that matrix has the pattern of the one amg_ holds
+  int setup_iterations_ = -1; ///< iterations of the first solve after the last setup
+  int solves_since_setup_ = 0;
+};
+
+Solution AmgCgSolver::iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double relative,
+                              double target, double& true_residual) {
+  Solution s;
+  const CsrMatrix& A = matrix();
+  if (stale_ || amg_.size() != A.rows()) {
+    setup(A);
+    ++s.setups;
+  }
+  if (!has_matrix_) {
+    if (pattern_kept_)
+      amg_.refresh(A);
+    else
+      amg_.use(A);
+    has_matrix_ = true;
+  }
+  const int most = choice_.max_iterations;
+  for (int pass = 0; pass < 3 && s.iterations < most; ++pass) {
+    const AmgResult r = amg_.solve(b, x, relative, most - s.iterations);
+    s.iterations += r.iterations;
+    s.matrix_products += r.iterations * amg_.products_per_iteration() + 1.0;
+    true_residual = (b - A * x).norm();
+    if (true_residual <= target) break;
+  }
+  return s;
+}
+
+void AmgCgSolver::save(StateWriter& w) const {
+  const bool hierarchy = !stale_ && amg_.size() > 0;
+  w.value<std::uint8_t>(hierarchy);
+  if (!hierarchy) return;
+  const CsrMatrix& M = setup_matrix_;
+  w.value<std::int64_t>(M.rows());
+  w.array(std::vector<int>(M.outerIndexPtr(), M.outerIndexPtr() + M.rows() + 1));
+  w.array(std::vector<int>(M.innerIndexPtr(), M.innerIndexPtr() + M.nonZeros()));
+  w.array(std::vector<double>(M.valuePtr(), M.valuePtr() + M.nonZeros()));
+  w.value(setup_iterations_), w.value(solves_since_setup_);
+}
+
+void AmgCgSolver::restore(StateReader& r, Eigen::Index rows) {
+  stale_ = true;
+  if (r.value<std::uint8_t>() == 0) return;
+  // The hierarchy is rebuilt from the matrix it was built from: the same bits as the saved run's.
+  if (r.value<std::int64_t>() != rows)
+    throw StateError(r.fmt("the saved AMG matrix does not fit the particles"));
+  std::vector<int> outer, inner;
+  std::vector<double> values;
+  const auto n = static_cast<std::size_t>(rows);
+  r.array(outer, n + 1, "the AMG matrix's rows");
+  r.array(inner);
+  r.array(values, inner.size(), "the AMG matrix's values");
+  if (outer.front() != 0 || outer.back() != static_cast<int>(inner.size()))
+    throw StateError(r.fmt("the saved AMG matrix is inconsistent"));
+  CsrMatrix M(rows, rows);
+  M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+  std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
+  std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
+  std::copy(values.begin(), values.end(), M.valuePtr());
+  setup(M);
+  r.value(setup_iterations_), r.value(solves_since_setup_);
+}
+
+} // namespace
+
+std::unique_ptr<SparseSolver> make_amg_cg_solver(const SolverChoice& choice) {
+  return std::make_unique<AmgCgSolver>(choice);
+}
+
+} // namespace isph
