@@ -161,9 +161,8 @@ void AmgCg::setup(const CsrMatrix& A) {
   HYPRE_BoomerAMGSetAggNumLevels(I.amg, 1); // aggressive coarsening on the first level
   HYPRE_BoomerAMGSetStrongThreshold(I.amg, 0.25);
   // Forward Gauss-Seidel on the way down, backward on the way up: a symmetric V-cycle (as CG
-  // needs) at half the sweeps of symmetric Gauss-Seidel at both (measured: 2d-20k's PPE solve
-  // 30.7 instead of 37.0 ms a step, 14.4 iterations instead of 12.1); the coarsest level solved
-  // directly.
+  // needs) at half the sweeps of symmetric Gauss-Seidel at both (docs/performance.md); the
+  // coarsest level solved directly.
   HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 3, 1);
   HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 4, 2);
   HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 9, 3);

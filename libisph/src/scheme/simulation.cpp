@@ -98,9 +98,8 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
     if (P.surface[i]) continue;
     // Fluid pinched between a free body and another boundary, in a gap narrower than 1.8 dx
     // (the sum of its distances to the nearest particle of each), holds less than one particle
-    // layer: its pressure is not resolved there, and solved for, it lifted a body that had landed
-    // on the floor off its contacts (measured: 16 kPa under a box where the water's depth gives
-    // 3.4 kPa). It is held at p = 0, as under a body sealed on the floor.
+    // layer: its pressure is not resolved there, and it is held at p = 0, as under a body sealed
+    // on the floor (docs/method.md, "Rules beside free bodies").
     double to_body = 1e300, to_other = 1e300;
     int body = -1;
     c.for_each_pair(i, [&](const Pair<D>& q) {
@@ -114,11 +113,9 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
       }
     });
     if (to_body + to_other < 1.8 * cfg_.dx) P.surface[i] = 1;
-    // Beside a free body the soil keeps its suction: clamped to p >= 0, the soil under a tilting
-    // slab could not follow it up and opened voids under it, and the slab flew off (measured:
-    // extended structure on the Bingham bed, 0.09 rad within 0.1 s; 1.2e-3 rad in 0.3 s without).
-    // Not the water: the suction behind a box moving through water pulled the water into it
-    // (blow-up within 17 steps).
+    // Beside a free body the soil keeps its suction, so that it follows a tilting slab up; the
+    // water does not, or it is pulled into a box moving through it (docs/method.md, "Rules beside
+    // free bodies").
     suction_[i] = body >= 0 && P.phase[i] == Phase::Soil;
   }
 }
@@ -209,8 +206,8 @@ double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) c
   if (amax > 0.0) dt = std::min(dt, t.force * std::sqrt(h / amax));
   if (numax > 0.0) dt = std::min(dt, t.viscous * h * h / numax);
   // With elastic soil the step must resolve the soil's surface rows, whose own period is about
-  // 2 pi dx / c_p: the load is held over the step, and at c_p dt > 3 h the coupled steps grow
-  // (measured: still water over a layer, docs/method.md, "Elastic soil and water").
+  // 2 pi dx / c_p, since the load is held over the step (docs/method.md, "Elastic soil and
+  // water").
   if (coupled_ && solid_.solid_count() > 0)
     dt = std::min(dt, cfg_.coupling.cfl * h / solid_.material().wave_speed());
   if (!rigid_.empty()) dt = std::min(dt, contact_dt());
