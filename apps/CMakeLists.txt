@@ -21,7 +21,7 @@ target_link_libraries(isph-bench PRIVATE isph_render)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-add_library(isph_render render/font.cpp render/line_plot.cpp render/renderer.cpp
+add_library(isph_render render/csv_table.cpp render/font.cpp render/line_plot.cpp render/renderer.cpp
                         render/render_run.cpp render/structures.cpp)
 target_include_directories(isph_render PUBLIC render)
 target_link_libraries(isph_render PUBLIC isph_core isph_geom PRIVATE isph_scene PkgConfig::OSMESA PNG::PNG fmt::fmt)

@@ -9,6 +9,7 @@ add_library(isph_core
   src/core/state_archive.cpp
   src/io/frame_reader.cpp
   src/io/output.cpp
+  src/io/probes.cpp
   src/io/profiles.cpp
   src/linear/amg_cg_solver.cpp
   src/linear/hypre_amg.cpp

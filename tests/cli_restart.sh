@@ -46,7 +46,7 @@ check_same() {
     <(h5dump -m %.17g "$b/particles.h5" | tail -n +2) || fail "$b: particles.h5 differs from the uninterrupted run's"
   cmp -s <(cut -d, -f1-10,16,18- "$a/diagnostics.csv") <(cut -d, -f1-10,16,18- "$b/diagnostics.csv") ||
     fail "$b: diagnostics.csv differs from the uninterrupted run's"
-  for f in metrics.csv metrics_summary.csv profiles/series.csv; do
+  for f in metrics.csv metrics_summary.csv profiles/series.csv probes.csv; do
     [ ! -f "$a/$f" ] || cmp -s "$a/$f" "$b/$f" || fail "$b: $f differs from the uninterrupted run's"
   done
 }

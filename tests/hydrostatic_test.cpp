@@ -195,3 +195,74 @@ TEST(HydrostaticValidation, Tank3DCoarse) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Probes, ReadTheHydrostaticTankExactly) {
+  // Still water H = 0.5 m deep in a tank 0.5 m wide. The projection holds p = 0 at the centres
+  // of the top row of particles, dx / 2 under the water's surface, so that its field is
+  // p = rho g (H_p - y) with H_p = H - dx / 2 (1 % of the bottom pressure at H / dx = 50; the
+  // tank test above bounds the same offset). Against that field: pressure sensors on the side
+  // wall and the floor within 1 %, the water's force on the floor and on the side wall
+  // rho g H_p W and rho g H_p^2 / 2 (per metre) within 1 %, its moment about the wall's foot
+  // (the resultant at H_p / 3) within 1 %; the gauge reads H within dx / 2 and the velocity probe
+  // stays still.
+  const double H = 0.5, W = 0.5, dx = 0.01, rho = 1000.0, g = 9.81;
+  const auto yaml = fmt::format(R"(
+dimension: 2
+dx: {dx}
+bodies:
+  - {{kind: container, inner: {{lo: [0, 0], hi: [{W}, 0.75]}}}}
+  - {{kind: water, box: {{lo: [0, 0], hi: [{W}, {H}]}}}}
+time: {{end: 2.0, output_interval: 1}}
+pressure: {{solver: cg, preconditioner: jacobi}}
+probes:
+  pressure:
+    - {{name: side_low, at: [0, 0.05], size: 0.02, normal: [1, 0]}}
+    - {{name: side_mid, at: [0, 0.25], size: 0.02, normal: [1, 0]}}
+    - {{name: floor, at: [0.25, 0], size: 0.02, normal: [0, 1]}}
+    - {{name: floor_point, at: [0.3, 0]}}
+  velocity:
+    - {{name: u, at: [0.25, 0.25]}}
+  gauges:
+    - {{name: level, at: [0.25]}}
+  loads:
+    - {{name: bed, body: 0, region: {{lo: [0.01, -0.1], hi: [0.49, 0.0]}}}}
+    - {{name: side, body: 0, region: {{lo: [-0.1, 0.0], hi: [0.0, 0.75]}}, about: [0, 0]}}
+)",
+                                fmt::arg("dx", dx), fmt::arg("W", W), fmt::arg("H", H));
+  const scene::Scene sc = scene::parse_scene(yaml, "probe-tank");
+  auto sim = testing_support::simulation_of<2>(sc);
+  testing_support::run_until(*sim, 2.0);
+  const isph::Probes<2> probes(sc.probes, sim->config());
+  const std::vector<std::string> names = probes.columns();
+  const std::vector<double> v = probes.measure(sim->context());
+  ASSERT_EQ(names.size(), v.size());
+  const auto value = [&](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return v[at - names.begin()];
+  };
+  const double Hp = H - 0.5 * dx;
+  const auto hydrostatic = [&](double y) { return rho * g * (Hp - y); };
+  for (const auto& [name, y] : std::vector<std::pair<std::string, double>>{
+           {"side_low", 0.05}, {"side_mid", 0.25}, {"floor", 0.0}, {"floor_point", 0.0}}) {
+    fmt::print("{}: {:.1f} Pa against {:.1f} Pa ({:+.2f} %)\n", name, value(name), hydrostatic(y),
+               100 * (value(name) / hydrostatic(y) - 1));
+    EXPECT_NEAR(value(name), hydrostatic(y), 0.01 * hydrostatic(y)) << name;
+  }
+  fmt::print("level {:.5f} m, |u| {:.2e} m/s, bed {:.1f} N/m, side {:.1f} N/m, side moment "
+             "{:.2f} N m/m\n",
+             value("level"), std::hypot(value("u_x"), value("u_y")), value("bed_fy"),
+             value("side_fx"), value("side_m"));
+  EXPECT_NEAR(value("level"), H, 0.5 * dx);
+  EXPECT_LT(std::hypot(value("u_x"), value("u_y")), 0.01 * std::sqrt(g * H));
+  // The bed's region leaves out the corners' columns (0.48 of the 0.5 m width).
+  EXPECT_NEAR(value("bed_fy"), -rho * g * Hp * 0.48, 0.01 * rho * g * Hp * 0.48);
+  EXPECT_NEAR(value("side_fx"), -0.5 * rho * g * Hp * Hp, 0.01 * 0.5 * rho * g * Hp * Hp);
+  // The side wall's moment about its foot (counter-clockwise: +z for a force along -x above it).
+  const double moment = rho * g * Hp * Hp * Hp / 6.0;
+  EXPECT_NEAR(value("side_m"), moment, 0.01 * moment);
+}
+
+} // namespace

@@ -105,6 +105,47 @@ TEST(Scene, TheValidatorsVerdictPointsAtTheKeysLine) {
   EXPECT_NE(cfl.find("--set time.cfl: key 'time.cfl'"), std::string::npos) << cfl;
 }
 
+TEST(Scene, ProbesAreReadAndEachFaultNamesItsKeyAndLine) {
+  const std::string probes = std::string(good) + R"(probes:
+  interval: 0.01
+  pressure:
+    - {name: p1, at: [0.5, 0.05], size: 0.02, normal: [-1, 0]}
+  velocity:
+    - {name: u1, at: [0.1, 0.1]}
+  gauges:
+    - {name: h1, at: [0.1]}
+  loads:
+    - {name: wall, body: 0, region: {lo: [0.5, 0], hi: [0.6, 0.3]}, about: [0.5, 0]}
+)";
+  const auto s = scene::parse_scene(probes, "s.yaml");
+  ASSERT_EQ(s.probes.pressure.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.probes.pressure[0].size, 0.02);
+  EXPECT_DOUBLE_EQ(s.probes.pressure[0].normal[0], -1.0);
+  EXPECT_DOUBLE_EQ(s.probes.gauges[0].at[0], 0.1);
+  EXPECT_TRUE(s.probes.loads[0].region);
+  EXPECT_DOUBLE_EQ(s.probes.interval, 0.01);
+  std::string no_normal = probes;
+  no_normal.replace(no_normal.find(", normal: [-1, 0]"), 17, "");
+  const auto size = error_of(no_normal);
+  EXPECT_NE(size.find("s.yaml:10:7: key"), std::string::npos) << size;
+  EXPECT_NE(size.find("probes.pressure.0.normal': a sensor with a size needs the wall's unit "
+                      "normal"),
+            std::string::npos)
+      << size;
+  const std::pair<const char*, const char*> faults[] = {
+      {"probes.velocity.0.name=p1", "probes.velocity.0.name': 'p1' is used twice"},
+      {"probes.velocity.0.at=[3, 0.1]", "probes.velocity.0.at': lies outside the domain"},
+      {"probes.loads.0.body=7",
+       "probes.loads.0.body': 7 is not a body of the scene (bodies 0 to 1)"},
+      {"probes.gauges.0.where=1", "probes.gauges.0.where': unknown key"},
+      {"probes.gauges.0.at=[0.1, 0.2]", "probes.gauges.0.at': expected a list of 1 numbers"},
+      {"probes.interval=-1", "probes.interval': must not be negative"}};
+  for (const auto& [set, message] : faults) {
+    const auto e = error_of(probes, {set});
+    EXPECT_NE(e.find(message), std::string::npos) << set << ": " << e;
+  }
+}
+
 TEST(Scene, TheSpacingOfARunsSceneIsReadWithoutItsBodies) {
   const auto dir = std::filesystem::temp_directory_path() / "isph-scene-dx";
   std::filesystem::create_directories(dir);

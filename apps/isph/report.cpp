@@ -1,4 +1,5 @@
 #include "report.hpp"
+#include "csv_table.hpp"
 #include "line_plot.hpp"
 #include "renderer.hpp"
 #include <algorithm>
@@ -16,69 +17,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// A CSV with a header row after any '#' lines: the '#' lines and the columns by name.
-struct Table {
-  std::string file;
-  std::string comment;
-  std::map<std::string, std::vector<std::string>> column;
-  /// The cells of column `name`; std::runtime_error naming the file when it has none.
-  const std::vector<std::string>& text(const std::string& name) const {
-    const auto it = column.find(name);
-    if (it == column.end())
-      throw std::runtime_error(
-          fmt::format("{}: no column '{}' (a CSV of another layout?)", file, name));
-    return it->second;
-  }
-  std::vector<double> numbers(const std::string& name) const {
-    std::vector<double> out;
-    for (const auto& s : text(name)) {
-      try {
-        out.push_back(s.empty() ? NAN : std::stod(s));
-      } catch (const std::logic_error&) {
-        throw std::runtime_error(
-            fmt::format("{}: column '{}': '{}' is not a number", file, name, s));
-      }
-    }
-    return out;
-  }
-};
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out{""};
-  for (char c : line) {
-    if (c == ',')
-      out.emplace_back();
-    else
-      out.back().push_back(c);
-  }
-  return out;
-}
-
-bool read_table(const fs::path& file, Table& t) {
-  std::ifstream in(file);
-  if (!in) return false;
-  t.file = file.string();
-  std::string line;
-  std::vector<std::string> names;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      const auto text = line.find_first_not_of("# ");
-      if (text == std::string::npos) continue;
-      if (!t.comment.empty()) t.comment.push_back(' ');
-      t.comment.append(line, text);
-      continue;
-    }
-    const auto cells = split(line);
-    if (names.empty()) {
-      names = cells;
-      continue;
-    }
-    for (std::size_t k = 0; k < names.size(); ++k)
-      t.column[names[k]].push_back(k < cells.size() ? cells[k] : "");
-  }
-  return !names.empty();
-}
+using render::read_table;
+using render::Table;
 
 /// One section of the report: its Markdown and whether its CSVs were found.
 struct Section {

@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The checkpoint's layout version (the "isph run" section); bump when the layout changes.
-constexpr int checkpoint_version = 2;
+constexpr int checkpoint_version = 3; // 3: the probes log
 
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
@@ -243,6 +243,61 @@ private:
   std::ofstream series_;
 };
 
+/// The `probes:` block's output, DIR/probes.csv: a row at t = 0 and at the first step at or after
+/// each multiple of probes.interval (every step for 0), the columns of isph::Probes.
+template <int D>
+class ProbeLog {
+public:
+  /// `sim` at t = 0; `resume` (else null): a checkpoint's reader at this log's state.
+  ProbeLog(const isph::ProbeSettings& s, const fs::path& out, isph::Simulation<D>& sim,
+           isph::StateReader* resume)
+      : probes_(s, sim.config()), interval_(s.interval), file_(out / "probes.csv"),
+        enabled_(!s.empty()) {
+    const std::uint64_t resume_bytes = resume ? resume->value<std::uint64_t>() : 0;
+    if (resume) resume->value(next_);
+    if (!enabled_) return;
+    if (resume) {
+      isph::truncate_log(file_, resume_bytes);
+      csv_.open(file_, std::ios::app);
+      return;
+    }
+    csv_.open(file_);
+    csv_ << "# pressure [Pa], velocity [m/s], gauge elevation [m], load force [N] and moment "
+            "[N m]"
+         << (D == 2 ? " (per metre of width)" : "") << "\ntime";
+    for (const auto& name : probes_.columns())
+      csv_ << "," << name;
+    csv_ << "\n";
+    step(sim);
+  }
+  void step(isph::Simulation<D>& sim) {
+    if (!enabled_ || sim.time() < next_ * (1 - 1e-12)) return;
+    csv_ << fmt::format("{:.9g}", sim.time());
+    for (const double v : probes_.measure(sim.context()))
+      csv_ << fmt::format(",{:.9g}", v);
+    csv_ << "\n";
+    next_ =
+        interval_ > 0.0 ? (std::floor(sim.time() / interval_ * (1 + 1e-12)) + 1) * interval_ : 0.0;
+  }
+  void flush() {
+    if (enabled_) csv_.flush();
+  }
+  /// The log's length and the next row's time, for a checkpoint.
+  void save(isph::StateWriter& w) {
+    flush();
+    w.value<std::uint64_t>(enabled_ ? fs::file_size(file_) : 0);
+    w.value(next_);
+  }
+
+private:
+  isph::Probes<D> probes_;
+  double interval_;
+  fs::path file_;
+  bool enabled_;
+  double next_ = 0.0; ///< the time of the next row
+  std::ofstream csv_;
+};
+
 /// The run's outputs and its checkpoint, DIR/checkpoint.isph: the scene as run, the outputs'
 /// lengths (frames, log bytes), the metrics so far and the simulation's state.
 template <int D>
@@ -270,6 +325,7 @@ public:
     live_ = std::make_unique<LiveRender>(sc, out, sim.config().dx);
     live_->begin(sim);
     profiles_ = std::make_unique<ProfileLog>(sc.profiles, out, sim, resume);
+    probes_ = std::make_unique<ProbeLog<D>>(sc.probes, out, sim, resume);
     metrics_ = std::make_unique<MetricsLog<D>>(sc, out, sim, resume);
     if (resume) return;
     frames_->write(sim.particles(), 0.0, sim.soil_concentration());
@@ -292,12 +348,14 @@ public:
   /// Logs a step, and writes a frame when it landed on an output time.
   void step(const isph::StepStats& s) {
     diag_->row(s);
+    probes_->step(sim_);
     if (sim_.time() < next_output() * (1 - 1e-12)) return;
     frames_->write(sim_.particles(), sim_.time(), sim_.soil_concentration());
     live_->frame(sim_, frames_->frames() - 1);
     profiles_->frame(sim_.particles(), sim_.time());
     metrics_->frame(sim_.time());
     diag_->flush();
+    probes_->flush();
     ++next_frame_;
   }
   void checkpoint() {
@@ -313,13 +371,17 @@ public:
     w.value(frames_->frames());
     w.value(diag_->bytes());
     profiles_->save(w);
+    probes_->save(w);
     metrics_->save(w);
     sim_.save(w);
     isph::write_state_file(out_ / "checkpoint.isph", w.bytes());
     checkpoint_time_ = sim_.time();
   }
   void finish() { metrics_->finish(); }
-  void flush() { diag_->flush(); }
+  void flush() {
+    diag_->flush();
+    probes_->flush();
+  }
   int frames() const { return frames_->frames(); }
   double last_frame_time() const { return frames_->last_time(); }
   /// The simulated time of the last checkpoint written (< 0: none by this process).
@@ -336,6 +398,7 @@ private:
   std::unique_ptr<isph::DiagnosticsLog> diag_;
   std::unique_ptr<LiveRender> live_;
   std::unique_ptr<ProfileLog> profiles_;
+  std::unique_ptr<ProbeLog<D>> probes_;
   std::unique_ptr<MetricsLog<D>> metrics_;
 };
 

@@ -1,4 +1,6 @@
 #include "render_run.hpp"
+#include "csv_table.hpp"
+#include "line_plot.hpp"
 #include "scene.hpp"
 #include <cmath>
 #include <cstdlib>
@@ -15,13 +17,7 @@ namespace {
 std::vector<int> select_frames(const std::string& spec, int n) {
   int a = 0, b = n - 1, step = 1;
   if (!spec.empty()) {
-    std::vector<std::string> parts{""};
-    for (char c : spec) {
-      if (c == ':')
-        parts.emplace_back();
-      else
-        parts.back().push_back(c);
-    }
+    const std::vector<std::string> parts = split(spec, ':');
     if (parts.size() > 3) throw std::invalid_argument("--frames takes A:B:STEP");
     auto number = [&](const std::string& s, int fallback) {
       if (s.empty()) return fallback;
@@ -143,6 +139,32 @@ int make_movie(const fs::path& out) {
 
 } // namespace
 
+/// probe_<column>.png for every column of the runs' probes.csv (the runs side by side in each
+/// plot); returns how many it wrote.
+int plot_probes(const std::vector<fs::path>& run_dirs, const fs::path& out) {
+  std::vector<Table> tables;
+  std::vector<std::string> runs;
+  for (const auto& dir : run_dirs) {
+    Table t;
+    if (!read_table(dir / "probes.csv", t)) continue;
+    tables.push_back(std::move(t));
+    runs.push_back(fs::absolute(dir).filename().string());
+  }
+  if (tables.empty()) return 0;
+  int plots = 0;
+  for (const auto& column : tables[0].names) {
+    if (column == "time") continue;
+    std::vector<Series> series;
+    for (std::size_t k = 0; k < tables.size(); ++k)
+      if (tables[k].column.count(column))
+        series.push_back({runs[k], tables[k].numbers("time"), tables[k].numbers(column)});
+    write_png(out / fmt::format("probe_{}.png", column),
+              line_plot(column, "time [s]", column, series));
+    ++plots;
+  }
+  return plots;
+}
+
 int render_run(const RenderOptions& opt) {
   Style style;
   std::vector<fs::path> h5s;
@@ -207,6 +229,8 @@ int render_run(const RenderOptions& opt) {
     }
     fmt::print(stderr, "isph render: {} {} -> {}\n", selected[0].size(),
                montage ? "montages" : "frames", out.string());
+    const int plots = plot_probes(opt.run_dirs, out);
+    if (plots > 0) fmt::print(stderr, "isph render: {} probe plots -> {}\n", plots, out.string());
     if (opt.movie) return make_movie(out);
   } catch (const std::exception& e) {
     fmt::print(stderr, "isph render: {}\n", e.what());

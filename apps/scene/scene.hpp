@@ -6,6 +6,7 @@
 #include "geom/mesh.hpp"
 #include "isph/core/config.hpp"
 #include "isph/core/particles.hpp"
+#include "isph/io/probes.hpp"
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -89,6 +90,7 @@ struct Scene {
   RenderBlock render;
   CheckpointBlock checkpoint;
   ProfilesBlock profiles;
+  isph::ProbeSettings probes;
   MetricsBlock metrics;
   isph::SimulationConfig config;
   std::vector<Body> bodies;

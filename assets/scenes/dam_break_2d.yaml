@@ -16,3 +16,13 @@ time: {end: 0.6, output_interval: 0.01, cfl: 0.2}
 pressure: {solver: cg, preconditioner: amg, tolerance: 1.0e-6, gamma: 0.02}
 turbulence: {enabled: true, cs: 0.2, length_over_h: 3}
 render: {color: velocity, range: [0, 2.5], width: 1280, height: 720}   # renders/<run>/frame_NNNNN.png
+# Sensors on the far wall (x = 8a), as the wall-pressure experiments place them: probes.csv.
+probes:
+  interval: 0.001
+  pressure:
+    - {name: wall_y005, at: [0.4572, 0.005], size: 0.004, normal: [-1, 0]}
+    - {name: wall_y020, at: [0.4572, 0.020], size: 0.004, normal: [-1, 0]}
+  gauges:
+    - {name: level_x020, at: [0.20]}
+  loads:
+    - {name: far_wall, body: 0, region: {lo: [0.4572, 0.0], hi: [0.4672, 0.4572]}, about: [0.4572, 0]}

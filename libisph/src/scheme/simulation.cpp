@@ -1,6 +1,7 @@
 #include "isph/scheme/simulation.hpp"
 #include "isph/bodies/contact.hpp"
 #include "isph/core/operators.hpp"
+#include "isph/pressure/water_load.hpp"
 #include "isph/scheme/particle_shifting.hpp"
 #include "isph/soil/bingham.hpp"
 #include "isph/soil/suspension.hpp"
@@ -125,7 +126,6 @@ void Simulation<D>::update_neighbours() {
   if (neighbours_.current(particles_.x)) return;
   build_neighbours(particles_.x);
   ++rebuilds_;
-  ++rebuilds_since_reorder_;
 }
 
 template <int D>
@@ -148,9 +148,15 @@ void Simulation<D>::build_neighbours(const std::vector<Vec<D>>& x) {
 template <int D>
 void Simulation<D>::reorder_if_due() {
   const int every = cfg_.neighbours.reorder_every;
-  if (every <= 0 || rebuilds_since_reorder_ < every) return;
+  if (every <= 0) return;
+  // Counted in steps, not in list rebuilds: a measurement between steps (probes, body loads)
+  // rebuilds the lists too, and must not move the renumbering.
+  if (steps_since_reorder_ < every) {
+    ++steps_since_reorder_;
+    return;
+  }
   particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
-  rebuilds_since_reorder_ = 0;
+  steps_since_reorder_ = 0;
   build_neighbours(particles_.x);
 }
 
@@ -159,7 +165,7 @@ void Simulation<D>::save(StateWriter& w) const {
   w.section("simulation");
   w.value(D);
   w.value<std::uint64_t>(particles_.size());
-  w.value(time_), w.value(steps_), w.value(rebuilds_), w.value(rebuilds_since_reorder_);
+  w.value(time_), w.value(steps_), w.value(rebuilds_), w.value(steps_since_reorder_);
   particles_.for_each_field([&](const auto& field) { w.array(field); });
   w.array(neighbours_.built_at());
   solid_.save(w);
@@ -176,7 +182,7 @@ void Simulation<D>::restore(StateReader& r) {
     throw StateError(r.fmt(fmt::format("saved with another particle count than the scene's {}: "
                                        "not a checkpoint of this scene",
                                        n)));
-  r.value(time_), r.value(steps_), r.value(rebuilds_), r.value(rebuilds_since_reorder_);
+  r.value(time_), r.value(steps_), r.value(rebuilds_), r.value(steps_since_reorder_);
   particles_.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
   std::vector<Vec<D>> built;
   r.array(built, n, "the neighbour lists' positions");
@@ -353,18 +359,6 @@ Vec<D> Simulation<D>::pressure_step(const SphContext<D>& c, std::size_t i, doubl
   return -dt * (cfg_.pressure.gradient == PressureGradient::Symmetric
                     ? pressure_acceleration(c, particles_.p, i)
                     : corrected_pressure_acceleration(c, particles_.p, i));
-}
-
-template <int D>
-Vec<D> Simulation<D>::water_load(const SphContext<D>& c, std::size_t i, bool water_only) const {
-  const auto& P = particles_;
-  Vec<D> f = Vec<D>::Zero();
-  if (c.dry_wall(i)) return f; // the fluid's pressure gradient leaves dry walls out
-  c.for_each_pair(i, [&](const Pair<D>& q) {
-    if (water_only ? P.phase[q.j] == Phase::Water : is_fluid(P.phase[q.j]))
-      f -= c.volume(q.j) * (P.p[i] + P.p[q.j]) * q.gradW();
-  });
-  return c.volume(i) * f;
 }
 
 template <int D>

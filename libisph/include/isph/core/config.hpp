@@ -94,7 +94,7 @@ struct TimeSettings {
 };
 
 struct NeighbourSettings {
-  int reorder_every = 20; ///< Morton reordering every this many list rebuilds (0: never)
+  int reorder_every = 20; ///< Morton reordering after this many steps without (0: never)
 };
 
 /// One material (rest density, molecular viscosity).

@@ -59,7 +59,7 @@ public:
   void update_neighbours();
 
 private:
-  /// Renumbers the particles along the Morton curve every `neighbours.reorder_every` rebuilds
+  /// Renumbers the particles along the Morton curve every `neighbours.reorder_every` + 1 steps
   /// (at the start of a step only, so that no caller's indices change between steps).
   void reorder_if_due();
   /// Builds the neighbour lists at positions x (the particles' own, or a checkpoint's).
@@ -74,15 +74,9 @@ private:
   /// The water's load per unit mass on each elastic-soil particle (store-indexed) with the water
   /// at rest: what the geostatic stress must carry besides the soil's weight.
   std::vector<Vec<D>> rest_load();
-  /// The water's pressure force on boundary particle i (elastic soil, structure), in the
-  /// symmetric (pairwise equal and opposite) form -sum_w V_i V_w (p_i + p_w) grad_i W_iw: its sum
-  /// over a flat bed is the water's weight (the corrector's difference form would give only the
-  /// local part of the gradient: its pairs do not cancel) [N, or N/m in 2D].
-  /// water_only: from the water's particles alone (not the flowing soil's).
-  Vec<D> water_load(const SphContext<D>& c, std::size_t i, bool water_only = false) const;
   /// The projection of the water with what moves with it (elastic soil, free structures), coupled
   /// by couple_to_water() (coupling.hpp) to within coupling.tolerance |g| dt: they are moving
-  /// walls of the PPE, loaded by water_load() and the forces `held` over the step.
+  /// walls of the PPE, loaded by water_load() (water_load.hpp) and the forces `held` over the step.
   void coupled_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
                           const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// The forces on the free structures held over the step besides the water's pressure (and, in
@@ -111,7 +105,7 @@ private:
   double time_ = 0.0;
   long steps_ = 0;
   long rebuilds_ = 0;
-  long rebuilds_since_reorder_ = 1L << 30;
+  long steps_since_reorder_ = 1L << 30;
   double lattice_sum_ = 1.0;
   bool has_soil_ = false;
   bool coupled_ = false;            ///< elastic soil and water: coupled_projection()
