@@ -171,6 +171,32 @@ Section louvain_case(const fs::path& dir, const fs::path& out) {
   return s;
 }
 
+/// The 3D dam break of Lobovsky et al. (2014) (ctest -L validation): each sensor's smoothed
+/// pressure against the experiment's.
+Section lobovsky_case(const fs::path& dir, const fs::path& out) {
+  Section s;
+  for (const char* sensor : {"p1", "p3", "p4"}) {
+    Table sim, exp;
+    if (!read_table(dir / fmt::format("lobovsky_{}.csv", sensor), sim) ||
+        !read_table(dir / fmt::format("lobovsky_{}_experiment.csv", sensor), exp))
+      continue;
+    if (!s.found)
+      s.markdown = fmt::format("### 3D dam break against Lobovsky et al. (2014)\n\n{}; {}. The "
+                               "simulated pressure is the sensor's, averaged over 2.5 ms.\n\n",
+                               sim.comment, exp.comment);
+    s.found = true;
+    const auto png = fmt::format("validation/lobovsky_{}.png", sensor);
+    render::write_png(
+        out / png,
+        render::line_plot(fmt::format("Lobovsky sensor {}", sensor), "t sqrt(g/H)", "p/(rho g H)",
+                          {{"experiment", exp.numbers("t_star"), exp.numbers("p_star")},
+                           {"ISPH", sim.numbers("t_star"), sim.numbers("p_star_smoothed")}}));
+    s.markdown += fmt::format("![{}]({})\n", sensor, png);
+  }
+  if (s.found) s.markdown += "\n";
+  return s;
+}
+
 } // namespace
 
 int validation_report(const ReportOptions& opt) {
@@ -202,6 +228,8 @@ int validation_report(const ReportOptions& opt) {
     sections.emplace_back("dry dam break (ctest -L validation)",
                           dam_break_case(opt.results, opt.out));
     sections.emplace_back("Louvain (ctest -L validation)", louvain_case(opt.results, opt.out));
+    sections.emplace_back("Lobovsky 3D dam break (ctest -L validation)",
+                          lobovsky_case(opt.results, opt.out));
     for (const auto& [stem, title] : profiles)
       sections.emplace_back(stem, profile_case(opt.results, opt.out, stem, title));
     std::string md = fmt::format(
