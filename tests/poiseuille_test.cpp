@@ -1,6 +1,7 @@
 // Plane Poiseuille flow in a periodic channel (Morris et al. 1997): walls at y = 0 and y = L,
 // body force F along x; the steady profile u(y) = F y (L - y) / (2 nu) must be reproduced within
 // 2 % of u_max at every particle.
+#include "isph/io/probes.hpp"
 #include "support.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -48,6 +49,23 @@ viscosity: {{solve: {solve}}}
   }
   fmt::print("Poiseuille ({}, h = {} dx, {} viscosity): worst error {:.3f} % of u_max\n", kernel,
              h_over_dx, solve, 100 * worst);
+  // Velocity probes (probes.hpp) across the channel, the walls' surfaces included, against the
+  // exact profile. Linear moving least squares leaves the profile's curvature: an error of
+  // |u''| m2 / 2, m2 the weighted mean of (y_j - y)^2 over the support, that is 4 m2 / L^2 of
+  // u_max; m2 stays below 3 h^2 (the support's radius is at most 3h, and a fit at a wall's
+  // surface is one-sided), so the bound is 12 (h / L)^2 u_max: 3 % at h = L / 20, 12 % at L / 10.
+  isph::ProbeSettings probes;
+  for (const double y : {0.0, 0.25, 0.5, 0.75, 1.0})
+    probes.velocity.push_back({fmt::format("u{}", y), {0.5 * L, y * L, 0.0}});
+  const std::vector<double> u = isph::Probes<2>(probes, sim->config()).measure(sim->context());
+  for (std::size_t k = 0; k < probes.velocity.size(); ++k) {
+    const double y = probes.velocity[k].at[1];
+    const double exact = F * y * (L - y) / (2 * nu);
+    fmt::print("  velocity probe at y = {:.2f} L: {:.4g} m/s, exact {:.4g} ({:+.2f} % of u_max)\n",
+               y / L, u[2 * k], exact, 100 * (u[2 * k] - exact) / umax);
+    EXPECT_NEAR(u[2 * k], exact, 12.0 * std::pow(h_over_dx * dx / L, 2) * umax) << y;
+    EXPECT_NEAR(u[2 * k + 1], 0.0, 0.01 * umax) << y;
+  }
   return worst;
 }
 
