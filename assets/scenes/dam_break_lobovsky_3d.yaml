@@ -6,6 +6,7 @@
 dimension: 3
 dx: 0.01             # H / 30
 gravity: [0, 0, -9.81]
+domain: {lo: [-0.05, -0.05, -0.05], hi: [1.66, 0.2, 2.5]}   # room for the run-up jet (3 m/s)
 bodies:
   - {name: tank, kind: container, inner: {lo: [0, 0, 0], hi: [1.61, 0.15, 0.6]}, open_top: true}
   - {name: column, kind: water, box: {lo: [0, 0, 0], hi: [0.6, 0.15, 0.3]}}
