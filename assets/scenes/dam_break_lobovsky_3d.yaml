@@ -6,9 +6,9 @@
 dimension: 3
 dx: 0.01             # H / 30
 gravity: [0, 0, -9.81]
-domain: {lo: [-0.05, -0.05, -0.05], hi: [1.66, 0.2, 2.5]}   # room for the run-up jet (3 m/s)
 bodies:
-  - {name: tank, kind: container, inner: {lo: [0, 0, 0], hi: [1.61, 0.15, 0.6]}, open_top: true}
+  # Walls 1.6 m high, so that the run-up jet (up to 1.3 m at dx = H/15) falls back into the tank.
+  - {name: tank, kind: container, inner: {lo: [0, 0, 0], hi: [1.61, 0.15, 1.6]}, open_top: true}
   - {name: column, kind: water, box: {lo: [0, 0, 0], hi: [0.6, 0.15, 0.3]}}
 time: {end: 1.3, output_interval: 0.02}   # t sqrt(g / H) = 7.4
 render: {enabled: false}
