@@ -198,6 +198,23 @@ TEST(HydrostaticValidation, Tank3DCoarse) {
 
 namespace {
 
+/// The probes of scene `yaml` read at time `end`, by column name (a missing name fails the test).
+template <int D>
+std::function<double(const std::string&)> probe_values(const std::string& yaml, double end) {
+  const scene::Scene sc = scene::parse_scene(yaml, "probe-tank");
+  auto sim = testing_support::simulation_of<D>(sc);
+  testing_support::run_until(*sim, end);
+  const isph::Probes<D> probes(sc.probes, sim->config());
+  const std::vector<std::string> names = probes.columns();
+  const std::vector<double> v = probes.measure(sim->context());
+  EXPECT_EQ(names.size(), v.size());
+  return [names, v](const std::string& name) {
+    const auto at = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(at, names.end()) << name;
+    return at == names.end() ? NAN : v[at - names.begin()];
+  };
+}
+
 TEST(Probes, ReadTheHydrostaticTankExactly) {
   // Still water H = 0.5 m deep in a tank 0.5 m wide. The projection holds p = 0 at the centres
   // of the top row of particles, dx / 2 under the water's surface, so that its field is
@@ -231,18 +248,7 @@ probes:
     - {{name: side, body: 0, region: {{lo: [-0.1, 0.0], hi: [0.0, 0.75]}}, about: [0, 0]}}
 )",
                                 fmt::arg("dx", dx), fmt::arg("W", W), fmt::arg("H", H));
-  const scene::Scene sc = scene::parse_scene(yaml, "probe-tank");
-  auto sim = testing_support::simulation_of<2>(sc);
-  testing_support::run_until(*sim, 2.0);
-  const isph::Probes<2> probes(sc.probes, sim->config());
-  const std::vector<std::string> names = probes.columns();
-  const std::vector<double> v = probes.measure(sim->context());
-  ASSERT_EQ(names.size(), v.size());
-  const auto value = [&](const std::string& name) {
-    const auto at = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(at, names.end()) << name;
-    return v[at - names.begin()];
-  };
+  const auto value = probe_values<2>(yaml, 2.0);
   const double Hp = H - 0.5 * dx;
   const auto hydrostatic = [&](double y) { return rho * g * (Hp - y); };
   for (const auto& [name, y] : std::vector<std::pair<std::string, double>>{
@@ -263,6 +269,51 @@ probes:
   // The side wall's moment about its foot (counter-clockwise: +z for a force along -x above it).
   const double moment = rho * g * Hp * Hp * Hp / 6.0;
   EXPECT_NEAR(value("side_m"), moment, 0.01 * moment);
+}
+
+TEST(ProbesValidation, ReadThe3DTank) {
+  // The 3D tank of HydrostaticValidation.Tank3DCoarse (H = 0.3 m, 0.15 m square, H / dx = 30)
+  // with probes, against the solver's field rho g (H_p - z), H_p = H - dx / 2 (see above):
+  // sensors of 20 mm on the side wall and the floor (their faces discs of 21 points) within 1 %,
+  // the water's force on the side wall rho g H_p^2 W / 2 and its moment about the wall's foot
+  // (about y: the resultant at H_p / 3) within 1 %, the gauge at the centre within dx / 2 of H.
+  // The wall's region takes all of its particles, those along the edges where it meets the
+  // floor and the other walls included: the water near an edge loads both walls' particles.
+  const double H = 0.3, W = 0.15, dx = 0.01, rho = 1000.0, g = 9.81;
+  const auto yaml = fmt::format(R"(
+dimension: 3
+dx: {dx}
+bodies:
+  - {{kind: container, inner: {{lo: [0, 0, 0], hi: [{W}, {W}, 0.45]}}}}
+  - {{kind: water, box: {{lo: [0, 0, 0], hi: [{W}, {W}, {H}]}}}}
+time: {{end: 0.5, output_interval: 1}}
+pressure: {{solver: cg, preconditioner: jacobi}}
+probes:
+  pressure:
+    - {{name: side, at: [0, 0.075, 0.05], size: 0.02, normal: [1, 0, 0]}}
+    - {{name: floor, at: [0.075, 0.075, 0], size: 0.02, normal: [0, 0, 1]}}
+  gauges:
+    - {{name: level, at: [0.075, 0.075]}}
+  loads:
+    - {{name: wall, body: 0, region: {{lo: [-0.1, -0.1, -0.1], hi: [0, 0.25, 0.45]}}, about: [0, 0, 0]}}
+)",
+                                fmt::arg("dx", dx), fmt::arg("W", W), fmt::arg("H", H));
+  const auto value = probe_values<3>(yaml, 0.5);
+  const double Hp = H - 0.5 * dx;
+  const auto hydrostatic = [&](double z) { return rho * g * (Hp - z); };
+  const double force = 0.5 * rho * g * Hp * Hp * W, moment = rho * g * Hp * Hp * Hp * W / 6.0;
+  fmt::print("3D: side {:.1f} Pa ({:+.2f} %), floor {:.1f} Pa ({:+.2f} %), level {:.4f} m, wall "
+             "force {:.2f} N ({:+.2f} %), moment about y {:.3f} N m ({:+.2f} %)\n",
+             value("side"), 100 * (value("side") / hydrostatic(0.05) - 1), value("floor"),
+             100 * (value("floor") / hydrostatic(0.0) - 1), value("level"), value("wall_fx"),
+             100 * (-value("wall_fx") / force - 1), value("wall_my"),
+             100 * (-value("wall_my") / moment - 1));
+  EXPECT_NEAR(value("side"), hydrostatic(0.05), 0.01 * hydrostatic(0.05));
+  EXPECT_NEAR(value("floor"), hydrostatic(0.0), 0.01 * hydrostatic(0.0));
+  EXPECT_NEAR(value("level"), H, 0.5 * dx);
+  // A force along -x at height z gives the moment z f_x about y (r x f), negative here.
+  EXPECT_NEAR(value("wall_fx"), -force, 0.01 * force);
+  EXPECT_NEAR(value("wall_my"), -moment, 0.01 * moment);
 }
 
 } // namespace
