@@ -198,9 +198,26 @@ TEST(HydrostaticValidation, Tank3DCoarse) {
 
 namespace {
 
-/// The probes of scene `yaml` read at time `end`, by column name (a missing name fails the test).
+/// The probes (`lists`, the YAML of the block's lists) of still water H deep in a tank W wide
+/// (and W deep in 3D) read at time `end`, by column name (a missing name fails the test).
 template <int D>
-std::function<double(const std::string&)> probe_values(const std::string& yaml, double end) {
+std::function<double(const std::string&)> probe_values(double H, double W, double dx, double end,
+                                                       const std::string& lists) {
+  const auto box = [&](double top) {
+    return D == 2 ? fmt::format("{{lo: [0, 0], hi: [{}, {}]}}", W, top)
+                  : fmt::format("{{lo: [0, 0, 0], hi: [{}, {}, {}]}}", W, W, top);
+  };
+  const auto yaml = fmt::format(R"(
+dimension: {}
+dx: {}
+bodies:
+  - {{kind: container, inner: {}}}
+  - {{kind: water, box: {}}}
+time: {{end: {}, output_interval: 1}}
+pressure: {{solver: cg, preconditioner: jacobi}}
+probes:
+{})",
+                                D, dx, box(1.5 * H), box(H), end, lists);
   const scene::Scene sc = scene::parse_scene(yaml, "probe-tank");
   auto sim = testing_support::simulation_of<D>(sc);
   testing_support::run_until(*sim, end);
@@ -225,30 +242,19 @@ TEST(Probes, ReadTheHydrostaticTankExactly) {
   // (the resultant at H_p / 3) within 1 %; the gauge reads H within dx / 2 and the velocity probe
   // stays still.
   const double H = 0.5, W = 0.5, dx = 0.01, rho = 1000.0, g = 9.81;
-  const auto yaml = fmt::format(R"(
-dimension: 2
-dx: {dx}
-bodies:
-  - {{kind: container, inner: {{lo: [0, 0], hi: [{W}, 0.75]}}}}
-  - {{kind: water, box: {{lo: [0, 0], hi: [{W}, {H}]}}}}
-time: {{end: 2.0, output_interval: 1}}
-pressure: {{solver: cg, preconditioner: jacobi}}
-probes:
-  pressure:
-    - {{name: side_low, at: [0, 0.05], size: 0.02, normal: [1, 0]}}
-    - {{name: side_mid, at: [0, 0.25], size: 0.02, normal: [1, 0]}}
-    - {{name: floor, at: [0.25, 0], size: 0.02, normal: [0, 1]}}
-    - {{name: floor_point, at: [0.3, 0]}}
+  const auto value = probe_values<2>(H, W, dx, 2.0, R"(  pressure:
+    - {name: side_low, at: [0, 0.05], size: 0.02, normal: [1, 0]}
+    - {name: side_mid, at: [0, 0.25], size: 0.02, normal: [1, 0]}
+    - {name: floor, at: [0.25, 0], size: 0.02, normal: [0, 1]}
+    - {name: floor_point, at: [0.3, 0]}
   velocity:
-    - {{name: u, at: [0.25, 0.25]}}
+    - {name: u, at: [0.25, 0.25]}
   gauges:
-    - {{name: level, at: [0.25]}}
+    - {name: level, at: [0.25]}
   loads:
-    - {{name: bed, body: 0, region: {{lo: [0.01, -0.1], hi: [0.49, 0.0]}}}}
-    - {{name: side, body: 0, region: {{lo: [-0.1, 0.0], hi: [0.0, 0.75]}}, about: [0, 0]}}
-)",
-                                fmt::arg("dx", dx), fmt::arg("W", W), fmt::arg("H", H));
-  const auto value = probe_values<2>(yaml, 2.0);
+    - {name: bed, body: 0, region: {lo: [0.01, -0.1], hi: [0.49, 0.0]}}
+    - {name: side, body: 0, region: {lo: [-0.1, 0.0], hi: [0.0, 0.75]}, about: [0, 0]}
+)");
   const double Hp = H - 0.5 * dx;
   const auto hydrostatic = [&](double y) { return rho * g * (Hp - y); };
   for (const auto& [name, y] : std::vector<std::pair<std::string, double>>{
@@ -280,25 +286,14 @@ TEST(ProbesValidation, ReadThe3DTank) {
   // The wall's region takes all of its particles, those along the edges where it meets the
   // floor and the other walls included: the water near an edge loads both walls' particles.
   const double H = 0.3, W = 0.15, dx = 0.01, rho = 1000.0, g = 9.81;
-  const auto yaml = fmt::format(R"(
-dimension: 3
-dx: {dx}
-bodies:
-  - {{kind: container, inner: {{lo: [0, 0, 0], hi: [{W}, {W}, 0.45]}}}}
-  - {{kind: water, box: {{lo: [0, 0, 0], hi: [{W}, {W}, {H}]}}}}
-time: {{end: 0.5, output_interval: 1}}
-pressure: {{solver: cg, preconditioner: jacobi}}
-probes:
-  pressure:
-    - {{name: side, at: [0, 0.075, 0.05], size: 0.02, normal: [1, 0, 0]}}
-    - {{name: floor, at: [0.075, 0.075, 0], size: 0.02, normal: [0, 0, 1]}}
+  const auto value = probe_values<3>(H, W, dx, 0.5, R"(  pressure:
+    - {name: side, at: [0, 0.075, 0.05], size: 0.02, normal: [1, 0, 0]}
+    - {name: floor, at: [0.075, 0.075, 0], size: 0.02, normal: [0, 0, 1]}
   gauges:
-    - {{name: level, at: [0.075, 0.075]}}
+    - {name: level, at: [0.075, 0.075]}
   loads:
-    - {{name: wall, body: 0, region: {{lo: [-0.1, -0.1, -0.1], hi: [0, 0.25, 0.45]}}, about: [0, 0, 0]}}
-)",
-                                fmt::arg("dx", dx), fmt::arg("W", W), fmt::arg("H", H));
-  const auto value = probe_values<3>(yaml, 0.5);
+    - {name: wall, body: 0, region: {lo: [-0.1, -0.1, -0.1], hi: [0, 0.25, 0.45]}, about: [0, 0, 0]}
+)");
   const double Hp = H - 0.5 * dx;
   const auto hydrostatic = [&](double z) { return rho * g * (Hp - z); };
   const double force = 0.5 * rho * g * Hp * Hp * W, moment = rho * g * Hp * Hp * Hp * W / 6.0;
