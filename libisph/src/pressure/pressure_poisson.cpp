@@ -112,14 +112,22 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
          ((v_star[f] - v_star[w]).dot(n) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
 }
 
-/// Whether wall particle w has a free-surface fluid particle within its kernel support.
+/// Whether wall particle w is at the water line: its nearest fluid particle is on the free
+/// surface (the surface touches the wall there), so that the floor under a thin surge and a wall
+/// under water are not; beside a structure, where the water pinched in a gap is held at p = 0
+/// (Simulation::flag_free_surface), any free-surface particle within its support (docs/method.md,
+/// "The wall condition's rules").
 template <int D>
 bool at_water_line(const SphContext<D>& c, std::size_t w) {
   const auto& P = c.particles;
-  bool found = false;
-  c.for_each_pair(
-      w, [&](const Pair<D>& q) { found = found || (is_fluid(P.phase[q.j]) && P.surface[q.j]); });
-  return found;
+  bool found = false, near_body = false, nearest_surface = false;
+  double nearest = 1e300;
+  c.for_each_pair(w, [&](const Pair<D>& q) {
+    found = found || (is_fluid(P.phase[q.j]) && P.surface[q.j]);
+    near_body = near_body || P.phase[q.j] == Phase::Structure;
+    if (is_fluid(P.phase[q.j]) && q.r < nearest) nearest = q.r, nearest_surface = P.surface[q.j];
+  });
+  return near_body ? found : nearest_surface;
 }
 
 template <int D>
@@ -222,10 +230,10 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
   for (std::size_t w = 0; w < n; ++w) {
     if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
     if (!P.surface[w]) {
-      // Only a wall at the water line (a free-surface particle within its support) is held: deep
-      // under water a negative wall pressure is the wall condition's normal term amplifying the
-      // noise of the fluid's normal velocity (rho v_n r_n / dt), not water leaving the wall
-      // (docs/method.md, "The wall condition's rules").
+      // Only a wall at the water line (at_water_line) is held: under water a negative wall
+      // pressure is the wall condition's normal term amplifying the noise of the fluid's normal
+      // velocity (rho v_n r_n / dt), not water leaving the wall (docs/method.md, "The wall
+      // condition's rules").
       if (I.solution(w) < 0.0 && at_water_line(c, w)) {
         P.surface[w] = 1;
         changed[w] = 1;
