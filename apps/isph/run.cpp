@@ -188,16 +188,16 @@ public:
     fs::create_directories(dir_);
     initial_ = isph::height_profile(sim.particles(), x_lo_, x_hi_, bin_, dx_, up_);
     if (resume) {
-      isph::truncate_log(dir_ / "series.csv", resume_bytes);
-      series_.open(dir_ / "series.csv", std::ios::app);
+      series_ = std::make_unique<isph::CsvLog>(dir_ / "series.csv", resume_bytes);
       return;
     }
-    series_.open(dir_ / "series.csv");
-    series_ << "# front: right edge of the last bin (width " << bin_
-            << " m) with water at least dx deep; areas per unit width [m^2] against the bed at "
-               "t = 0; soil mass [kg, or kg/m in 2D]\n"
-               "time,front_x,eroded_area,deposited_area,max_erosion_depth,soil_mass,"
-               "soil_particles\n";
+    series_ = std::make_unique<isph::CsvLog>(
+        dir_ / "series.csv",
+        fmt::format("# front: right edge of the last bin (width {:g} m) with water at least dx "
+                    "deep; areas per unit width [m^2] against the bed at t = 0; soil mass [kg, or "
+                    "kg/m in 2D]\ntime,front_x,eroded_area,deposited_area,max_erosion_depth,"
+                    "soil_mass,soil_particles\n",
+                    bin_));
     frame(sim.particles(), 0.0);
   }
 
@@ -213,10 +213,10 @@ public:
         mass += P.m[i];
         ++count;
       }
-    series_ << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.12g},{}\n", time,
-                           isph::front_position(now, dx_), change.eroded, change.deposited,
-                           change.max_depth, static_cast<double>(mass), count);
-    series_.flush();
+    series_->row(fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.12g},{}\n", time,
+                             isph::front_position(now, dx_), change.eroded, change.deposited,
+                             change.max_depth, static_cast<double>(mass), count));
+    series_->flush();
     for (double t : block_.times) {
       if (std::abs(t - time) > 1e-9 * std::max(1.0, t)) continue;
       std::string csv = fmt::format("# t = {} s; heights [m], NaN where the bin is empty\n"
@@ -230,9 +230,7 @@ public:
   }
 
   /// The series' length, for a checkpoint (the reader of the resuming constructor reads it).
-  void save(isph::StateWriter& w) const {
-    w.value<std::uint64_t>(block_.enabled ? fs::file_size(dir_ / "series.csv") : 0);
-  }
+  void save(isph::StateWriter& w) const { w.value<std::uint64_t>(series_ ? series_->bytes() : 0); }
 
 private:
   scene::ProfilesBlock block_;
@@ -240,7 +238,7 @@ private:
   int up_;
   fs::path dir_;
   isph::HeightProfile initial_;
-  std::ofstream series_;
+  std::unique_ptr<isph::CsvLog> series_; ///< DIR/profiles/series.csv; null without profiles
 };
 
 /// The `probes:` block's output, DIR/probes.csv: a row at t = 0 and at the first step at or after
@@ -251,51 +249,46 @@ public:
   /// `sim` at t = 0; `resume` (else null): a checkpoint's reader at this log's state.
   ProbeLog(const isph::ProbeSettings& s, const fs::path& out, isph::Simulation<D>& sim,
            isph::StateReader* resume)
-      : probes_(s, sim.config()), interval_(s.interval), file_(out / "probes.csv"),
-        enabled_(!s.empty()) {
+      : probes_(s, sim.config()), interval_(s.interval) {
     const std::uint64_t resume_bytes = resume ? resume->value<std::uint64_t>() : 0;
     if (resume) resume->value(next_);
-    if (!enabled_) return;
+    if (s.empty()) return;
     if (resume) {
-      isph::truncate_log(file_, resume_bytes);
-      csv_.open(file_, std::ios::app);
+      log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", resume_bytes);
       return;
     }
-    csv_.open(file_);
-    csv_ << "# pressure [Pa], velocity [m/s], gauge elevation [m], load force [N] and moment "
-            "[N m]"
-         << (D == 2 ? " (per metre of width)" : "") << "\ntime";
+    std::string header = fmt::format("# pressure [Pa], velocity [m/s], gauge elevation [m], load "
+                                     "force [N] and moment [N m]{}\ntime",
+                                     D == 2 ? " (per metre of width)" : "");
     for (const auto& name : probes_.columns())
-      csv_ << "," << name;
-    csv_ << "\n";
+      header += "," + name;
+    log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", header + "\n");
     step(sim);
   }
   void step(isph::Simulation<D>& sim) {
-    if (!enabled_ || sim.time() < next_ * (1 - 1e-12)) return;
-    csv_ << fmt::format("{:.9g}", sim.time());
+    if (!log_ || sim.time() < next_ * (1 - 1e-12)) return;
+    std::string row = fmt::format("{:.9g}", sim.time());
     for (const double v : probes_.measure(sim.context()))
-      csv_ << fmt::format(",{:.9g}", v);
-    csv_ << "\n";
+      row += fmt::format(",{:.9g}", v);
+    log_->row(row + "\n");
     next_ =
         interval_ > 0.0 ? (std::floor(sim.time() / interval_ * (1 + 1e-12)) + 1) * interval_ : 0.0;
   }
   void flush() {
-    if (enabled_) csv_.flush();
+    if (log_) log_->flush();
   }
   /// The log's length and the next row's time, for a checkpoint.
   void save(isph::StateWriter& w) {
     flush();
-    w.value<std::uint64_t>(enabled_ ? fs::file_size(file_) : 0);
+    w.value<std::uint64_t>(log_ ? log_->bytes() : 0);
     w.value(next_);
   }
 
 private:
   isph::Probes<D> probes_;
   double interval_;
-  fs::path file_;
-  bool enabled_;
-  double next_ = 0.0; ///< the time of the next row
-  std::ofstream csv_;
+  std::unique_ptr<isph::CsvLog> log_; ///< DIR/probes.csv; null without probes
+  double next_ = 0.0;                 ///< the time of the next row
 };
 
 /// The run's outputs and its checkpoint, DIR/checkpoint.isph: the scene as run, the outputs'

@@ -177,11 +177,32 @@ void FrameWriter::write_xdmf() const {
 template void FrameWriter::write<2>(const Particles<2>&, double, const std::vector<double>&);
 template void FrameWriter::write<3>(const Particles<3>&, double, const std::vector<double>&);
 
-DiagnosticsLog::DiagnosticsLog(const fs::path& file, std::uint64_t keep_bytes)
-    : bytes_(keep_bytes) {
+CsvLog::CsvLog(const fs::path& file, std::uint64_t keep_bytes) : file_(file), bytes_(keep_bytes) {
   truncate_log(file, keep_bytes);
   f_ = std::fopen(file.c_str(), "ab");
   if (!f_) throw std::runtime_error(fmt::format("cannot append to {}", file.string()));
+}
+
+CsvLog::CsvLog(const fs::path& file, const std::string& header) : file_(file) {
+  f_ = std::fopen(file.c_str(), "w");
+  if (!f_) throw std::runtime_error(fmt::format("cannot create {}", file.string()));
+  pending_ = header;
+  flush();
+}
+
+CsvLog::~CsvLog() {
+  if (!f_) return;
+  std::fwrite(pending_.data(), 1, pending_.size(), f_);
+  std::fclose(f_);
+}
+
+void CsvLog::flush() {
+  if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), f_) != pending_.size())
+    throw std::runtime_error(
+        fmt::format("cannot write {} (disk full?)", file_.filename().string()));
+  std::fflush(f_);
+  bytes_ += pending_.size();
+  pending_.clear();
 }
 
 void truncate_log(const fs::path& file, std::uint64_t bytes) {
@@ -194,25 +215,14 @@ void truncate_log(const fs::path& file, std::uint64_t bytes) {
   fs::resize_file(file, bytes);
 }
 
-DiagnosticsLog::DiagnosticsLog(const fs::path& file) {
-  f_ = std::fopen(file.c_str(), "w");
-  if (!f_) throw std::runtime_error(fmt::format("cannot create {}", file.string()));
-  pending_ = ("step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
-              "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
-              "ppe_solve_seconds,other_seconds,viscous_iterations,viscous_seconds,soil_mass,"
-              "soil_particles,solid_substeps,coupling_iterations,coupling_residual\n");
-  flush();
-}
-
-DiagnosticsLog::~DiagnosticsLog() {
-  if (!f_) return;
-  std::fwrite(pending_.data(), 1, pending_.size(), f_);
-  std::fclose(f_);
-}
+DiagnosticsLog::DiagnosticsLog(const fs::path& file)
+    : log_(file, "step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
+                 "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
+                 "ppe_solve_seconds,other_seconds,viscous_iterations,viscous_seconds,soil_mass,"
+                 "soil_particles,solid_substeps,coupling_iterations,coupling_residual\n") {}
 
 void DiagnosticsLog::row(const StepStats& s) {
-  fmt::format_to(
-      std::back_inserter(pending_),
+  log_.row(fmt::format(
       "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.12g},{:.4g},{:.4g},{:.4g},{:.4g},{:"
       ".4g},{},"
       "{:.4g},{:.12g},{},{},{},{:.3e}\n",
@@ -220,15 +230,7 @@ void DiagnosticsLog::row(const StepStats& s) {
       s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
       s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds, s.viscous.iterations,
       s.viscous.seconds, s.soil_mass, s.soil_particles, s.solid_substeps, s.coupling_iterations,
-      s.coupling_residual);
-}
-
-void DiagnosticsLog::flush() {
-  if (!pending_.empty() && std::fwrite(pending_.data(), 1, pending_.size(), f_) != pending_.size())
-    throw std::runtime_error("cannot write diagnostics.csv (disk full?)");
-  std::fflush(f_);
-  bytes_ += pending_.size();
-  pending_.clear();
+      s.coupling_residual));
 }
 
 } // namespace isph

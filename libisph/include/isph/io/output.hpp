@@ -61,27 +61,46 @@ private:
   std::vector<Frame> frames_;
 };
 
+/// A CSV log of a run (diagnostics.csv, probes.csv): rows are kept in memory and written whole by
+/// flush(), so that a killed run leaves no partial row, and a checkpoint records its length.
+class CsvLog {
+public:
+  /// Creates `file` with `header` (its first lines, each ending in a newline).
+  CsvLog(const std::filesystem::path& file, const std::string& header);
+  /// Resumes `file` after its first `keep_bytes` bytes (what bytes() said at a checkpoint).
+  CsvLog(const std::filesystem::path& file, std::uint64_t keep_bytes);
+  ~CsvLog();
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
+  /// Appends a row (ending in a newline) to what the next flush() writes.
+  void row(const std::string& line) { pending_ += line; }
+  void flush();
+  /// The file's length after flush().
+  std::uint64_t bytes() const { return bytes_; }
+
+private:
+  std::filesystem::path file_;
+  std::FILE* f_ = nullptr;
+  std::string pending_;
+  std::uint64_t bytes_ = 0;
+};
+
 /// diagnostics.csv: time, dt, particles, PPE iterations, PPE residual, max |v|, kinetic energy,
 /// total mass, wall seconds, and the step's time split.
 class DiagnosticsLog {
 public:
   explicit DiagnosticsLog(const std::filesystem::path& file);
   /// Resumes `file` after its first `keep_bytes` bytes (what bytes() said at a checkpoint).
-  DiagnosticsLog(const std::filesystem::path& file, std::uint64_t keep_bytes);
-  ~DiagnosticsLog();
-  DiagnosticsLog(const DiagnosticsLog&) = delete;
-  DiagnosticsLog& operator=(const DiagnosticsLog&) = delete;
-  /// Rows are kept in memory and written whole by flush() (at each frame), so that a killed run
-  /// leaves no partial row.
+  DiagnosticsLog(const std::filesystem::path& file, std::uint64_t keep_bytes)
+      : log_(file, keep_bytes) {}
+  /// Rows are written whole by flush() (at each frame).
   void row(const StepStats& s);
-  void flush();
+  void flush() { log_.flush(); }
   /// The file's length after flush().
-  std::uint64_t bytes() const { return bytes_; }
+  std::uint64_t bytes() const { return log_.bytes(); }
 
 private:
-  std::FILE* f_ = nullptr;
-  std::string pending_;
-  std::uint64_t bytes_ = 0;
+  CsvLog log_;
 };
 
 /// Cuts `file` back to its first `bytes` bytes (a log resumed from a checkpoint loses the rows
