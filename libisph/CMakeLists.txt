@@ -15,6 +15,7 @@ add_library(isph_core
   src/linear/hypre_amg.cpp
   src/linear/sparse_solver.cpp
   src/pressure/pressure_poisson.cpp
+  src/pressure/wall_condition.cpp
   src/scheme/particle_shifting.cpp
   src/scheme/simulation.cpp
   src/scheme/time_loop.cpp

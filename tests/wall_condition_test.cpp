@@ -1,9 +1,10 @@
-// The PPE's wall condition (pressure_poisson.hpp) against exact answers: flow along a wall is
-// free, so water sliding over a floor without gravity keeps its velocity with p = 0 everywhere.
-// The condition stops the flow through the wall along the boundary's normal; taken from the
-// wall's side (the sum of the fluid's kernel gradients around a wall particle) that normal tilts
-// towards where the water is, and ahead of a film's front or behind its tail the sliding reads
-// as flow into or out of the floor.
+// The PPE's wall condition (wall_condition.hpp, pressure_poisson.hpp) against exact answers: flow
+// along a wall is free, so water sliding over a floor without gravity keeps its velocity with p = 0
+// everywhere. The condition stops the flow through the wall along the boundary's normal; taken from
+// the wall's side (the sum of the fluid's kernel gradients around a wall particle) that normal
+// tilts towards where the water is, and ahead of a film's front or behind its tail the sliding
+// reads as flow into or out of the floor.
+#include "isph/pressure/wall_condition.hpp"
 #include "support.hpp"
 #include <cmath>
 #include <cstdio>
@@ -94,4 +95,102 @@ turbulence: {enabled: false}
   EXPECT_LT(sideways, 0.02 * g * end);
   EXPECT_LT(vertical_error, 0.02 * g * end);
   EXPECT_LT(pressure, 0.02 * rho * g * 0.1);
+}
+
+namespace {
+
+// Water at rest 0.1 m deep in a tank 0.2 m wide, after one step (so that the free surface is
+// flagged): the wall condition's pieces (wall_condition.hpp) against exact answers.
+std::unique_ptr<isph::Simulation<2>> still_tank() {
+  const char* yaml = R"(
+dimension: 2
+dx: 0.01
+gravity: [0, -9.81]
+domain: {lo: [-0.05, -0.05], hi: [0.25, 0.3]}
+materials:
+  water: {density: 1000, viscosity: 1.0e-6}
+bodies:
+  - {kind: container, inner: {lo: [0, 0], hi: [0.2, 0.25]}, open_top: true}
+  - {kind: water, box: {lo: [0, 0], hi: [0.2, 0.1]}}
+time: {end: 1, output_interval: 1, cfl: 0.2}
+turbulence: {enabled: false}
+)";
+  auto sim = testing_support::make_simulation<2>(yaml);
+  testing_support::run_until(*sim, 1e-4);
+  return sim;
+}
+
+// The particle of `phase` nearest to x.
+std::size_t nearest(const isph::Particles<2>& P, isph::Phase phase, const isph::Vec<2>& x) {
+  std::size_t best = 0;
+  double d = 1e300;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == phase && (P.x[i] - x).norm() < d) d = (P.x[i] - x).norm(), best = i;
+  return best;
+}
+
+} // namespace
+
+// Seen from the fluid the boundary's normal is the geometry's: vertical over a flat floor, on the
+// diagonal in the tank's corner (both exact by the lattice's symmetry; one body, the tank).
+TEST(WallCondition, BoundaryNormalIsTheGeometrysFromTheFluid) {
+  auto sim = still_tank();
+  const auto c = sim->context();
+  const auto& P = sim->particles();
+  isph::Vec<2> n = isph::Vec<2>::Zero();
+  EXPECT_TRUE(isph::boundary_normal(c, nearest(P, isph::Phase::Water, {0.105, 0.005}), n));
+  EXPECT_NEAR(n[0], 0.0, 1e-3);
+  EXPECT_NEAR(n[1], 1.0, 1e-6);
+  EXPECT_TRUE(isph::boundary_normal(c, nearest(P, isph::Phase::Water, {0.005, 0.005}), n));
+  EXPECT_NEAR(n[0], std::sqrt(0.5), 1e-3);
+  EXPECT_NEAR(n[1], std::sqrt(0.5), 1e-3);
+  // Deep in the water there is no boundary: the normal is left as it was, and no body is seen.
+  n = isph::Vec<2>(3.0, 4.0);
+  EXPECT_FALSE(isph::boundary_normal(c, nearest(P, isph::Phase::Water, {0.105, 0.055}), n));
+  EXPECT_EQ(n, isph::Vec<2>(3.0, 4.0));
+}
+
+// At rest the predictor's velocity is v* = g dt, and a wall row's target is the hydrostatic
+// extrapolation of Adami et al. (2012), rho g . (x_w - x_f), whatever the normal (its normal and
+// tangential parts add up to it): for every fluid neighbour of a floor and a side wall particle.
+TEST(WallCondition, WallTargetAtRestIsHydrostatic) {
+  auto sim = still_tank();
+  const auto c = sim->context();
+  auto& P = sim->particles();
+  const double dt = 1e-3, rho = 1000.0;
+  const isph::Vec<2> g(0.0, -9.81);
+  std::vector<isph::Vec<2>> v_star(P.size(), isph::Vec<2>::Zero());
+  std::vector<isph::Vec<2>> normal(P.size(), isph::Vec<2>::Zero());
+  std::vector<std::uint8_t> one_body(P.size(), 0);
+  for (std::size_t i = 0; i < P.size(); ++i) { // at rest: v = 0, v* = g dt
+    P.v[i] = isph::Vec<2>::Zero();
+    if (!isph::is_fluid(P.phase[i])) continue;
+    v_star[i] = dt * g;
+    one_body[i] = isph::boundary_normal(c, i, normal[i]);
+  }
+  int pairs = 0;
+  for (const isph::Vec<2>& at : {isph::Vec<2>(0.1, -0.005), isph::Vec<2>(-0.005, 0.05)}) {
+    const std::size_t w = nearest(P, isph::Phase::Wall, at);
+    normal[w] = at[1] < 0.0 ? isph::Vec<2>(0.0, 1.0) : isph::Vec<2>(1.0, 0.0);
+    c.for_each_pair(w, [&](const isph::Pair<2>& q) {
+      if (!isph::is_fluid(P.phase[q.j])) return;
+      EXPECT_NEAR(isph::wall_target(c, v_star, normal, one_body, w, q, dt), rho * g.dot(q.rij),
+                  1e-9);
+      ++pairs;
+    });
+  }
+  EXPECT_GT(pairs, 10);
+}
+
+// The water line: a side wall particle level with the surface row (its nearest water particle is
+// on the free surface) is at it; a floor particle under 0.1 m of water and a side wall particle
+// half-way down are not.
+TEST(WallCondition, AtTheWaterLineWhereTheSurfaceTouchesTheWall) {
+  auto sim = still_tank();
+  const auto c = sim->context();
+  const auto& P = sim->particles();
+  EXPECT_TRUE(P.surface[nearest(P, isph::Phase::Water, {0.005, 0.095})]);
+  EXPECT_TRUE(isph::at_water_line(c, nearest(P, isph::Phase::Wall, {-0.005, 0.095})));
+  EXPECT_FALSE(isph::at_water_line(c, nearest(P, isph::Phase::Wall, {0.1, -0.005})));
+  EXPECT_FALSE(isph::at_water_line(c, nearest(P, isph::Phase::Wall, {-0.005, 0.045})));
 }

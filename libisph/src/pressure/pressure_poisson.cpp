@@ -1,5 +1,6 @@
 #include "isph/pressure/pressure_poisson.hpp"
 #include "isph/core/operators.hpp"
+#include "isph/pressure/wall_condition.hpp"
 #include "linear/sparse_solver.hpp"
 #include <chrono>
 #include <omp.h>
@@ -64,71 +65,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 } // namespace
-
-/// The unit normal of the boundary next to fluid particle i, pointing from the boundary into the
-/// fluid: -sum_b V_b grad_i W_ib over its non-fluid neighbours b (into `normal`; left untouched
-/// where there are none). Returns whether those neighbours all belong to one scene body.
-/// Seen from the fluid, the normal is that of the boundary's geometry: a floor's is vertical
-/// wherever the water is. Seen from a wall (sum_f V_f grad_w W_wf), it tilts towards where the
-/// water is, and at a wet front or a water line the flow along the wall then reads as flow into
-/// it (docs/method.md, "The wall condition's rules").
-template <int D>
-bool boundary_normal(const SphContext<D>& c, std::size_t i, Vec<D>& normal) {
-  const auto& P = c.particles;
-  Vec<D> g = Vec<D>::Zero();
-  int body = -1;
-  bool one_body = true;
-  c.for_each_pair(i, [&](const Pair<D>& q) {
-    if (is_fluid(P.phase[q.j])) return;
-    g += c.volume(q.j) * q.gradW();
-    if (body >= 0 && P.body[q.j] != body) one_body = false;
-    body = P.body[q.j];
-  });
-  if (body < 0 || g.squaredNorm() == 0.0) return false;
-  normal = -g.normalized();
-  return one_body;
-}
-
-/// The wall-row target of fluid neighbour f: the pressure rise grad p . (x_w - x_f) from f to wall
-/// particle w, with the pressure gradient the projection needs at the wall (the pair's density
-/// times an acceleration, pair_density()): along the boundary's normal n (pointing into the
-/// fluid), the one that stops the flow through the wall, rho ((v*_f - v_w) . n) / dt; along the
-/// wall, where the flow is free, the one that balances the predictor's acceleration
-/// a*_f = (v*_f - v_f) / dt (gravity and viscosity; at rest this is the hydrostatic extrapolation
-/// of Adami et al. 2012). The normal is the one f sees (boundary_normal) where f borders one
-/// body only; between bodies (water between a structure and the floor), where f's normal is that
-/// of neither, the wall's own.
-template <int D>
-double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
-                   const std::vector<Vec<D>>& normal,
-                   const std::vector<std::uint8_t>& sees_one_body, std::size_t w, const Pair<D>& q,
-                   double dt) {
-  const auto& P = c.particles;
-  const std::uint32_t f = q.j;
-  const Vec<D>& n = sees_one_body[f] ? normal[f] : normal[w];
-  const double rn = n.dot(q.rij);
-  const Vec<D> r_tangential = q.rij - rn * n;
-  return pair_density(c, w, q) *
-         ((v_star[f] - v_star[w]).dot(n) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
-}
-
-/// Whether wall particle w is at the water line: its nearest fluid particle is on the free
-/// surface (the surface touches the wall there), so that the floor under a thin surge and a wall
-/// under water are not; beside a structure, where the water pinched in a gap is held at p = 0
-/// (Simulation::flag_free_surface), any free-surface particle within its support (docs/method.md,
-/// "The wall condition's rules").
-template <int D>
-bool at_water_line(const SphContext<D>& c, std::size_t w) {
-  const auto& P = c.particles;
-  bool found = false, near_body = false, nearest_surface = false;
-  double nearest = 1e300;
-  c.for_each_pair(w, [&](const Pair<D>& q) {
-    found = found || (is_fluid(P.phase[q.j]) && P.surface[q.j]);
-    near_body = near_body || P.phase[q.j] == Phase::Structure;
-    if (is_fluid(P.phase[q.j]) && q.r < nearest) nearest = q.r, nearest_surface = P.surface[q.j];
-  });
-  return near_body ? found : nearest_surface;
-}
 
 template <int D>
 PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
