@@ -61,6 +61,12 @@ add_library(HYPRE::HYPRE INTERFACE IMPORTED)
 target_include_directories(HYPRE::HYPRE INTERFACE ${HYPRE_INCLUDE_DIR})
 target_link_libraries(HYPRE::HYPRE INTERFACE ${HYPRE_LIBRARY} MPI::MPI_CXX MPI::MPI_C)
 
+# Zoltan (Debian's Trilinos build) partitions the particles over MPI ranks (libisph/parallel).
+find_package(Zoltan CONFIG REQUIRED)
+add_library(Zoltan::Zoltan INTERFACE IMPORTED)
+target_include_directories(Zoltan::Zoltan INTERFACE ${Zoltan_INCLUDE_DIRS})
+target_link_libraries(Zoltan::Zoltan INTERFACE trilinos_zoltan MPI::MPI_C)
+
 add_subdirectory(libgeom)
 add_subdirectory(libisph)
 add_subdirectory(apps)

@@ -16,6 +16,7 @@ add_library(isph_core
   src/linear/sparse_solver.cpp
   src/pressure/pressure_poisson.cpp
   src/pressure/wall_condition.cpp
+  src/parallel/decomposition.cpp
   src/scheme/particle_shifting.cpp
   src/scheme/simulation.cpp
   src/scheme/time_loop.cpp
@@ -26,5 +27,5 @@ add_library(isph_core
   src/viscosity/viscosity.cpp)
 target_include_directories(isph_core PUBLIC include PRIVATE src)
 target_link_libraries(isph_core
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
-  PRIVATE HDF5::HDF5 SuiteSparse::SuiteSparse HYPRE::HYPRE)
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt MPI::MPI_C
+  PRIVATE HDF5::HDF5 SuiteSparse::SuiteSparse HYPRE::HYPRE Zoltan::Zoltan)

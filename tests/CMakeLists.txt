@@ -84,3 +84,15 @@ if(ISPH_FUZZ)
 endif()
 add_test(NAME soak.long_runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:isph> ${CMAKE_CURRENT_BINARY_DIR}/soak)
 set_tests_properties(soak.long_runs PROPERTIES LABELS soak TIMEOUT 7200)
+
+# The domain decomposition on 1, 2 and 3 ranks (3 on the 2 cores of CI: oversubscribed).
+add_executable(decomposition_tests decomposition_test.cpp)
+target_link_libraries(decomposition_tests PRIVATE isph_core GTest::gtest)
+foreach(ranks 1 2 3)
+  add_test(NAME mpi.decomposition.np${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+                   $<TARGET_FILE:decomposition_tests>)
+  # Open MPI refuses root unless told (CI runs as root); one thread a rank.
+  set_tests_properties(mpi.decomposition.np${ranks} PROPERTIES TIMEOUT 120 LABELS mpi
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endforeach()

@@ -50,6 +50,10 @@ struct Particles {
   /// Reorders every field so that new slot k holds old slot order[k].
   void permute(const std::vector<std::uint32_t>& order);
 
+  /// A store of copies of the given slots, slot k a copy of slots[k] (slots may repeat or be
+  /// left out).
+  Particles gather(const std::vector<std::uint32_t>& slots) const;
+
   /// Calls f on every per-particle array, in one fixed order (the one list of the fields, for
   /// permute() and checkpoints).
   template <class F>
