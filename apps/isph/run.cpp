@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <omp.h>
@@ -499,7 +500,28 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
 
 } // namespace
 
+namespace {
+
+/// The rank count the MPI launcher (Open MPI, or any PMI launcher such as MPICH's and Slurm's)
+/// started this process with; 1 outside a launcher.
+int launched_ranks() {
+  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
+    if (const char* n = std::getenv(var)) return std::max(1, std::atoi(n));
+  return 1;
+}
+
+} // namespace
+
 int run(const RunOptions& opt) {
+  // Several ranks would each run the whole scene into the same files: refused until the step is
+  // distributed (docs/parallel.md).
+  if (const int ranks = launched_ranks(); ranks > 1) {
+    fmt::print(stderr,
+               "isph: started on {} MPI ranks; a run on several ranks is not supported yet "
+               "(docs/parallel.md): run `isph run` on one rank\n",
+               ranks);
+    return 2;
+  }
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   scene::Scene sc;
   auto overrides = opt.overrides;
