@@ -12,6 +12,7 @@ add_library(isph_core
   src/io/probes.cpp
   src/io/profiles.cpp
   src/linear/amg_cg_solver.cpp
+  src/linear/distributed_amg_cg.cpp
   src/linear/hypre_amg.cpp
   src/linear/sparse_solver.cpp
   src/pressure/pressure_poisson.cpp

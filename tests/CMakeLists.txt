@@ -85,14 +85,16 @@ endif()
 add_test(NAME soak.long_runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:isph> ${CMAKE_CURRENT_BINARY_DIR}/soak)
 set_tests_properties(soak.long_runs PROPERTIES LABELS soak TIMEOUT 7200)
 
-# The domain decomposition on 1, 2 and 3 ranks (3 on the 2 cores of CI: oversubscribed).
-add_executable(decomposition_tests decomposition_test.cpp)
-target_link_libraries(decomposition_tests PRIVATE isph_core GTest::gtest)
+# What runs on several ranks (the domain decomposition, CG with AMG over the ranks), on 1, 2 and 3
+# ranks (3 on the 2 cores of CI: oversubscribed).
+add_executable(mpi_tests mpi_main.cpp decomposition_test.cpp distributed_amg_cg_test.cpp)
+target_link_libraries(mpi_tests PRIVATE isph_core GTest::gtest)
+target_include_directories(mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
 foreach(ranks 1 2 3)
-  add_test(NAME mpi.decomposition.np${ranks}
+  add_test(NAME mpi.np${ranks}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
-                   $<TARGET_FILE:decomposition_tests>)
+                   $<TARGET_FILE:mpi_tests>)
   # Open MPI refuses root unless told (CI runs as root); one thread a rank.
-  set_tests_properties(mpi.decomposition.np${ranks} PROPERTIES TIMEOUT 120 LABELS mpi
+  set_tests_properties(mpi.np${ranks} PROPERTIES TIMEOUT 120 LABELS mpi
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 endforeach()

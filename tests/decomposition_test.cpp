@@ -188,16 +188,3 @@ TEST(Decomposition, RcbGhostLayerHoldsEveryNeighbour2D) {
 TEST(Decomposition, RcbGhostLayerHoldsEveryNeighbour3D) {
   ghost_layer<3>(isph::PartitionMethod::RCB, 12);
 }
-
-int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  if (rank_of_world() != 0) // one report: rank 0's (a failure on any rank still fails the run)
-    delete ::testing::UnitTest::GetInstance()->listeners().Release(
-        ::testing::UnitTest::GetInstance()->listeners().default_result_printer());
-  const int failed = RUN_ALL_TESTS();
-  int any = 0;
-  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return any;
-}

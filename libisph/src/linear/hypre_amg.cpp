@@ -1,4 +1,5 @@
 #include "linear/hypre_amg.hpp"
+#include "linear/boomeramg.hpp"
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <_hypre_parcsr_ls.h>
@@ -100,6 +101,25 @@ double cycle_products(HYPRE_Solver amg) {
 
 } // namespace
 
+HYPRE_Solver make_boomeramg() {
+  HYPRE_Solver amg = nullptr;
+  HYPRE_BoomerAMGCreate(&amg);
+  HYPRE_BoomerAMGSetMaxIter(amg, 1); // one V-cycle per CG iteration
+  HYPRE_BoomerAMGSetTol(amg, 0.0);
+  HYPRE_BoomerAMGSetCoarsenType(amg, 10); // HMIS: cheap coarse levels for 2D/3D stencils
+  HYPRE_BoomerAMGSetInterpType(amg, 6);   // extended+i interpolation, the HMIS companion
+  HYPRE_BoomerAMGSetPMaxElmts(amg, 4);    // keeps the coarse operators sparse
+  HYPRE_BoomerAMGSetAggNumLevels(amg, 1); // aggressive coarsening on the first level
+  HYPRE_BoomerAMGSetStrongThreshold(amg, 0.25);
+  // Forward Gauss-Seidel on the way down, backward on the way up: a symmetric V-cycle (as CG
+  // needs) at half the sweeps of symmetric Gauss-Seidel at both (docs/performance.md); the
+  // coarsest level solved directly.
+  HYPRE_BoomerAMGSetCycleRelaxType(amg, 3, 1);
+  HYPRE_BoomerAMGSetCycleRelaxType(amg, 4, 2);
+  HYPRE_BoomerAMGSetCycleRelaxType(amg, 9, 3);
+  return amg;
+}
+
 void start_hypre() {
   static MpiSession session;
 }
@@ -152,20 +172,7 @@ void AmgCg::setup(const CsrMatrix& A) {
   I.x = make_vector(I.n);
   HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &I.pcg);
   HYPRE_PCGSetTwoNorm(I.pcg, 1);
-  HYPRE_BoomerAMGCreate(&I.amg);
-  HYPRE_BoomerAMGSetMaxIter(I.amg, 1); // one V-cycle per CG iteration
-  HYPRE_BoomerAMGSetTol(I.amg, 0.0);
-  HYPRE_BoomerAMGSetCoarsenType(I.amg, 10); // HMIS: cheap coarse levels for 2D/3D stencils
-  HYPRE_BoomerAMGSetInterpType(I.amg, 6);   // extended+i interpolation, the HMIS companion
-  HYPRE_BoomerAMGSetPMaxElmts(I.amg, 4);    // keeps the coarse operators sparse
-  HYPRE_BoomerAMGSetAggNumLevels(I.amg, 1); // aggressive coarsening on the first level
-  HYPRE_BoomerAMGSetStrongThreshold(I.amg, 0.25);
-  // Forward Gauss-Seidel on the way down, backward on the way up: a symmetric V-cycle (as CG
-  // needs) at half the sweeps of symmetric Gauss-Seidel at both (docs/performance.md); the
-  // coarsest level solved directly.
-  HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 3, 1);
-  HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 4, 2);
-  HYPRE_BoomerAMGSetCycleRelaxType(I.amg, 9, 3);
+  I.amg = make_boomeramg();
   HYPRE_PCGSetPrecond(I.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                       reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), I.amg);
   std::fill(data(I.b), data(I.b) + I.n, 0.0);
