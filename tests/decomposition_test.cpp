@@ -2,6 +2,7 @@
 // binary under mpiexec): no particle lost or doubled by a partition or a migration, every field
 // carried bit for bit, each particle on the rank whose region holds it, and a ghost layer that
 // holds every neighbour within its width. Checked against the whole store gathered on every rank.
+#include "isph/core/operators.hpp"
 #include "isph/parallel/decomposition.hpp"
 #include <cstdio>
 #include <gtest/gtest.h>
@@ -174,6 +175,39 @@ void ghost_layer(isph::PartitionMethod method, int n) {
   }
 }
 
+// An SPH sum over owned + ghost particles: the kernel sum sum_j V_j W_ij of every owned particle,
+// its neighbours found among its rank's owned particles and ghosts (a layer one kernel support
+// wide), equals the one-rank sum over the whole lattice (up to the order of the terms), also
+// beside the cuts. The lattice's masses and densities vary, so every neighbour's volume counts.
+template <int D>
+void kernel_sums_over_ghosts(isph::PartitionMethod method, int n) {
+  const double dx = 0.01;
+  const isph::Kernel W(isph::KernelType::Quintic, D, dx);
+  isph::Domain<D> domain;
+  domain.lo = isph::Vec<D>::Constant(-dx);
+  domain.hi = isph::Vec<D>::Constant((n + 1) * dx);
+  const auto sums = [&](isph::Particles<D>& P, std::size_t count) {
+    isph::NeighbourList<D> lists;
+    lists.build(P.x, domain, W);
+    const isph::SphContext<D> c{P, lists, W, domain};
+    std::map<std::uint32_t, double> out;
+    for (std::size_t i = 0; i < count; ++i)
+      out[P.id[i]] = isph::kernel_sum(c, i);
+    return out;
+  };
+  isph::Particles<D> all = lattice<D>(n, dx);
+  const std::map<std::uint32_t, double> reference = sums(all, all.size());
+  isph::Particles<D> local = seeded_on_rank_0<D>(n, dx);
+  isph::Decomposition<D> dd(MPI_COMM_WORLD, method);
+  dd.partition(local);
+  const std::size_t owned = local.size();
+  local.append(dd.ghosts(local, W.support()));
+  double worst = 0.0;
+  for (const auto& [id, sum] : sums(local, owned))
+    worst = std::max(worst, std::abs(sum - reference.at(id)) / reference.at(id));
+  EXPECT_LT(worst, 1e-13);
+}
+
 } // namespace
 
 TEST(Decomposition, RcbPartitionsAndMigratesEveryParticleOnce2D) {
@@ -187,4 +221,10 @@ TEST(Decomposition, RcbGhostLayerHoldsEveryNeighbour2D) {
 }
 TEST(Decomposition, RcbGhostLayerHoldsEveryNeighbour3D) {
   ghost_layer<3>(isph::PartitionMethod::RCB, 12);
+}
+TEST(Decomposition, KernelSumsOverGhostsAreTheOneRankSums2D) {
+  kernel_sums_over_ghosts<2>(isph::PartitionMethod::RCB, 40);
+}
+TEST(Decomposition, KernelSumsOverGhostsAreTheOneRankSums3D) {
+  kernel_sums_over_ghosts<3>(isph::PartitionMethod::HSFC, 12);
 }

@@ -1,5 +1,4 @@
 #include "isph/core/particles.hpp"
-#include <type_traits>
 
 namespace isph {
 
@@ -11,24 +10,20 @@ void Particles<D>::permute(const std::vector<std::uint32_t>& order) {
 template <int D>
 Particles<D> Particles<D>::gather(const std::vector<std::uint32_t>& slots) const {
   Particles<D> out;
-  // Field k of `out` from field k of this store (for_each_field's one order).
-  int k = 0;
-  out.for_each_field([&](auto& to) {
-    int j = 0;
-    for_each_field([&](const auto& from) {
-      if constexpr (std::is_same_v<std::decay_t<decltype(from)>, std::decay_t<decltype(to)>>) {
-        if (j == k) {
-          to.resize(slots.size());
+  for_each_field_pair(out, *this, [&](auto& to, const auto& from) {
+    to.resize(slots.size());
 #pragma omp parallel for schedule(static)
-          for (std::size_t s = 0; s < slots.size(); ++s)
-            to[s] = from[slots[s]];
-        }
-      }
-      ++j;
-    });
-    ++k;
+    for (std::size_t k = 0; k < slots.size(); ++k)
+      to[k] = from[slots[k]];
   });
   return out;
+}
+
+template <int D>
+void Particles<D>::append(const Particles& other) {
+  for_each_field_pair(*this, other, [](auto& to, const auto& from) {
+    to.insert(to.end(), from.begin(), from.end());
+  });
 }
 
 template struct Particles<2>;

@@ -4,6 +4,7 @@
 #include "isph/core/types.hpp"
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace isph {
@@ -54,6 +55,9 @@ struct Particles {
   /// left out).
   Particles gather(const std::vector<std::uint32_t>& slots) const;
 
+  /// Appends copies of every particle of `other`, in its order (a rank's ghosts after its own).
+  void append(const Particles& other);
+
   /// Calls f on every per-particle array, in one fixed order (the one list of the fields, for
   /// permute() and checkpoints).
   template <class F>
@@ -66,6 +70,22 @@ struct Particles {
     const_cast<Particles*>(this)->for_each_field([&](const auto& field) { f(field); });
   }
 };
+
+/// Calls f(to_field, from_field) on each pair of same fields of two stores, in for_each_field's
+/// order.
+template <int D, class F>
+void for_each_field_pair(Particles<D>& to, const Particles<D>& from, F&& f) {
+  int k = 0;
+  to.for_each_field([&](auto& t) {
+    int j = 0;
+    from.for_each_field([&](const auto& s) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(s)>, std::decay_t<decltype(t)>>)
+        if (j == k) f(t, s);
+      ++j;
+    });
+    ++k;
+  });
+}
 
 /// The store's slot of every permanent id (indexed by id), for the models that address
 /// particles by id across the store's reordering.
