@@ -49,6 +49,7 @@ isph::Particles<D> lattice(int n, double dx) {
 template <int D>
 struct Gathered {
   std::map<std::uint32_t, int> owner;
+  std::map<std::uint32_t, long> number; ///< the global number: the owner's first plus the slot
   std::map<std::uint32_t, isph::Vec<D>> x;
   long total = 0;
 };
@@ -81,6 +82,7 @@ Gathered<D> gather_all(const isph::Particles<D>& P) {
     for (int k = at[r]; k < at[r] + count[r]; ++k) {
       EXPECT_EQ(g.owner.count(ids[k]), 0u) << "particle " << ids[k] << " on two ranks";
       g.owner[ids[k]] = r;
+      g.number[ids[k]] = k; // ranks' blocks in rank order: the global numbering
       for (int a = 0; a < D; ++a)
         g.x[ids[k]][a] = xs[static_cast<std::size_t>(k) * D + a];
     }
@@ -149,7 +151,8 @@ void ghost_layer(isph::PartitionMethod method, int n) {
   isph::Particles<D> P = seeded_on_rank_0<D>(n, dx);
   isph::Decomposition<D> dd(MPI_COMM_WORLD, method);
   dd.partition(P);
-  const isph::Particles<D> G = dd.ghosts(P, width);
+  const isph::GhostLayer<D> layer = dd.ghosts(P, width);
+  const isph::Particles<D>& G = layer.particles;
   const Gathered<D> g = gather_all(P);
   std::map<std::uint32_t, std::size_t> ghost;
   for (std::size_t k = 0; k < G.size(); ++k) {
@@ -157,6 +160,7 @@ void ghost_layer(isph::PartitionMethod method, int n) {
     ghost[G.id[k]] = k;
     EXPECT_NE(g.owner.at(G.id[k]), dd.rank());
     EXPECT_EQ(G.x[k], g.x.at(G.id[k]));
+    EXPECT_EQ(layer.global[k], g.number.at(G.id[k]));
   }
   long needed = 0;
   for (const auto& [id, x] : g.x) {
@@ -201,7 +205,7 @@ void kernel_sums_over_ghosts(isph::PartitionMethod method, int n) {
   isph::Decomposition<D> dd(MPI_COMM_WORLD, method);
   dd.partition(local);
   const std::size_t owned = local.size();
-  local.append(dd.ghosts(local, W.support()));
+  local.append(dd.ghosts(local, W.support()).particles);
   double worst = 0.0;
   for (const auto& [id, sum] : sums(local, owned))
     worst = std::max(worst, std::abs(sum - reference.at(id)) / reference.at(id));

@@ -45,39 +45,58 @@ std::vector<int> displacements(const std::vector<int>& count, int unit, std::vec
 
 } // namespace
 
+namespace {
+
+/// The values of `field` sent rank by rank (send_count[r] consecutive ones to rank r), received
+/// rank by rank (recv_count[r] from rank r). One MPI_Alltoallv, as bytes of the element type.
+template <class T>
+std::vector<T> exchange_field(MPI_Comm comm, const std::vector<T>& field,
+                              const std::vector<int>& send_count,
+                              const std::vector<int>& recv_count) {
+  const int unit = static_cast<int>(sizeof(T));
+  std::vector<int> send_bytes, recv_bytes;
+  const std::vector<int> send_at = displacements(send_count, unit, send_bytes);
+  const std::vector<int> recv_at = displacements(recv_count, unit, recv_bytes);
+  std::vector<T> in(std::accumulate(recv_count.begin(), recv_count.end(), 0ul));
+  MPI_Alltoallv(field.data(), send_bytes.data(), send_at.data(), MPI_BYTE, in.data(),
+                recv_bytes.data(), recv_at.data(), MPI_BYTE, comm);
+  return in;
+}
+
+/// What each rank receives from each when this rank sends send_count[r] values to rank r.
+std::vector<int> receive_counts(MPI_Comm comm, const std::vector<int>& send_count) {
+  std::vector<int> recv_count(send_count.size(), 0);
+  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm);
+  return recv_count;
+}
+
+} // namespace
+
 template <int D>
 Particles<D> exchange_particles(MPI_Comm comm, const Particles<D>& P,
                                 const std::vector<int>& dest) {
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
   if (dest.size() != P.size()) throw std::invalid_argument("exchange_particles: one rank each");
-  std::vector<int> send_count, recv_count(ranks, 0);
+  std::vector<int> send_count;
   const Particles<D> sorted = P.gather(by_destination(dest, ranks, send_count));
-  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm);
-  const std::size_t received = std::accumulate(recv_count.begin(), recv_count.end(), 0ul);
-  // Every field in the store's one order (for_each_field), each as bytes of its element type.
-  std::vector<std::vector<char>> incoming;
-  sorted.for_each_field([&](const auto& field) {
-    using T = typename std::decay_t<decltype(field)>::value_type;
-    const int unit = static_cast<int>(sizeof(T));
-    std::vector<int> send_bytes, recv_bytes;
-    const std::vector<int> send_at = displacements(send_count, unit, send_bytes);
-    const std::vector<int> recv_at = displacements(recv_count, unit, recv_bytes);
-    std::vector<char> in(received * sizeof(T));
-    MPI_Alltoallv(field.data(), send_bytes.data(), send_at.data(), MPI_BYTE, in.data(),
-                  recv_bytes.data(), recv_at.data(), MPI_BYTE, comm);
-    incoming.push_back(std::move(in));
-  });
+  const std::vector<int> recv_count = receive_counts(comm, send_count);
   Particles<D> out;
-  std::size_t k = 0;
-  out.for_each_field([&](auto& field) {
-    using T = typename std::decay_t<decltype(field)>::value_type;
-    field.resize(received);
-    if (received > 0)
-      std::memcpy(static_cast<void*>(field.data()), incoming[k].data(), received * sizeof(T));
-    ++k;
+  // Every field in the store's one order (for_each_field).
+  for_each_field_pair(out, sorted, [&](auto& to, const auto& from) {
+    to = exchange_field(comm, from, send_count, recv_count);
   });
   return out;
+}
+
+std::vector<long> first_numbers(MPI_Comm comm, long owned) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  std::vector<long> count(ranks), first(ranks, 0);
+  MPI_Allgather(&owned, 1, MPI_LONG, count.data(), 1, MPI_LONG, comm);
+  for (int r = 1; r < ranks; ++r)
+    first[r] = first[r - 1] + count[r - 1];
+  return first;
 }
 
 template <int D>
@@ -199,7 +218,7 @@ std::vector<int> Decomposition<D>::ranks_touching(const Vec<D>& lo, const Vec<D>
 }
 
 template <int D>
-Particles<D> Decomposition<D>::ghosts(const Particles<D>& owned, double width) const {
+GhostLayer<D> Decomposition<D>::ghosts(const Particles<D>& owned, double width) const {
   std::vector<std::uint32_t> slots;
   std::vector<int> dest;
   const Vec<D> reach = Vec<D>::Constant(width);
@@ -209,7 +228,17 @@ Particles<D> Decomposition<D>::ghosts(const Particles<D>& owned, double width) c
         slots.push_back(static_cast<std::uint32_t>(i));
         dest.push_back(r);
       }
-  return exchange_particles(comm_, owned.gather(slots), dest);
+  // slots is in slot order, so sorted by destination it stays in slot order for each rank.
+  std::vector<int> send_count;
+  const std::vector<std::uint32_t> order = by_destination(dest, size_, send_count);
+  const long first = first_numbers(comm_, static_cast<long>(owned.size()))[rank_];
+  std::vector<long> numbers(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    numbers[k] = first + slots[order[k]];
+  GhostLayer<D> out;
+  out.particles = exchange_particles(comm_, owned.gather(slots), dest);
+  out.global = exchange_field(comm_, numbers, send_count, receive_counts(comm_, send_count));
+  return out;
 }
 
 template class Decomposition<2>;

@@ -26,6 +26,18 @@ struct MigrationStats {
   double imbalance = 1.0;
 };
 
+/// The ghost layer of a rank: copies of other ranks' particles, and the global number of each
+/// (global_numbers()): its owner's first number plus its slot there.
+template <int D>
+struct GhostLayer {
+  Particles<D> particles;
+  std::vector<long> global;
+};
+
+/// The global numbering of the particles the ranks own: rank r's particles are numbered from
+/// first[r], in slot order, rank after rank (the rows of a distributed system). Collective.
+std::vector<long> first_numbers(MPI_Comm comm, long owned);
+
 /// A domain decomposition of the particles over the ranks of `comm` (MPI must be initialised).
 template <int D>
 class Decomposition {
@@ -48,8 +60,9 @@ public:
 
   /// The ghost layer: copies of every particle of the other ranks that lies within `width` (per
   /// coordinate) of this rank's region, so that each owned particle finds among owned and ghosts
-  /// every neighbour within `width`. Collective; ordered by owning rank, then by its slot there.
-  Particles<D> ghosts(const Particles<D>& owned, double width) const;
+  /// every neighbour within `width`, with their global numbers (first_numbers()). Collective;
+  /// ordered by owning rank, then by its slot there.
+  GhostLayer<D> ghosts(const Particles<D>& owned, double width) const;
 
   int rank() const { return rank_; }
   int size() const { return size_; }
