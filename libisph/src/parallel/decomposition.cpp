@@ -1,6 +1,5 @@
 #include "isph/parallel/decomposition.hpp"
 #include <algorithm>
-#include <cstring>
 #include <numeric>
 #include <stdexcept>
 #include <zoltan.h>
@@ -43,12 +42,9 @@ std::vector<int> displacements(const std::vector<int>& count, int unit, std::vec
   return at;
 }
 
-} // namespace
-
-namespace {
-
 /// The values of `field` sent rank by rank (send_count[r] consecutive ones to rank r), received
-/// rank by rank (recv_count[r] from rank r). One MPI_Alltoallv, as bytes of the element type.
+/// rank by rank (recv_count[r] from rank r). One MPI_Alltoallv, as bytes of the element type (MPI's
+/// int counts: below 2^31 bytes a field between two ranks, about 10^8 positions in 3D).
 template <class T>
 std::vector<T> exchange_field(MPI_Comm comm, const std::vector<T>& field,
                               const std::vector<int>& send_count,
