@@ -179,6 +179,38 @@ void ghost_layer(isph::PartitionMethod method, int n) {
   }
 }
 
+// The ghosts follow their owners: after the owned particles move and change, a refresh along the
+// layer's plan gives every ghost its owner's new fields (the same ghosts, in the same order).
+template <int D>
+void ghosts_refreshed(int n) {
+  const double dx = 0.01, width = 3.3 * dx;
+  isph::Particles<D> P = seeded_on_rank_0<D>(n, dx);
+  isph::Decomposition<D> dd(MPI_COMM_WORLD, isph::PartitionMethod::RCB);
+  dd.partition(P);
+  isph::GhostLayer<D> layer = dd.ghosts(P, width);
+  const std::vector<std::uint32_t> ids = layer.particles.id;
+  for (std::size_t i = 0; i < P.size(); ++i) { // a phase of the step
+    P.x[i] += isph::Vec<D>::Constant(0.1 * dx);
+    P.v[i] *= -2.0;
+    P.p[i] = 7.0 * P.id[i] + dd.rank();
+    P.surface[i] = !P.surface[i];
+  }
+  dd.refresh(P, layer);
+  EXPECT_EQ(layer.particles.id, ids);
+  if (dd.size() > 1) {
+    EXPECT_GT(ids.size(), 0u); // the refresh is exercised
+  }
+  const isph::Particles<D> moved = lattice<D>(n, dx);
+  std::map<std::uint32_t, int> owner = gather_all(P).owner;
+  for (std::size_t k = 0; k < layer.particles.size(); ++k) {
+    const std::uint32_t id = layer.particles.id[k];
+    EXPECT_EQ(layer.particles.x[k], moved.x[id] + isph::Vec<D>::Constant(0.1 * dx));
+    EXPECT_EQ(layer.particles.v[k], -2.0 * moved.v[id]);
+    EXPECT_EQ(layer.particles.p[k], 7.0 * id + owner.at(id));
+    EXPECT_EQ(layer.particles.surface[k], !moved.surface[id]);
+  }
+}
+
 // An SPH sum over owned + ghost particles: the kernel sum sum_j V_j W_ij of every owned particle,
 // its neighbours found among its rank's owned particles and ghosts (a layer one kernel support
 // wide), equals the one-rank sum over the whole lattice (up to the order of the terms), also
@@ -225,6 +257,12 @@ TEST(Decomposition, RcbGhostLayerHoldsEveryNeighbour2D) {
 }
 TEST(Decomposition, RcbGhostLayerHoldsEveryNeighbour3D) {
   ghost_layer<3>(isph::PartitionMethod::RCB, 12);
+}
+TEST(Decomposition, GhostsFollowTheirOwnersOnRefresh2D) {
+  ghosts_refreshed<2>(40);
+}
+TEST(Decomposition, GhostsFollowTheirOwnersOnRefresh3D) {
+  ghosts_refreshed<3>(12);
 }
 TEST(Decomposition, KernelSumsOverGhostsAreTheOneRankSums2D) {
   kernel_sums_over_ghosts<2>(isph::PartitionMethod::RCB, 40);

@@ -225,16 +225,27 @@ GhostLayer<D> Decomposition<D>::ghosts(const Particles<D>& owned, double width) 
         dest.push_back(r);
       }
   // slots is in slot order, so sorted by destination it stays in slot order for each rank.
-  std::vector<int> send_count;
-  const std::vector<std::uint32_t> order = by_destination(dest, size_, send_count);
-  const long first = first_numbers(comm_, static_cast<long>(owned.size()))[rank_];
-  std::vector<long> numbers(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    numbers[k] = first + slots[order[k]];
   GhostLayer<D> out;
-  out.particles = exchange_particles(comm_, owned.gather(slots), dest);
-  out.global = exchange_field(comm_, numbers, send_count, receive_counts(comm_, send_count));
+  const std::vector<std::uint32_t> order = by_destination(dest, size_, out.send_count);
+  const long first = first_numbers(comm_, static_cast<long>(owned.size()))[rank_];
+  out.sent.resize(order.size());
+  std::vector<long> numbers(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    out.sent[k] = slots[order[k]];
+    numbers[k] = first + out.sent[k];
+  }
+  out.recv_count = receive_counts(comm_, out.send_count);
+  out.global = exchange_field(comm_, numbers, out.send_count, out.recv_count);
+  refresh(owned, out);
   return out;
+}
+
+template <int D>
+void Decomposition<D>::refresh(const Particles<D>& owned, GhostLayer<D>& layer) const {
+  const Particles<D> outgoing = owned.gather(layer.sent);
+  for_each_field_pair(layer.particles, outgoing, [&](auto& to, const auto& from) {
+    to = exchange_field(comm_, from, layer.send_count, layer.recv_count);
+  });
 }
 
 template class Decomposition<2>;

@@ -32,6 +32,10 @@ template <int D>
 struct GhostLayer {
   Particles<D> particles;
   std::vector<long> global;
+  /// How it was sent, kept for Decomposition::refresh(): this rank's owned slots in the order
+  /// they went out (by destination rank), the count to each rank and from each.
+  std::vector<std::uint32_t> sent;
+  std::vector<int> send_count, recv_count;
 };
 
 /// The global numbering of the particles the ranks own: rank r's particles are numbered from
@@ -63,6 +67,12 @@ public:
   /// every neighbour within `width`, with their global numbers (first_numbers()). Collective;
   /// ordered by owning rank, then by its slot there.
   GhostLayer<D> ghosts(const Particles<D>& owned, double width) const;
+
+  /// Sends the owners' current values of every field to the ghosts of `layer`, along the plan it
+  /// was made by (the same particles to the same ranks, in the same order): after a phase of the
+  /// step has changed the owned particles, before the next one reads their neighbours. The owned
+  /// store must be the one the layer was made from (same slots). Collective.
+  void refresh(const Particles<D>& owned, GhostLayer<D>& layer) const;
 
   int rank() const { return rank_; }
   int size() const { return size_; }
