@@ -1,7 +1,7 @@
 #pragma once
 /// \file distributed_amg_cg.hpp
 /// CG preconditioned by BoomerAMG over every rank of an MPI communicator, for a system whose rows
-/// the ranks share (issue 25: the PPE with global numbering, owned rows and ghost columns).
+/// the ranks share (the PPE with global numbering, owned rows and ghost columns: docs/parallel.md).
 /// Internal to libisph.
 #include "linear/hypre_amg.hpp"
 #include <mpi.h>

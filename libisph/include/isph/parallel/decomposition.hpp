@@ -1,14 +1,13 @@
 #pragma once
 /// \file decomposition.hpp
-/// The particle store split over the ranks of an MPI communicator (issue 25's domain
-/// decomposition): Zoltan (Boman et al., the Zoltan 3 user's guide, Sandia) partitions the
+/// The particle store split over the ranks of an MPI communicator (the domain decomposition of
+/// docs/parallel.md): Zoltan (Boman et al., the Zoltan 3 user's guide, Sandia) partitions the
 /// particles by their positions and keeps its cuts, and MPI moves every field of the particles
 /// that change rank. The ghost layer is each rank's copy of the other ranks' particles within a
 /// given width (the kernel support plus the neighbour lists' skin) of its own.
 #include "isph/core/particles.hpp"
 #include <memory>
 #include <mpi.h>
-#include <string>
 #include <vector>
 
 namespace isph {
@@ -27,7 +26,7 @@ struct MigrationStats {
 };
 
 /// The ghost layer of a rank: copies of other ranks' particles, and the global number of each
-/// (global_numbers()): its owner's first number plus its slot there.
+/// (first_numbers()): its owner's first number plus its slot there.
 template <int D>
 struct GhostLayer {
   Particles<D> particles;
