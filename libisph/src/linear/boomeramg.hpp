@@ -1,8 +1,10 @@
 #pragma once
 /// \file boomeramg.hpp
-/// The one configuration of hypre's BoomerAMG, shared by the one-rank and the distributed CG.
-/// Internal to libisph's linear solvers (it names hypre's types).
+/// The one configuration of hypre's BoomerAMG and of the CG it preconditions, shared by the
+/// one-rank and the distributed CG. Internal to libisph's linear solvers (it names hypre's types).
+#include "linear/hypre_amg.hpp"
 #include <HYPRE_parcsr_ls.h>
+#include <mpi.h>
 
 namespace isph {
 
@@ -10,5 +12,12 @@ namespace isph {
 /// interpolation, forward Gauss-Seidel down and backward up, the coarsest level solved directly;
 /// docs/performance.md). The caller destroys it (HYPRE_BoomerAMGDestroy).
 HYPRE_Solver make_boomeramg();
+
+/// hypre's ParCSR CG on `comm`, converged on the two-norm of the residual, preconditioned by `amg`
+/// (make_boomeramg()). The caller destroys it (HYPRE_ParCSRPCGDestroy).
+HYPRE_Solver make_amg_pcg(MPI_Comm comm, HYPRE_Solver amg);
+
+/// The last solve of `pcg`: its iterations, and whether its relative residual reached rel_tol.
+AmgResult pcg_result(HYPRE_Solver pcg, double rel_tol);
 
 } // namespace isph

@@ -53,21 +53,13 @@ AmgResult solve_distributed(MPI_Comm comm, int first_row, const CsrMatrix& A,
   HYPRE_IJVectorGetObject(B, reinterpret_cast<void**>(&parB));
   HYPRE_IJVectorGetObject(X, reinterpret_cast<void**>(&parX));
 
-  HYPRE_Solver pcg = nullptr;
-  HYPRE_ParCSRPCGCreate(comm, &pcg);
-  HYPRE_PCGSetTwoNorm(pcg, 1);
+  HYPRE_Solver amg = make_boomeramg();
+  HYPRE_Solver pcg = make_amg_pcg(comm, amg);
   HYPRE_PCGSetTol(pcg, rel_tol);
   HYPRE_PCGSetMaxIter(pcg, max_it);
-  HYPRE_Solver amg = make_boomeramg();
-  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
   HYPRE_ParCSRPCGSetup(pcg, parA, parB, parX);
   HYPRE_ParCSRPCGSolve(pcg, parA, parB, parX);
-  AmgResult out;
-  HYPRE_PCGGetNumIterations(pcg, &out.iterations);
-  double rel = 0.0;
-  HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &rel);
-  out.converged = rel <= rel_tol;
+  const AmgResult out = pcg_result(pcg, rel_tol);
   HYPRE_IJVectorGetValues(X, n, rows.data(), p.data());
 
   HYPRE_BoomerAMGDestroy(amg);

@@ -120,6 +120,24 @@ HYPRE_Solver make_boomeramg() {
   return amg;
 }
 
+HYPRE_Solver make_amg_pcg(MPI_Comm comm, HYPRE_Solver amg) {
+  HYPRE_Solver pcg = nullptr;
+  HYPRE_ParCSRPCGCreate(comm, &pcg);
+  HYPRE_PCGSetTwoNorm(pcg, 1);
+  HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
+  return pcg;
+}
+
+AmgResult pcg_result(HYPRE_Solver pcg, double rel_tol) {
+  AmgResult out;
+  HYPRE_PCGGetNumIterations(pcg, &out.iterations);
+  double rel = 0.0;
+  HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &rel);
+  out.converged = rel <= rel_tol;
+  return out;
+}
+
 void start_hypre() {
   static MpiSession session;
 }
@@ -170,11 +188,8 @@ void AmgCg::setup(const CsrMatrix& A) {
   I.replace_matrix(A);
   I.b = make_vector(I.n);
   I.x = make_vector(I.n);
-  HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &I.pcg);
-  HYPRE_PCGSetTwoNorm(I.pcg, 1);
   I.amg = make_boomeramg();
-  HYPRE_PCGSetPrecond(I.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), I.amg);
+  I.pcg = make_amg_pcg(MPI_COMM_SELF, I.amg);
   std::fill(data(I.b), data(I.b) + I.n, 0.0);
   std::fill(data(I.x), data(I.x) + I.n, 0.0);
   HYPRE_ParCSRPCGSetup(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
@@ -213,11 +228,7 @@ AmgResult AmgCg::solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_
   HYPRE_ParCSRPCGSolve(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
                        reinterpret_cast<HYPRE_ParVector>(I.b),
                        reinterpret_cast<HYPRE_ParVector>(I.x));
-  AmgResult out;
-  HYPRE_PCGGetNumIterations(I.pcg, &out.iterations);
-  double rel = 0.0;
-  HYPRE_PCGGetFinalRelativeResidualNorm(I.pcg, &rel);
-  out.converged = rel <= rel_tol;
+  const AmgResult out = pcg_result(I.pcg, rel_tol);
   std::copy(data(I.x), data(I.x) + I.n, p.data());
   HYPRE_ClearAllErrors();
   return out;

@@ -21,7 +21,7 @@ std::vector<std::uint32_t> by_destination(const std::vector<int>& dest, int rank
                                           std::vector<int>& count) {
   count.assign(ranks, 0);
   for (const int r : dest) {
-    if (r < 0 || r >= ranks) throw std::invalid_argument("exchange_particles: no such rank");
+    if (r < 0 || r >= ranks) throw std::invalid_argument("a destination that is no rank");
     ++count[r];
   }
   std::vector<std::uint32_t> order(dest.size());
@@ -66,6 +66,21 @@ std::vector<int> receive_counts(MPI_Comm comm, const std::vector<int>& send_coun
   return recv_count;
 }
 
+/// Sends the particles of `slots` (grouped by destination: send_count[r] consecutive ones to rank
+/// r) with every field, in the store's one order of its fields; returns those received, rank by
+/// rank (recv_count[r] from rank r).
+template <int D>
+Particles<D> send_fields(MPI_Comm comm, const Particles<D>& P,
+                         const std::vector<std::uint32_t>& slots,
+                         const std::vector<int>& send_count, const std::vector<int>& recv_count) {
+  const Particles<D> outgoing = P.gather(slots);
+  Particles<D> in;
+  for_each_field_pair(in, outgoing, [&](auto& to, const auto& from) {
+    to = exchange_field(comm, from, send_count, recv_count);
+  });
+  return in;
+}
+
 } // namespace
 
 template <int D>
@@ -75,14 +90,8 @@ Particles<D> exchange_particles(MPI_Comm comm, const Particles<D>& P,
   MPI_Comm_size(comm, &ranks);
   if (dest.size() != P.size()) throw std::invalid_argument("exchange_particles: one rank each");
   std::vector<int> send_count;
-  const Particles<D> sorted = P.gather(by_destination(dest, ranks, send_count));
-  const std::vector<int> recv_count = receive_counts(comm, send_count);
-  Particles<D> out;
-  // Every field in the store's one order (for_each_field).
-  for_each_field_pair(out, sorted, [&](auto& to, const auto& from) {
-    to = exchange_field(comm, from, send_count, recv_count);
-  });
-  return out;
+  const std::vector<std::uint32_t> order = by_destination(dest, ranks, send_count);
+  return send_fields(comm, P, order, send_count, receive_counts(comm, send_count));
 }
 
 std::vector<long> first_numbers(MPI_Comm comm, long owned) {
@@ -98,7 +107,6 @@ std::vector<long> first_numbers(MPI_Comm comm, long owned) {
 template <int D>
 struct Decomposition<D>::Zoltan {
   Zoltan_Struct* zz = nullptr;
-  const Particles<D>* particles = nullptr; ///< the store the callbacks read (during partition())
 };
 
 namespace {
@@ -156,8 +164,6 @@ Decomposition<D>::Decomposition(MPI_Comm comm, PartitionMethod method, double im
   Zoltan_Set_Param(zz, "RETURN_LISTS", "EXPORT");
   Zoltan_Set_Param(zz, "KEEP_CUTS", "1"); // for Zoltan_LB_Box_Assign
   Zoltan_Set_Param(zz, "IMBALANCE_TOL", std::to_string(imbalance_tolerance).c_str());
-  Zoltan_Set_Num_Obj_Fn(zz, number_of_particles<D>, nullptr);
-  Zoltan_Set_Num_Geom_Fn(zz, dimensions<D>, nullptr);
 }
 
 template <int D>
@@ -168,7 +174,8 @@ Decomposition<D>::~Decomposition() {
 template <int D>
 MigrationStats Decomposition<D>::partition(Particles<D>& owned) {
   Zoltan_Struct* zz = zoltan_->zz;
-  void* data = const_cast<Particles<D>*>(&owned);
+  // The callbacks read the store being partitioned.
+  void* data = &owned;
   Zoltan_Set_Num_Obj_Fn(zz, number_of_particles<D>, data);
   Zoltan_Set_Obj_List_Fn(zz, particle_list<D>, data);
   Zoltan_Set_Num_Geom_Fn(zz, dimensions<D>, data);
@@ -242,10 +249,7 @@ GhostLayer<D> Decomposition<D>::ghosts(const Particles<D>& owned, double width) 
 
 template <int D>
 void Decomposition<D>::refresh(const Particles<D>& owned, GhostLayer<D>& layer) const {
-  const Particles<D> outgoing = owned.gather(layer.sent);
-  for_each_field_pair(layer.particles, outgoing, [&](auto& to, const auto& from) {
-    to = exchange_field(comm_, from, layer.send_count, layer.recv_count);
-  });
+  layer.particles = send_fields(comm_, owned, layer.sent, layer.send_count, layer.recv_count);
 }
 
 template class Decomposition<2>;
