@@ -18,6 +18,7 @@ add_library(isph_core
   src/pressure/pressure_poisson.cpp
   src/pressure/wall_condition.cpp
   src/parallel/decomposition.cpp
+  src/parallel/distributed_particles.cpp
   src/scheme/particle_shifting.cpp
   src/scheme/simulation.cpp
   src/scheme/time_loop.cpp

@@ -88,7 +88,7 @@ set_tests_properties(soak.long_runs PROPERTIES LABELS soak TIMEOUT 7200)
 # What runs on several ranks (the domain decomposition, CG with AMG over the ranks), on 1, 2 and 3
 # ranks (3 on the 2 cores of CI: oversubscribed).
 add_executable(mpi_tests mpi_main.cpp decomposition_test.cpp distributed_amg_cg_test.cpp
-                         distributed_poisson_test.cpp)
+                         distributed_poisson_test.cpp distributed_step_test.cpp)
 target_link_libraries(mpi_tests PRIVATE isph_core GTest::gtest)
 target_include_directories(mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
 foreach(ranks 1 2 3)
@@ -99,3 +99,12 @@ foreach(ranks 1 2 3)
   set_tests_properties(mpi.np${ranks} PROPERTIES TIMEOUT 120 LABELS mpi
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 endforeach()
+
+# `isph run` under mpiexec on 2 ranks against one rank, and a scene refused on several ranks.
+add_test(NAME mpi.cli_run_on_two_ranks
+  COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+          -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml
+          -DREFUSED=${PROJECT_SOURCE_DIR}/assets/scenes/seawall_on_soil_2d.yaml
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_ranks -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
+set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")

@@ -29,11 +29,3 @@ execute_process(COMMAND ${ISPH} run ${SCENE} --threads -3 RESULT_VARIABLE rc ERR
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "bad flag: expected exit code 2, got ${rc}")
 endif()
-# Started by an MPI launcher on two ranks (its environment): refused, nothing written, until the
-# step is distributed.
-execute_process(COMMAND ${CMAKE_COMMAND} -E env OMPI_COMM_WORLD_SIZE=2
-                ${ISPH} run ${SCENE} --out ${OUT}/ranks --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "2 MPI ranks; a run on several ranks is not supported" OR
-   EXISTS ${OUT}/ranks)
-  message(FATAL_ERROR "two ranks: expected exit code 2, the message and no output, got ${rc}: ${err}")
-endif()

@@ -33,7 +33,7 @@ TEST(DistributedAmgCg, SolvesTheLaplacianSplitOverTheRanks) {
   }
   isph::CsrMatrix A(last - first, N);
   A.setFromTriplets(entries.begin(), entries.end());
-  const isph::AmgResult r = isph::solve_distributed(MPI_COMM_WORLD, first, A, b, p, 1e-10, 200);
+  const isph::AmgResult r = isph::solve_distributed(MPI_COMM_WORLD, A, b, p, 1e-10, 200);
   double worst = 0.0;
   for (int k = first; k < last; ++k)
     worst = std::max(worst, std::abs(p[k - first] - exact(k)));

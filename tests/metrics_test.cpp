@@ -44,7 +44,8 @@ protected:
   scene::Scene sc;
   isph::Simulation<2> sim{sc.config, scene::seed_particles<2>(sc)};
   std::filesystem::path dir = fresh_dir();
-  app::MetricsLog<2> log{sc, dir, sim};
+  app::RunView<2> view{sim};
+  app::MetricsLog<2> log{sc, dir, view};
 };
 } // namespace
 

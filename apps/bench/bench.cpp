@@ -5,6 +5,7 @@
 /// iterations; peak memory. Case seed-2m times the seeding of about 2M particles from a closed mesh
 /// of about 50k faces. Not a test: run by hand, figures go to docs/performance.md.
 #include "geom/mesh_seed.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
@@ -54,11 +55,16 @@ template <int D>
 void bench(const std::string& name, const std::string& yaml, int steps, double sim_time,
            const std::vector<std::string>& overrides) {
   auto sc = scene::parse_scene(yaml, name, overrides);
-  auto P = scene::seed_particles<D>(sc);
-  isph::Simulation<D> sim(sc.config, std::move(P));
-  std::size_t water = 0;
-  for (auto ph : sim.particles().phase)
-    water += ph == isph::Phase::Water;
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  // Under mpiexec: each rank seeds the case alike and keeps its share (docs/parallel.md).
+  auto P = isph::share_of_seeded(scene::seed_particles<D>(sc), MPI_COMM_WORLD);
+  isph::Simulation<D> sim(sc.config, std::move(P), ranks > 1 ? MPI_COMM_WORLD : MPI_COMM_NULL);
+  long water = 0;
+  for (std::size_t i = 0; i < sim.owned(); ++i)
+    water += sim.particles().phase[i] == isph::Phase::Water;
+  MPI_Allreduce(MPI_IN_PLACE, &water, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   double nb = 0, as = 0, so = 0, rest = 0, wall = 0;
   long iters = 0, solves = 0, setups = 0, count = 0;
   double products = 0;
@@ -80,14 +86,24 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
-  const double n = static_cast<double>(sim.particles().size());
+  const double n = sim.ranks() ? static_cast<double>(sim.ranks()->total())
+                               : static_cast<double>(sim.particles().size());
+  if (rank != 0) return;
+  const std::string threads = ranks > 1 ? fmt::format("{} ranks x {}", ranks, omp_get_max_threads())
+                                        : fmt::format("{}", omp_get_max_threads());
   fmt::print("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3g} | {:.1f} | "
              "{:.2f} | {:.3f} | {:.1f} | {} | {:.3g} s | {:.1f} s | {:.0f} |\n",
-             name, omp_get_max_threads(), water, sim.particles().size(), 1e3 * wall / count,
-             1e3 * nb / count, 1e3 * as / count, 1e3 * so / count, 1e3 * rest / count,
-             n * count / total, double(iters) / count, double(solves) / count,
-             double(setups) / count, products / count, count, sim.time(), total,
-             ru.ru_maxrss / 1024.0);
+             name, threads, water, static_cast<long>(n), 1e3 * wall / count, 1e3 * nb / count,
+             1e3 * as / count, 1e3 * so / count, 1e3 * rest / count, n * count / total,
+             double(iters) / count, double(solves) / count, double(setups) / count,
+             products / count, count, sim.time(), total, ru.ru_maxrss / 1024.0);
+  if (const auto* R = sim.ranks()) {
+    const isph::HaloStats h = R->halo();
+    fmt::print("\nrank 0 of {}: {} owned, {} ghosts from {} rank(s), {} copies sent, {:.0f} kB a "
+               "refresh of every field; {} migrations in {} steps\n",
+               ranks, sim.owned(), h.ghosts, h.neighbours, h.sent, 1e-3 * h.bytes_per_refresh,
+               h.migrations, count);
+  }
   std::fflush(stdout);
 }
 
@@ -215,12 +231,16 @@ int main(int argc, char** argv) {
   cli.add_option("--set", overrides, "Scene override key.path=value (repeatable)");
   CLI11_PARSE(cli, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
-  fmt::print(
-      "| case | threads | water | particles | ms/step | neighbours | PPE assembly | PPE "
-      "solve | rest | "
-      "particle-steps/s | PPE it/step | PPE solves/step | AMG setups/step | PPE SpMV-eq/step | "
-      "steps | simulated | wall time | peak MB |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  isph::start_mpi();
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    fmt::print(
+        "| case | threads | water | particles | ms/step | neighbours | PPE assembly | PPE "
+        "solve | rest | "
+        "particle-steps/s | PPE it/step | PPE solves/step | AMG setups/step | PPE SpMV-eq/step | "
+        "steps | simulated | wall time | peak MB |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   try {
     for (const auto& c : cases) {
       if (c == "seed-2m") {

@@ -55,7 +55,7 @@ std::vector<std::vector<double>> read_metrics(const fs::path& file) {
 }
 
 template <int D>
-MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim,
+MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D>& sim,
                           isph::StateReader* resume)
     : sim_(&sim), dir_(out) {
   std::uint64_t resume_bytes = 0;

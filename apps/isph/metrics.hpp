@@ -8,7 +8,7 @@
 #include "isph/core/state_archive.hpp"
 #include "isph/io/output.hpp"
 #include "isph/io/profiles.hpp"
-#include "isph/scheme/simulation.hpp"
+#include "run_view.hpp"
 #include "scene.hpp"
 #include <filesystem>
 #include <memory>
@@ -34,7 +34,7 @@ class MetricsLog {
 public:
   /// Off (writes nothing) when the scene has no structure body. `sim` at t = 0; `resume` (else
   /// null): a checkpoint's reader at this log's state (what save() wrote).
-  MetricsLog(const scene::Scene& sc, const std::filesystem::path& out, isph::Simulation<D>& sim,
+  MetricsLog(const scene::Scene& sc, const std::filesystem::path& out, RunView<D>& sim,
              isph::StateReader* resume = nullptr);
   void frame(double time);
   /// Writes metrics_summary.csv (the last frame's scour, displacement, rotation and overtopping;
@@ -46,7 +46,7 @@ public:
 private:
   std::vector<double> measure();
 
-  isph::Simulation<D>* sim_ = nullptr;
+  RunView<D>* sim_ = nullptr;
   std::filesystem::path dir_;
   int body_ = -1;  ///< the structure's scene body
   int rigid_ = -1; ///< its index among the free bodies, -1 when fixed

@@ -5,12 +5,12 @@
 #include "isph/scheme/time_loop.hpp"
 #include "metrics.hpp"
 #include "render_run.hpp"
+#include "run_view.hpp"
 #include "scene.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <omp.h>
@@ -133,7 +133,7 @@ public:
   /// Takes the run's first frame (what the structures' poses and the initial bed are measured
   /// from) and the view.
   template <int D>
-  void begin(const isph::Simulation<D>& sim) {
+  void begin(const RunView<D>& sim) {
     if (!renderer_) return;
     drawing_.first = to_frame(sim.particles(), sim.time(), sim.soil_concentration());
     view_ = render::frame_view(drawing_.first);
@@ -143,7 +143,7 @@ public:
     view_.zoom = block_.zoom;
   }
   template <int D>
-  void frame(const isph::Simulation<D>& sim, int k) {
+  void frame(const RunView<D>& sim, int k) {
     if (!renderer_) return;
     const auto f = to_frame(sim.particles(), sim.time(), sim.soil_concentration());
     render::write_png(dir_ / fmt::format("frame_{:05d}.png", k),
@@ -179,7 +179,7 @@ class ProfileLog {
 public:
   /// `sim` at t = 0; `resume` (else null): a checkpoint's reader at this log's state.
   template <int D>
-  ProfileLog(const scene::ProfilesBlock& b, const fs::path& out, const isph::Simulation<D>& sim,
+  ProfileLog(const scene::ProfilesBlock& b, const fs::path& out, const RunView<D>& sim,
              isph::StateReader* resume)
       : block_(b), dx_(sim.config().dx), bin_(b.bin > 0 ? b.bin : sim.config().dx),
         x_lo_(sim.domain().lo[0]), x_hi_(sim.domain().hi[0]), up_(sim.config().vertical_axis()) {
@@ -242,17 +242,28 @@ private:
   std::unique_ptr<isph::CsvLog> series_; ///< DIR/profiles/series.csv; null without profiles
 };
 
+/// When the probes' rows fall: at t = 0 and at the first step at or after each multiple of
+/// probes.interval (every step for 0).
+struct ProbeClock {
+  double interval = 0.0;
+  double next = 0.0; ///< the time of the next row
+  bool due(double t) const { return t >= next * (1 - 1e-12); }
+  void advance(double t) {
+    next = interval > 0.0 ? (std::floor(t / interval * (1 + 1e-12)) + 1) * interval : 0.0;
+  }
+};
+
 /// The `probes:` block's output, DIR/probes.csv: a row at t = 0 and at the first step at or after
 /// each multiple of probes.interval (every step for 0), the columns of isph::Probes.
 template <int D>
 class ProbeLog {
 public:
   /// `sim` at t = 0; `resume` (else null): a checkpoint's reader at this log's state.
-  ProbeLog(const isph::ProbeSettings& s, const fs::path& out, isph::Simulation<D>& sim,
+  ProbeLog(const isph::ProbeSettings& s, const fs::path& out, RunView<D>& sim,
            isph::StateReader* resume)
-      : probes_(s, sim.config()), interval_(s.interval) {
+      : probes_(s, sim.config()), clock_{s.interval} {
     const std::uint64_t resume_bytes = resume ? resume->value<std::uint64_t>() : 0;
-    if (resume) resume->value(next_);
+    if (resume) resume->value(clock_.next);
     if (s.empty()) return;
     if (resume) {
       log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", resume_bytes);
@@ -266,14 +277,14 @@ public:
     log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", header + "\n");
     step(sim);
   }
-  void step(isph::Simulation<D>& sim) {
-    if (!log_ || sim.time() < next_ * (1 - 1e-12)) return;
+  ProbeClock& clock() { return clock_; }
+  void step(RunView<D>& sim) {
+    if (!log_ || !clock_.due(sim.time())) return;
     std::string row = fmt::format("{:.9g}", sim.time());
     for (const double v : probes_.measure(sim.context()))
       row += fmt::format(",{:.9g}", v);
     log_->row(row + "\n");
-    next_ =
-        interval_ > 0.0 ? (std::floor(sim.time() / interval_ * (1 + 1e-12)) + 1) * interval_ : 0.0;
+    clock_.advance(sim.time());
   }
   void flush() {
     if (log_) log_->flush();
@@ -282,14 +293,34 @@ public:
   void save(isph::StateWriter& w) {
     flush();
     w.value<std::uint64_t>(log_ ? log_->bytes() : 0);
-    w.value(next_);
+    w.value(clock_.next);
   }
 
 private:
   isph::Probes<D> probes_;
-  double interval_;
+  ProbeClock clock_;
   std::unique_ptr<isph::CsvLog> log_; ///< DIR/probes.csv; null without probes
-  double next_ = 0.0;                 ///< the time of the next row
+};
+
+/// When the output frames fall: every time.output_interval, and at time.end.
+struct FrameClock {
+  explicit FrameClock(const isph::SimulationConfig& config) : cfg(config) {}
+  /// The time of the next output frame.
+  double next_output() const {
+    return std::min(cfg.time.end, next_frame * cfg.time.output_interval);
+  }
+  bool due(double t) const { return t >= next_output() * (1 - 1e-12); }
+  /// After a restart at time t: a restart whose time.output_interval was changed (--set) goes on
+  /// with the first multiple of the new interval not yet due, instead of the frame count's
+  /// (which could lie behind the restored time).
+  void resumed(double t) {
+    const double interval = cfg.time.output_interval;
+    const auto past = [&](long k) { return t >= k * interval * (1 - 1e-12); }; // as step()
+    if (past(next_frame) || !past(next_frame - 1))
+      next_frame = static_cast<long>(std::floor(t / (interval * (1 - 1e-12)))) + 1;
+  }
+  const isph::SimulationConfig& cfg;
+  long next_frame = 1;
 };
 
 /// The run's outputs and its checkpoint, DIR/checkpoint.isph: the scene as run, the outputs'
@@ -298,9 +329,9 @@ template <int D>
 class RunOutputs {
 public:
   /// `sim` at t = 0; `resume` (else null): the checkpoint's reader, after the scene.
-  RunOutputs(scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim,
+  RunOutputs(scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim, RunView<D>& view,
              isph::StateReader* resume)
-      : sc_(sc), out_(out), sim_(sim) {
+      : sc_(sc), out_(out), sim_(sim), view_(view), clock_(sim.config()) {
     fs::create_directories(out);
     // An earlier run's diagnosis would contradict this run's outputs (a restart's included: a
     // blow-up writes it again).
@@ -309,7 +340,7 @@ public:
                                              sc.file.string() + "\n" + sc.resolved_yaml);
     if (resume) {
       resume->expect("outputs");
-      resume->value(next_frame_);
+      resume->value(clock_.next_frame);
       const int kept = resume->value<int>();
       frames_ = std::make_unique<isph::FrameWriter>(out, kept);
       diag_ = std::make_unique<isph::DiagnosticsLog>(out / "diagnostics.csv",
@@ -320,40 +351,32 @@ public:
       diag_ = std::make_unique<isph::DiagnosticsLog>(out / "diagnostics.csv");
     }
     live_ = std::make_unique<LiveRender>(sc, out, sim.config().dx);
-    live_->begin(sim);
-    profiles_ = std::make_unique<ProfileLog>(sc.profiles, out, sim, resume);
-    probes_ = std::make_unique<ProbeLog<D>>(sc.probes, out, sim, resume);
-    metrics_ = std::make_unique<MetricsLog<D>>(sc, out, sim, resume);
+    live_->begin(view);
+    profiles_ = std::make_unique<ProfileLog>(sc.profiles, out, view, resume);
+    probes_ = std::make_unique<ProbeLog<D>>(sc.probes, out, view, resume);
+    metrics_ = std::make_unique<MetricsLog<D>>(sc, out, view, resume);
     if (resume) return;
-    frames_->write(sim.particles(), 0.0, sim.soil_concentration());
-    live_->frame(sim, 0);
+    frames_->write(view.particles(), 0.0, view.soil_concentration());
+    live_->frame(view, 0);
   }
 
-  /// After the simulation's state is restored: a restart whose time.output_interval was changed
-  /// (--set) goes on with the first multiple of the new interval not yet due, instead of the
-  /// frame count's (which could lie behind the restored time).
-  void resumed() {
-    const double t = sim_.time(), interval = sim_.config().time.output_interval;
-    const auto due = [&](long k) { return t >= k * interval * (1 - 1e-12); }; // as step()
-    if (due(next_frame_) || !due(next_frame_ - 1))
-      next_frame_ = static_cast<long>(std::floor(t / (interval * (1 - 1e-12)))) + 1;
-  }
-  /// The time of the next output frame.
-  double next_output() const {
-    return std::min(sim_.config().time.end, next_frame_ * sim_.config().time.output_interval);
-  }
-  /// Logs a step, and writes a frame when it landed on an output time.
+  /// After the simulation's state is restored (FrameClock::resumed).
+  void resumed() { clock_.resumed(sim_.time()); }
+  FrameClock& clock() { return clock_; }
+  ProbeClock& probe_clock() { return probes_->clock(); }
+  /// Logs a step, and writes a frame when it landed on an output time (the view gathered by the
+  /// caller over several ranks).
   void step(const isph::StepStats& s) {
     diag_->row(s);
-    probes_->step(sim_);
-    if (sim_.time() < next_output() * (1 - 1e-12)) return;
-    frames_->write(sim_.particles(), sim_.time(), sim_.soil_concentration());
-    live_->frame(sim_, frames_->frames() - 1);
-    profiles_->frame(sim_.particles(), sim_.time());
+    probes_->step(view_);
+    if (!clock_.due(sim_.time())) return;
+    frames_->write(view_.particles(), sim_.time(), view_.soil_concentration());
+    live_->frame(view_, frames_->frames() - 1);
+    profiles_->frame(view_.particles(), sim_.time());
     metrics_->frame(sim_.time());
     diag_->flush();
     probes_->flush();
-    ++next_frame_;
+    ++clock_.next_frame;
   }
   void checkpoint() {
     diag_->flush();
@@ -364,7 +387,7 @@ public:
     w.text(sc_.resolved_yaml);
     w.value(omp_get_max_threads());
     w.section("outputs");
-    w.value(next_frame_);
+    w.value(clock_.next_frame);
     w.value(frames_->frames());
     w.value(diag_->bytes());
     profiles_->save(w);
@@ -389,7 +412,8 @@ private:
   scene::Scene& sc_;
   fs::path out_;
   isph::Simulation<D>& sim_;
-  long next_frame_ = 1;
+  RunView<D>& view_;
+  FrameClock clock_;
   double checkpoint_time_ = -1.0;
   std::unique_ptr<isph::FrameWriter> frames_;
   std::unique_ptr<isph::DiagnosticsLog> diag_;
@@ -416,62 +440,103 @@ private:
   void (*int_)(int), (*term_)(int);
 };
 
+/// Whether any rank was sent a stop signal (every rank stops at the same step). Collective over
+/// several ranks.
 template <int D>
-int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader* resume) {
+bool stop_requested(const isph::Simulation<D>& sim) {
+  const bool here = stop_signal != 0;
+  return sim.ranks() ? sim.ranks()->any(here) : here;
+}
+
+template <int D>
+int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader* resume,
+            MPI_Comm comm, int rank, int ranks) {
+  const bool root = rank == 0;
+  quiet = quiet || !root;
   auto particles = scene::seed_particles<D>(sc);
+  // Each rank seeds the whole scene alike and keeps its share; the Simulation partitions them.
+  if (ranks > 1) particles = isph::share_of_seeded(particles, comm);
   for (const auto& w : sc.warnings)
     if (!quiet && !resume) fmt::print(stderr, "isph: warning: {}\n", w);
-  isph::Simulation<D> sim(sc.config, std::move(particles));
+  isph::Simulation<D> sim(sc.config, std::move(particles), ranks > 1 ? comm : MPI_COMM_NULL);
   const auto& cfg = sim.config();
-  RunOutputs<D> outputs(sc, out, sim, resume);
+  RunView<D> view(sim);
+  view.gather();
+  // Over several ranks rank 0 writes every output from the gathered view; the others keep time.
+  std::unique_ptr<RunOutputs<D>> outputs =
+      root ? std::make_unique<RunOutputs<D>>(sc, out, sim, view, resume) : nullptr;
+  // The other ranks keep the frames' and the probes' times, to gather the particles with rank 0.
+  FrameClock own_clock(cfg);
+  FrameClock& clock = outputs ? outputs->clock() : own_clock;
+  ProbeClock own_probe_clock{sc.probes.interval};
+  own_probe_clock.advance(sim.time()); // rank 0's log wrote its row at t = 0
+  ProbeClock& probe_clock = outputs ? outputs->probe_clock() : own_probe_clock;
   if (resume) {
     sim.restore(*resume);
-    outputs.resumed();
+    outputs->resumed();
   }
   if (resume && !resume->done())
     throw isph::StateError(resume->fmt("longer than the state it holds (another version?)"));
+  if (!quiet && ranks > 1)
+    fmt::print(stderr, "isph: warning: no checkpoints over several ranks yet (docs/parallel.md)\n");
   if (!quiet)
     fmt::print(stderr,
-               "isph: {}D, {} particles, dx = {} m, h = {} m, {} {} s, end {} s, {} "
+               "isph: {}D, {} particles, dx = {} m, h = {} m, {} {} s, end {} s, {}{} "
                "threads -> {}\n",
-               D, sim.particles().size(), cfg.dx, cfg.h(), resume ? "from" : "start", sim.time(),
-               cfg.time.end, omp_get_max_threads(), out.string());
+               D, view.particles().size(), cfg.dx, cfg.h(), resume ? "from" : "start", sim.time(),
+               cfg.time.end, ranks > 1 ? fmt::format("{} ranks x ", ranks) : "",
+               omp_get_max_threads(), out.string());
   Progress progress(sim.time(), cfg.time.end, quiet);
   const auto& every = sc.checkpoint;
+  const bool probes = !sc.probes.empty();
   isph::StepStats s;
   const auto t0 = std::chrono::steady_clock::now();
   auto last_checkpoint = t0;
   const StopSignals signals;
+  bool stopped = false;
   try {
     const auto after = [&](const isph::StepStats& step) {
       s = step;
-      outputs.step(s);
+      const bool frame = clock.due(sim.time()), probe = probes && probe_clock.due(sim.time());
+      if (frame || probe) view.gather();
+      if (outputs) {
+        outputs->step(s);
+      } else {
+        if (frame) ++clock.next_frame;
+        if (probe) probe_clock.advance(sim.time());
+      }
       progress.update(s);
-      if (stop_signal) return isph::Continue::Stop;
+      if ((stopped = stop_requested(sim))) return isph::Continue::Stop;
       const auto now = std::chrono::steady_clock::now();
-      if ((every.every_steps > 0 && sim.steps() % every.every_steps == 0) ||
-          (every.every_minutes > 0 &&
-           std::chrono::duration<double>(now - last_checkpoint).count() >=
-               60.0 * every.every_minutes)) {
-        outputs.checkpoint();
+      if (outputs && ranks == 1 &&
+          ((every.every_steps > 0 && sim.steps() % every.every_steps == 0) ||
+           (every.every_minutes > 0 &&
+            std::chrono::duration<double>(now - last_checkpoint).count() >=
+                60.0 * every.every_minutes))) {
+        outputs->checkpoint();
         last_checkpoint = now;
       }
       return isph::Continue::Yes;
     };
-    isph::run_until<D>(sim, cfg.time.end, after, [&] { return outputs.next_output(); });
-    if (stop_signal) {
-      outputs.checkpoint();
+    isph::run_until<D>(sim, cfg.time.end, after, [&] { return clock.next_output(); });
+    if (stopped) {
+      if (outputs && ranks == 1) outputs->checkpoint();
       progress.done();
-      fmt::print(stderr,
-                 "isph: stopped by signal {} at t = {:.6g} s; checkpoint written; continue "
-                 "with: isph run --restart {}\n",
-                 static_cast<int>(stop_signal), sim.time(), out.string());
+      if (root)
+        fmt::print(stderr, "isph: stopped by signal {} at t = {:.6g} s; {}\n",
+                   static_cast<int>(stop_signal), sim.time(),
+                   ranks == 1
+                       ? "checkpoint written; continue with: isph run --restart " + out.string()
+                       : "the frames so far are kept in " + out.string() +
+                             " (no checkpoint over several ranks yet)");
       return Interrupted;
     }
   } catch (const isph::BlowUp& e) {
+    // Every rank throws it at the same step (the health checks are reductions); rank 0 reports.
     progress.done();
-    outputs.flush();
-    const double ck = outputs.checkpoint_time();
+    if (!outputs) return BlowUpCode;
+    outputs->flush();
+    const double ck = outputs->checkpoint_time();
     const std::string restart =
         ck >= 0 || resume
             ? fmt::format("the last checkpoint ({}) is kept: after changing what the diagnosis "
@@ -483,45 +548,34 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
     fmt::print(stderr,
                "isph: run stopped: {}\nisph: the last good frame (t = {:.6g} s) is kept in {}; "
                "{}\n",
-               e.what(), outputs.last_frame_time(), out.string(), restart);
+               e.what(), outputs->last_frame_time(), out.string(), restart);
     return BlowUpCode;
   }
   progress.update(s, true);
   progress.done();
-  outputs.finish();
-  outputs.checkpoint(); // a finished run can be taken further: --restart DIR --end-time T
+  if (!outputs) return Ok;
+  outputs->finish();
+  if (ranks == 1) outputs->checkpoint(); // a finished run can be taken further: --restart DIR
   if (!quiet)
     fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall{}\n", sim.steps(),
-               outputs.frames(),
+               outputs->frames(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-               outputs.images().empty() ? "" : "; images in " + outputs.images().string());
+               outputs->images().empty() ? "" : "; images in " + outputs->images().string());
   return Ok;
 }
 
 } // namespace
 
-namespace {
-
-/// The rank count the MPI launcher (Open MPI, or any PMI launcher such as MPICH's and Slurm's)
-/// started this process with; 1 outside a launcher.
-int launched_ranks() {
-  for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})
-    if (const char* n = std::getenv(var)) return std::max(1, std::atoi(n));
-  return 1;
-}
-
-} // namespace
-
 int run(const RunOptions& opt) {
-  // Several ranks would each run the whole scene into the same files: refused until the step is
-  // distributed (docs/parallel.md).
-  if (const int ranks = launched_ranks(); ranks > 1) {
-    fmt::print(stderr,
-               "isph: started on {} MPI ranks; a run on several ranks is not supported yet "
-               "(docs/parallel.md): run `isph run` on one rank\n",
-               ranks);
-    return 2;
-  }
+  // Under an MPI launcher with several ranks the run is spread over them (docs/parallel.md);
+  // alone, MPI starts as a single process (as hypre's AMG needs it anyway).
+  isph::start_mpi();
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  const auto say = [&](const std::string& text) {
+    if (rank == 0) fmt::print(stderr, "isph: {}\n", text);
+  };
   if (opt.threads > 0) omp_set_num_threads(opt.threads);
   scene::Scene sc;
   auto overrides = opt.overrides;
@@ -553,26 +607,34 @@ int run(const RunOptions& opt) {
       sc = scene::load_scene(opt.scene, overrides);
     }
   } catch (const scene::SceneError& e) {
-    fmt::print(stderr, "isph: {}\n", e.what());
+    say(e.what());
     return InputError;
   } catch (const isph::StateError& e) {
-    fmt::print(stderr, "isph: cannot restart: {}\n", e.what());
+    say(fmt::format("cannot restart: {}", e.what()));
+    return InputError;
+  }
+  if (ranks > 1 && restart) {
+    say("a restart does not run on several MPI ranks yet (docs/parallel.md): restart on one rank");
     return InputError;
   }
   try {
-    return sc.config.dim == 2 ? run_dim<2>(sc, out, opt.quiet, resume.get())
-                              : run_dim<3>(sc, out, opt.quiet, resume.get());
+    return sc.config.dim == 2
+               ? run_dim<2>(sc, out, opt.quiet, resume.get(), MPI_COMM_WORLD, rank, ranks)
+               : run_dim<3>(sc, out, opt.quiet, resume.get(), MPI_COMM_WORLD, rank, ranks);
   } catch (const scene::SceneError& e) {
-    fmt::print(stderr, "isph: {}\n", e.what());
+    say(e.what());
     return InputError;
-  } catch (const isph::ConfigError& e) {
-    fmt::print(stderr, "isph: {}: {}\n", sc.file.string(), e.what());
+  } catch (const isph::ConfigError& e) { // the same on every rank (one scene, reductions)
+    say(fmt::format("{}: {}", sc.file.string(), e.what()));
     return InputError;
   } catch (const isph::StateError& e) {
-    fmt::print(stderr, "isph: cannot restart: {}\n", e.what());
+    say(fmt::format("cannot restart: {}", e.what()));
     return InputError;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "isph: {}\n", e.what());
+    // Over several ranks a failure of one rank alone (a file it cannot write, memory) would leave
+    // the others waiting in the next exchange: it takes the whole run down.
+    fmt::print(stderr, "isph: {}{}\n", ranks > 1 ? fmt::format("rank {}: ", rank) : "", e.what());
+    if (ranks > 1) MPI_Abort(MPI_COMM_WORLD, RuntimeFailure);
     return RuntimeFailure;
   }
 }

@@ -1,3 +1,4 @@
+#include "linear/distributed_amg_cg.hpp"
 #include "linear/hypre_amg.hpp"
 #include <algorithm>
 
@@ -5,16 +6,21 @@ namespace isph {
 
 namespace {
 
-/// AmgCg as a SparseSolver whose hierarchy serves the matrices that follow (the PPE of the next
-/// steps) until a solve needs clearly more iterations than the first one on it, or it has served
-/// amg_reuse.max_solves solves. A solve is restarted from where CG stopped while the true
-/// residual is above the target: CG's recursive residual drifts from the true one on the
-/// stiffest systems (water thrown against a wall), where hypre reports convergence at a true
+/// AmgCg (or DistributedAmgCg) as a SparseSolver whose hierarchy serves the matrices that follow
+/// (the PPE of the next steps) until a solve needs clearly more iterations than the first one on
+/// it, or it has served amg_reuse.max_solves solves. A solve is restarted from where CG stopped
+/// while the true residual is above the target: CG's recursive residual drifts from the true one on
+/// the stiffest systems (water thrown against a wall), where hypre reports convergence at a true
 /// residual tens of times the tolerance.
+template <class Amg>
 class AmgCgSolver final : public SparseSolver {
 public:
-  explicit AmgCgSolver(const SolverChoice& choice) : choice_(choice) { start_hypre(); }
+  template <class... Args>
+  explicit AmgCgSolver(const SolverChoice& choice, Args... args) : choice_(choice), amg_(args...) {
+    start_hypre();
+  }
   bool iterative() const override { return true; }
+  double norm(const Eigen::VectorXd& v) const override { return amg_.norm(v); }
   void renumbered() override { stale_ = true; }
   void note_solve(int iterations) override {
     ++solves_since_setup_;
@@ -44,7 +50,7 @@ private:
   }
 
   SolverChoice choice_;
-  AmgCg amg_;
+  Amg amg_;
   CsrMatrix setup_matrix_;    ///< the matrix the hierarchy was built from (a checkpoint's)
   bool stale_ = true;         ///< set the hierarchy up again before the next solve
   bool has_matrix_ = false;   ///< amg_ holds the matrix of the last set_matrix()
@@ -53,8 +59,9 @@ private:
   int solves_since_setup_ = 0;
 };
 
-Solution AmgCgSolver::iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double relative,
-                              double target, double& true_residual) {
+template <class Amg>
+Solution AmgCgSolver<Amg>::iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, double relative,
+                                   double target, double& true_residual) {
   Solution s;
   const CsrMatrix& A = matrix();
   if (stale_ || amg_.size() != A.rows()) {
@@ -73,13 +80,14 @@ Solution AmgCgSolver::iterate(const Eigen::VectorXd& b, Eigen::VectorXd& x, doub
     const AmgResult r = amg_.solve(b, x, relative, most - s.iterations);
     s.iterations += r.iterations;
     s.matrix_products += r.iterations * amg_.products_per_iteration() + 1.0;
-    true_residual = (b - A * x).norm();
+    true_residual = amg_.residual_norm(A, b, x);
     if (true_residual <= target) break;
   }
   return s;
 }
 
-void AmgCgSolver::save(StateWriter& w) const {
+template <class Amg>
+void AmgCgSolver<Amg>::save(StateWriter& w) const {
   const bool hierarchy = !stale_ && amg_.size() > 0;
   w.value<std::uint8_t>(hierarchy);
   if (!hierarchy) return;
@@ -91,7 +99,8 @@ void AmgCgSolver::save(StateWriter& w) const {
   w.value(setup_iterations_), w.value(solves_since_setup_);
 }
 
-void AmgCgSolver::restore(StateReader& r, Eigen::Index rows) {
+template <class Amg>
+void AmgCgSolver<Amg>::restore(StateReader& r, Eigen::Index rows) {
   stale_ = true;
   if (r.value<std::uint8_t>() == 0) return;
   // The hierarchy is rebuilt from the matrix it was built from: the same bits as the saved run's.
@@ -117,7 +126,12 @@ void AmgCgSolver::restore(StateReader& r, Eigen::Index rows) {
 } // namespace
 
 std::unique_ptr<SparseSolver> make_amg_cg_solver(const SolverChoice& choice) {
-  return std::make_unique<AmgCgSolver>(choice);
+  return std::make_unique<AmgCgSolver<AmgCg>>(choice);
+}
+
+std::unique_ptr<SparseSolver> make_distributed_cg_solver(const SolverChoice& choice, MPI_Comm comm,
+                                                         bool jacobi) {
+  return std::make_unique<AmgCgSolver<DistributedAmgCg>>(choice, comm, jacobi);
 }
 
 } // namespace isph

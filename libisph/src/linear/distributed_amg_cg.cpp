@@ -2,6 +2,9 @@
 #include "linear/boomeramg.hpp"
 #include <HYPRE.h>
 #include <HYPRE_IJ_mv.h>
+#include <_hypre_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 #include <vector>
@@ -10,32 +13,12 @@ namespace isph {
 
 namespace {
 
-/// This rank's block [first, first + n) of a hypre IJ vector holding `values`.
-HYPRE_IJVector ij_vector(MPI_Comm comm, int first, const Eigen::VectorXd& values) {
-  const int n = static_cast<int>(values.size());
-  HYPRE_IJVector v = nullptr;
-  HYPRE_IJVectorCreate(comm, first, first + n - 1, &v);
-  HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
-  HYPRE_IJVectorInitialize(v);
-  std::vector<HYPRE_BigInt> rows(n);
-  std::iota(rows.begin(), rows.end(), first);
-  HYPRE_IJVectorSetValues(v, n, rows.data(), values.data());
-  HYPRE_IJVectorAssemble(v);
-  return v;
-}
-
-} // namespace
-
-AmgResult solve_distributed(MPI_Comm comm, int first_row, const CsrMatrix& A,
-                            const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol,
-                            int max_it) {
-  start_hypre();
+/// This rank's rows [first, first + A.rows()) of a hypre IJ matrix holding A.
+HYPRE_IJMatrix ij_matrix(MPI_Comm comm, int first, const CsrMatrix& A) {
   const int n = static_cast<int>(A.rows());
-  if (b.size() != n || p.size() != n)
-    throw std::logic_error("solve_distributed: vector size differs from the rows held");
   // An empty block is legal in hypre's IJ interface (iupper = ilower - 1).
   HYPRE_IJMatrix M = nullptr;
-  HYPRE_IJMatrixCreate(comm, first_row, first_row + n - 1, first_row, first_row + n - 1, &M);
+  HYPRE_IJMatrixCreate(comm, first, first + n - 1, first, first + n - 1, &M);
   HYPRE_IJMatrixSetObjectType(M, HYPRE_PARCSR);
   std::vector<int> per_row(n);
   for (int r = 0; r < n; ++r)
@@ -43,32 +26,172 @@ AmgResult solve_distributed(MPI_Comm comm, int first_row, const CsrMatrix& A,
   HYPRE_IJMatrixSetRowSizes(M, per_row.data());
   HYPRE_IJMatrixInitialize(M);
   std::vector<HYPRE_BigInt> rows(n), cols(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
-  std::iota(rows.begin(), rows.end(), first_row);
+  std::iota(rows.begin(), rows.end(), first);
   HYPRE_IJMatrixSetValues(M, n, per_row.data(), rows.data(), cols.data(), A.valuePtr());
   HYPRE_IJMatrixAssemble(M);
-  HYPRE_IJVector B = ij_vector(comm, first_row, b), X = ij_vector(comm, first_row, p);
-  HYPRE_ParCSRMatrix parA = nullptr;
-  HYPRE_ParVector parB = nullptr, parX = nullptr;
-  HYPRE_IJMatrixGetObject(M, reinterpret_cast<void**>(&parA));
-  HYPRE_IJVectorGetObject(B, reinterpret_cast<void**>(&parB));
-  HYPRE_IJVectorGetObject(X, reinterpret_cast<void**>(&parX));
+  return M;
+}
 
-  HYPRE_Solver amg = make_boomeramg();
-  HYPRE_Solver pcg = make_amg_pcg(comm, amg);
-  HYPRE_PCGSetTol(pcg, rel_tol);
-  HYPRE_PCGSetMaxIter(pcg, max_it);
-  HYPRE_ParCSRPCGSetup(pcg, parA, parB, parX);
-  HYPRE_ParCSRPCGSolve(pcg, parA, parB, parX);
-  const AmgResult out = pcg_result(pcg, rel_tol);
-  HYPRE_IJVectorGetValues(X, n, rows.data(), p.data());
+/// This rank's block [first, first + n) of a hypre IJ vector.
+HYPRE_IJVector ij_vector(MPI_Comm comm, int first, int n) {
+  HYPRE_IJVector v = nullptr;
+  HYPRE_IJVectorCreate(comm, first, first + n - 1, &v);
+  HYPRE_IJVectorSetObjectType(v, HYPRE_PARCSR);
+  HYPRE_IJVectorInitialize(v);
+  HYPRE_IJVectorAssemble(v);
+  return v;
+}
 
-  HYPRE_BoomerAMGDestroy(amg);
-  HYPRE_ParCSRPCGDestroy(pcg);
-  HYPRE_IJVectorDestroy(X);
-  HYPRE_IJVectorDestroy(B);
-  HYPRE_IJMatrixDestroy(M);
+template <class T>
+T* object(HYPRE_IJMatrix M) {
+  void* o = nullptr;
+  HYPRE_IJMatrixGetObject(M, &o);
+  return static_cast<T*>(o);
+}
+
+double* local_data(HYPRE_IJVector v) {
+  void* o = nullptr;
+  HYPRE_IJVectorGetObject(v, &o);
+  return hypre_VectorData(hypre_ParVectorLocalVector(static_cast<hypre_ParVector*>(o)));
+}
+
+HYPRE_ParVector par(HYPRE_IJVector v) {
+  void* o = nullptr;
+  HYPRE_IJVectorGetObject(v, &o);
+  return static_cast<HYPRE_ParVector>(o);
+}
+
+} // namespace
+
+struct DistributedAmgCg::Impl {
+  MPI_Comm comm;
+  bool jacobi;
+  int n = 0, first = 0;
+  HYPRE_IJMatrix A = nullptr; ///< the matrix to solve (that of the last setup or use)
+  HYPRE_IJVector b = nullptr, x = nullptr;
+  HYPRE_Solver pcg = nullptr, amg = nullptr;
+  double products = 1.0;
+
+  void release() {
+    if (amg) HYPRE_BoomerAMGDestroy(amg);
+    if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
+    if (A) HYPRE_IJMatrixDestroy(A);
+    if (b) HYPRE_IJVectorDestroy(b);
+    if (x) HYPRE_IJVectorDestroy(x);
+    amg = pcg = nullptr;
+    A = nullptr;
+    b = x = nullptr;
+    n = 0;
+    products = 1.0;
+    HYPRE_ClearAllErrors();
+  }
+  HYPRE_ParCSRMatrix matrix() const { return object<hypre_ParCSRMatrix>(A); }
+};
+
+DistributedAmgCg::DistributedAmgCg(MPI_Comm comm, bool jacobi)
+    : impl_(std::make_unique<Impl>(Impl{comm, jacobi})) {
+  start_hypre();
+}
+
+DistributedAmgCg::~DistributedAmgCg() {
+  impl_->release();
+}
+
+int DistributedAmgCg::size() const {
+  return impl_->n;
+}
+
+void DistributedAmgCg::setup(const CsrMatrix& A) {
+  auto& I = *impl_;
+  I.release();
+  I.n = static_cast<int>(A.rows());
+  I.first = 0;
+  MPI_Exscan(&I.n, &I.first, 1, MPI_INT, MPI_SUM, I.comm);
+  int rank = 0;
+  MPI_Comm_rank(I.comm, &rank);
+  if (rank == 0) I.first = 0; // MPI_Exscan leaves rank 0's result undefined
+  I.A = ij_matrix(I.comm, I.first, A);
+  I.b = ij_vector(I.comm, I.first, I.n);
+  I.x = ij_vector(I.comm, I.first, I.n);
+  if (I.jacobi) {
+    HYPRE_ParCSRPCGCreate(I.comm, &I.pcg);
+    HYPRE_PCGSetTwoNorm(I.pcg, 1);
+    HYPRE_PCGSetPrecond(I.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_ParCSRDiagScale),
+                        reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_ParCSRDiagScaleSetup),
+                        nullptr);
+  } else {
+    I.amg = make_boomeramg();
+    I.pcg = make_amg_pcg(I.comm, I.amg);
+  }
+  HYPRE_ParCSRPCGSetup(I.pcg, I.matrix(), par(I.b), par(I.x));
+  if (!I.jacobi) {
+    // AmgCg's count over this rank's levels, weighted by its share of the fine matrix's entries.
+    auto* data = reinterpret_cast<hypre_ParAMGData*>(I.amg);
+    const int levels = hypre_ParAMGDataNumLevels(data);
+    hypre_ParCSRMatrix** Al = hypre_ParAMGDataAArray(data);
+    hypre_ParCSRMatrix** Pl = hypre_ParAMGDataPArray(data);
+    const auto entries = [](hypre_ParCSRMatrix* M) {
+      return static_cast<double>(hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(M)) +
+                                 hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixOffd(M)));
+    };
+    double sums[2] = {0.0, entries(Al[0])};
+    for (int l = 0; l + 1 < levels; ++l)
+      sums[0] += 3.0 * entries(Al[l]) + 2.0 * entries(Pl[l]);
+    MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, I.comm);
+    I.products = 1.0 + (sums[1] > 0.0 ? sums[0] / sums[1] : 0.0);
+  }
+}
+
+void DistributedAmgCg::use(const CsrMatrix& A) {
+  auto& I = *impl_;
+  if (I.pcg == nullptr || A.rows() != I.n)
+    throw std::logic_error("DistributedAmgCg::use: rows differ from the setup's");
+  HYPRE_IJMatrixDestroy(I.A);
+  I.A = ij_matrix(I.comm, I.first, A);
+}
+
+double DistributedAmgCg::products_per_iteration() const {
+  return impl_->products;
+}
+
+AmgResult DistributedAmgCg::solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol,
+                                  int max_it) {
+  auto& I = *impl_;
+  if (I.pcg == nullptr || b.size() != I.n || p.size() != I.n)
+    throw std::logic_error("DistributedAmgCg::solve: vector size differs from the rows held");
+  std::copy(b.data(), b.data() + I.n, local_data(I.b));
+  std::copy(p.data(), p.data() + I.n, local_data(I.x));
+  HYPRE_PCGSetTol(I.pcg, rel_tol);
+  HYPRE_PCGSetMaxIter(I.pcg, max_it);
+  HYPRE_ParCSRPCGSolve(I.pcg, I.matrix(), par(I.b), par(I.x));
+  const AmgResult out = pcg_result(I.pcg, rel_tol);
+  std::copy(local_data(I.x), local_data(I.x) + I.n, p.data());
   HYPRE_ClearAllErrors();
   return out;
+}
+
+double DistributedAmgCg::norm(const Eigen::VectorXd& v) const {
+  double s = v.squaredNorm();
+  MPI_Allreduce(MPI_IN_PLACE, &s, 1, MPI_DOUBLE, MPI_SUM, impl_->comm);
+  return std::sqrt(s);
+}
+
+double DistributedAmgCg::residual_norm(const CsrMatrix&, const Eigen::VectorXd& b,
+                                       const Eigen::VectorXd& x) const {
+  auto& I = *impl_;
+  std::copy(x.data(), x.data() + I.n, local_data(I.x));
+  std::copy(b.data(), b.data() + I.n, local_data(I.b));
+  // b - A x, in b's vector (the next solve copies its own b in).
+  HYPRE_ParCSRMatrixMatvec(-1.0, I.matrix(), par(I.x), 1.0, par(I.b));
+  const Eigen::Map<const Eigen::VectorXd> r(local_data(I.b), I.n);
+  return norm(r);
+}
+
+AmgResult solve_distributed(MPI_Comm comm, const CsrMatrix& A, const Eigen::VectorXd& b,
+                            Eigen::VectorXd& p, double rel_tol, int max_it, bool jacobi) {
+  DistributedAmgCg cg(comm, jacobi);
+  cg.setup(A);
+  return cg.solve(b, p, rel_tol, max_it);
 }
 
 } // namespace isph

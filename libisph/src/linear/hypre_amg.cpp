@@ -135,6 +135,7 @@ AmgResult pcg_result(HYPRE_Solver pcg, double rel_tol) {
   double rel = 0.0;
   HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &rel);
   out.converged = rel <= rel_tol;
+  out.relative_residual = rel;
   return out;
 }
 

@@ -4,6 +4,7 @@
 /// for symmetric positive (semi-)definite matrices. Internal to libisph.
 #include "linear/sparse_solver.hpp"
 #include <memory>
+#include <mpi.h>
 #include <vector>
 
 namespace isph {
@@ -11,6 +12,7 @@ namespace isph {
 struct AmgResult {
   int iterations = 0;
   bool converged = false;
+  double relative_residual = 0.0; ///< hypre's final |r| / |b|
 };
 
 /// Starts MPI (a single process, no launcher needed) and hypre once per process, so that no
@@ -47,6 +49,13 @@ public:
   /// Solves A p = b for the matrix of the last use() or setup(), from the guess in p, to
   /// |b - A p| <= rel_tol |b| (two-norm), at most max_it iterations.
   AmgResult solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it);
+  /// The two-norm of v (DistributedAmgCg's over its ranks).
+  double norm(const Eigen::VectorXd& v) const { return v.norm(); }
+  /// |b - A x| for A the matrix given to use() or setup().
+  double residual_norm(const CsrMatrix& A, const Eigen::VectorXd& b,
+                       const Eigen::VectorXd& x) const {
+    return (b - A * x).norm();
+  }
 
 private:
   struct Impl;
@@ -55,5 +64,9 @@ private:
 
 /// AmgCg as a SparseSolver (CG with BoomerAMG, the hierarchy reused by the settings' amg_reuse).
 std::unique_ptr<SparseSolver> make_amg_cg_solver(const SolverChoice& choice);
+/// The same over the ranks of `comm` (DistributedAmgCg; with `jacobi`, the diagonal instead of
+/// AMG), for a matrix of each rank's rows with global columns.
+std::unique_ptr<SparseSolver> make_distributed_cg_solver(const SolverChoice& choice, MPI_Comm comm,
+                                                         bool jacobi);
 
 } // namespace isph

@@ -17,7 +17,7 @@ void SparseSolver::set_matrix(const CsrMatrix& A, MatrixChange change) {
 
 Solution SparseSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                              double reference) {
-  const double bn = b.norm();
+  const double bn = norm(b);
   const double scale = reference > 0.0 ? reference : bn;
   Solution s;
   double true_residual = -1.0;
@@ -130,8 +130,18 @@ using Cg = Eigen::ConjugateGradient<CsrMatrix, Eigen::Lower | Eigen::Upper, Prec
 
 } // namespace
 
-std::unique_ptr<SparseSolver> make_sparse_solver(const SolverChoice& choice, bool closed) {
+std::unique_ptr<SparseSolver> make_sparse_solver(const SolverChoice& choice, bool closed,
+                                                 MPI_Comm comm) {
   const int it = choice.max_iterations;
+  int ranks = 1;
+  if (comm != MPI_COMM_NULL) MPI_Comm_size(comm, &ranks);
+  if (ranks > 1) {
+    const bool amg = choice.preconditioner == Preconditioner::AMG;
+    if (choice.method != LinearSolver::CG ||
+        !(amg || choice.preconditioner == Preconditioner::Jacobi))
+      throw std::invalid_argument("make_sparse_solver: over several ranks, CG with AMG or Jacobi");
+    return make_distributed_cg_solver(choice, comm, closed || !amg);
+  }
   switch (choice.method) {
   case LinearSolver::CG:
     switch (choice.preconditioner) {

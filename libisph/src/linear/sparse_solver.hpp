@@ -7,6 +7,7 @@
 #include "isph/core/state_archive.hpp"
 #include <Eigen/SparseCore>
 #include <memory>
+#include <mpi.h>
 
 namespace isph {
 
@@ -56,6 +57,8 @@ public:
                  double reference = 0.0);
   /// Whether the solver iterates to a tolerance (the others factorise).
   virtual bool iterative() const = 0;
+  /// The two-norm of a right-hand side or residual (over all ranks, for a solver over several).
+  virtual double norm(const Eigen::VectorXd& v) const { return v.norm(); }
   /// The matrices to come are numbered afresh: what the solver kept from earlier ones (an AMG
   /// hierarchy) no longer applies.
   virtual void renumbered() {}
@@ -85,6 +88,9 @@ private:
 /// The solver of the settings. closed: for a closed domain's PPE, whose matrix is singular (p up
 /// to a constant, b projected onto the range): the AMG preconditioner (whose coarsest level is
 /// solved directly) gives way to Jacobi, the direct solvers fix the mean by a tiny diagonal shift.
-std::unique_ptr<SparseSolver> make_sparse_solver(const SolverChoice& choice, bool closed = false);
+/// With a communicator of several ranks, for a matrix of each rank's rows with global columns:
+/// CG with AMG or Jacobi only (std::invalid_argument for the others).
+std::unique_ptr<SparseSolver> make_sparse_solver(const SolverChoice& choice, bool closed = false,
+                                                 MPI_Comm comm = MPI_COMM_NULL);
 
 } // namespace isph

@@ -1,4 +1,5 @@
 #include "isph/parallel/decomposition.hpp"
+#include "isph/parallel/exchange.hpp"
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -29,41 +30,6 @@ std::vector<std::uint32_t> by_destination(const std::vector<int>& dest, int rank
   std::stable_sort(order.begin(), order.end(),
                    [&](std::uint32_t a, std::uint32_t b) { return dest[a] < dest[b]; });
   return order;
-}
-
-/// Displacements of consecutive blocks of the given sizes, times `unit` bytes.
-std::vector<int> displacements(const std::vector<int>& count, int unit, std::vector<int>& bytes) {
-  std::vector<int> at(count.size(), 0);
-  bytes.resize(count.size());
-  for (std::size_t r = 0; r < count.size(); ++r) {
-    bytes[r] = count[r] * unit;
-    if (r > 0) at[r] = at[r - 1] + bytes[r - 1];
-  }
-  return at;
-}
-
-/// The values of `field` sent rank by rank (send_count[r] consecutive ones to rank r), received
-/// rank by rank (recv_count[r] from rank r). One MPI_Alltoallv, as bytes of the element type (MPI's
-/// int counts: below 2^31 bytes a field between two ranks, about 10^8 positions in 3D).
-template <class T>
-std::vector<T> exchange_field(MPI_Comm comm, const std::vector<T>& field,
-                              const std::vector<int>& send_count,
-                              const std::vector<int>& recv_count) {
-  const int unit = static_cast<int>(sizeof(T));
-  std::vector<int> send_bytes, recv_bytes;
-  const std::vector<int> send_at = displacements(send_count, unit, send_bytes);
-  const std::vector<int> recv_at = displacements(recv_count, unit, recv_bytes);
-  std::vector<T> in(std::accumulate(recv_count.begin(), recv_count.end(), 0ul));
-  MPI_Alltoallv(field.data(), send_bytes.data(), send_at.data(), MPI_BYTE, in.data(),
-                recv_bytes.data(), recv_at.data(), MPI_BYTE, comm);
-  return in;
-}
-
-/// What each rank receives from each when this rank sends send_count[r] values to rank r.
-std::vector<int> receive_counts(MPI_Comm comm, const std::vector<int>& send_count) {
-  std::vector<int> recv_count(send_count.size(), 0);
-  MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_count.data(), 1, MPI_INT, comm);
-  return recv_count;
 }
 
 /// Sends the particles of `slots` (grouped by destination: send_count[r] consecutive ones to rank

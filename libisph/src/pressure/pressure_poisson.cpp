@@ -1,8 +1,12 @@
 #include "isph/pressure/pressure_poisson.hpp"
 #include "isph/core/operators.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include "isph/pressure/wall_condition.hpp"
+#include "linear/distributed_amg_cg.hpp"
 #include "linear/sparse_solver.hpp"
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <omp.h>
 #include <optional>
 
@@ -33,7 +37,9 @@ struct PressurePoisson<D>::Impl {
   /// How A changed since a solver last took it (assemble(), reassemble_rows()); none: it holds A.
   std::optional<MatrixChange> matrix_change;
   std::vector<std::uint32_t> ids; ///< particle ids in the numbering of p and of the hierarchy
-  bool have_solution = false;     ///< p holds the last solve's pressures in that numbering
+  /// Over several ranks: A's owned rows with global columns, the matrix the solvers take.
+  CsrMatrix owned_rows;
+  bool have_solution = false; ///< p holds the last solve's pressures in that numbering
 
   /// The unclamped pressure of particle j in the last solution (0 off the system).
   double solution(std::size_t j) const {
@@ -53,6 +59,16 @@ PressurePoisson<D>::PressurePoisson(const PressureSettings& s)
 
 template <int D>
 PressurePoisson<D>::~PressurePoisson() = default;
+
+template <int D>
+void PressurePoisson<D>::distribute(const DistributedParticles<D>* ranks) {
+  ranks_ = ranks;
+  if (!ranks_) return;
+  const PressureSettings& s = settings_;
+  const SolverChoice choice{s.solver, s.preconditioner, s.max_iterations, s.amg_reuse};
+  impl_->solver = make_sparse_solver(choice, false, ranks_->comm());
+  impl_->closed_solver = make_sparse_solver(choice, true, ranks_->comm());
+}
 
 namespace {
 
@@ -94,11 +110,16 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       I.normal[i] = normal.normalized();
     }
   }
+  if (ranks_) {
+    ranks_->share(faces_fluid), ranks_->share(v_ext);
+    ranks_->share(I.normal), ranks_->share(I.sees_one_body);
+  }
 
-  // A new numbering (a Morton reorder) starts afresh: the last solution and the hierarchy belong
-  // to the old one.
-  if (!I.have_solution || I.ids.size() != n ||
-      !std::equal(I.ids.begin(), I.ids.end(), P.id.begin())) {
+  // A new numbering (a Morton reorder, a migration over ranks) starts afresh: the last solution
+  // and the hierarchy belong to the old one.
+  const bool renumbered = !I.have_solution || I.ids.size() != n ||
+                          !std::equal(I.ids.begin(), I.ids.end(), P.id.begin());
+  if (ranks_ ? ranks_->any(renumbered) : renumbered) {
     I.ids.assign(P.id.begin(), P.id.end());
     I.have_solution = false;
     I.solver->renumbered();
@@ -126,7 +147,8 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       reassemble_rows(c, v_star, v_ext, faces_fluid, changed, dt, st);
     // Islands appear only with the step's new free surface: a later pass holds walls (Dirichlet
     // rows, which anchor what they touch) or releases walls beside anchored water.
-    if (pass == 0 && !I.closed && pin_islands(P)) assemble(c, v_star, v_ext, faces_fluid, dt, st);
+    if (pass == 0 && !I.closed && (ranks_ ? pin_islands_over_ranks(P) : pin_islands(P)))
+      assemble(c, v_star, v_ext, faces_fluid, dt, st);
     ++st.solves;
     const bool first = update && iterative && pass == 0 && !I.closed;
     solve_system(P, st, first ? rough : settings_.tolerance);
@@ -196,7 +218,9 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       any = true;
     }
   }
-  return any;
+  if (!ranks_) return any;
+  ranks_->share(changed), ranks_->share(P.surface);
+  return ranks_->any(any);
 }
 
 template <int D>
@@ -353,15 +377,21 @@ void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
                                          PressureStats& st) {
   auto& I = *impl_;
   const int rows = static_cast<int>(I.b.size());
-  int unknowns = 0, fixed = 0;
+  // Over several ranks the sums are over the owned rows, then over the ranks.
+  const int owned = ranks_ ? static_cast<int>(ranks_->owned()) : rows;
+  long unknowns = 0, fixed = 0;
   double diagonal_sum = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : diagonal_sum, unknowns, fixed)
-  for (int r = 0; r < rows; ++r) {
+  for (int r = 0; r < owned; ++r) {
     unknowns += I.index[r] >= 0;
     fixed += P.surface[r] && (is_fluid(P.phase[r]) || faces_fluid[r]);
     diagonal_sum += I.diagonal[r];
   }
-  st.unknowns = unknowns;
+  if (ranks_) {
+    unknowns = ranks_->sum(unknowns), fixed = ranks_->sum(fixed);
+    diagonal_sum = ranks_->sum(diagonal_sum);
+  }
+  st.unknowns = static_cast<int>(unknowns);
   const double scale = unknowns > 0 ? diagonal_sum / unknowns : 1.0;
   double* val = I.A.valuePtr();
 #pragma omp parallel for schedule(static)
@@ -373,9 +403,10 @@ void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
   // solvers get the pressure at its mean fixed by a tiny diagonal shift. A constant in p changes
   // no pressure gradient.
   I.closed = fixed == 0 && unknowns > 0;
-  I.b_scale = I.b.norm();
+  const auto over_ranks = [&](double v) { return ranks_ ? ranks_->sum(v) : v; };
+  I.b_scale = std::sqrt(over_ranks(I.b.head(owned).squaredNorm()));
   if (I.closed) {
-    const double mean = I.b.sum() / unknowns;
+    const double mean = over_ranks(I.b.head(owned).sum()) / static_cast<double>(unknowns);
     for (int r = 0; r < rows; ++r)
       if (I.index[r] >= 0) I.b[r] -= mean;
   }
@@ -413,14 +444,101 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
 }
 
 template <int D>
+bool PressurePoisson<D>::pin_islands_over_ranks(Particles<D>& P) {
+  auto& I = *impl_;
+  const auto& R = *ranks_;
+  const int rows = static_cast<int>(I.b.size()), owned = static_cast<int>(R.owned());
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  // Of each row's island: its smallest particle id, its fluid's smallest id, whether a free
+  // surface anchors it.
+  std::vector<std::uint32_t> label(rows, none), fluid(rows, none);
+  std::vector<std::uint8_t> anchored(I.anchored);
+  for (int r = 0; r < owned; ++r) {
+    if (I.index[r] < 0) continue;
+    label[r] = P.id[r];
+    if (is_fluid(P.phase[r])) fluid[r] = P.id[r];
+  }
+  const auto share = [&] { R.share(label), R.share(fluid), R.share(anchored); };
+  share();
+  std::vector<int> component(rows, -1), members, stack;
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::fill(component.begin(), component.end(), -1);
+    for (int seed = 0; seed < owned; ++seed) {
+      if (component[seed] >= 0 || I.index[seed] < 0) continue;
+      // The component of seed among the owned rows (not through held walls), with the ghosts it
+      // touches; a ghost may touch several (their link is on its owner's rank).
+      component[seed] = seed;
+      members.assign(1, seed);
+      stack.assign(1, seed);
+      while (!stack.empty()) {
+        const int r = stack.back();
+        stack.pop_back();
+        for (CsrMatrix::InnerIterator it(I.A, r); it; ++it) {
+          const int j = static_cast<int>(it.col());
+          if (I.index[j] < 0 || component[j] == seed || (j < owned && component[j] >= 0)) continue;
+          component[j] = seed;
+          members.push_back(j);
+          if (j < owned) stack.push_back(j);
+        }
+      }
+      std::uint32_t l = none, f = none;
+      std::uint8_t a = 0;
+      for (const int m : members)
+        l = std::min(l, label[m]), f = std::min(f, fluid[m]), a |= anchored[m];
+      for (const int m : members)
+        if (m < owned && (label[m] != l || fluid[m] != f || anchored[m] != a)) {
+          label[m] = l, fluid[m] = f, anchored[m] = a;
+          changed = true;
+        }
+    }
+    share();
+    changed = R.any(changed);
+  }
+  bool pinned = false;
+  for (int r = 0; r < owned; ++r)
+    if (I.index[r] >= 0 && !anchored[r] && fluid[r] == P.id[r]) {
+      P.surface[r] = 1;
+      pinned = true;
+    }
+  R.share(P.surface);
+  return R.any(pinned);
+}
+
+template <int D>
+Solution PressurePoisson<D>::solve_over_ranks(SparseSolver& solver, double tolerance) {
+  auto& I = *impl_;
+  const auto& R = *ranks_;
+  const int owned = static_cast<int>(R.owned());
+  if (I.matrix_change) {
+    // The owned rows, their columns in the global numbering.
+    const int nnz = I.A.outerIndexPtr()[owned];
+    I.owned_rows.resize(owned, static_cast<int>(R.total()));
+    I.owned_rows.resizeNonZeros(nnz);
+    std::copy(I.A.outerIndexPtr(), I.A.outerIndexPtr() + owned + 1, I.owned_rows.outerIndexPtr());
+    for (int k = 0; k < nnz; ++k) {
+      I.owned_rows.innerIndexPtr()[k] = static_cast<int>(R.global_number(I.A.innerIndexPtr()[k]));
+      I.owned_rows.valuePtr()[k] = I.A.valuePtr()[k];
+    }
+    solver.set_matrix(I.owned_rows, *I.matrix_change);
+  }
+  Eigen::VectorXd x = I.p.head(owned);
+  const Solution s = solver.solve(I.b.head(owned), x, tolerance, I.b_scale);
+  I.p.head(owned) = x;
+  R.share(I.p.data());
+  return s;
+}
+
+template <int D>
 void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double tolerance) {
   auto& I = *impl_;
   const auto t1 = std::chrono::steady_clock::now();
-  if (I.b.size() > 0) {
+  if (I.b.size() > 0 || ranks_) { // over ranks each takes part, with rows or without
     SparseSolver& solver = I.closed ? *I.closed_solver : *I.solver;
-    if (I.matrix_change) solver.set_matrix(I.A, *I.matrix_change);
+    if (I.matrix_change && !ranks_) solver.set_matrix(I.A, *I.matrix_change);
+    const Solution s =
+        ranks_ ? solve_over_ranks(solver, tolerance) : solver.solve(I.b, I.p, tolerance, I.b_scale);
     I.matrix_change.reset();
-    const Solution s = solver.solve(I.b, I.p, tolerance, I.b_scale);
     st.iterations += s.iterations;
     st.amg_setups += s.setups;
     st.matrix_products += s.matrix_products;

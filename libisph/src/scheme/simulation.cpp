@@ -23,7 +23,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 } // namespace
 
 template <int D>
-Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
+Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, MPI_Comm comm)
     : cfg_(cfg), kernel_(cfg.kernel, D, cfg.h()), particles_(std::move(particles)),
       ppe_(cfg.pressure), lattice_sum_(lattice_kernel_sum(kernel_, cfg.dx)),
       half_space_(kernel_, cfg.dx) {
@@ -36,6 +36,11 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
     domain_.periodic[a] = cfg_.periodic[a];
     gravity_[a] = cfg_.gravity[a];
   }
+  int ranks = 1;
+  if (comm != MPI_COMM_NULL) MPI_Comm_size(comm, &ranks);
+  // The ghost layer's skin is h: a migration every h / 2 of the fastest particle's travel.
+  if (ranks > 1)
+    ranks_ = std::make_unique<DistributedParticles<D>>(comm, kernel_.support(), 4.0 * kernel_.h());
   for (auto& x : particles_.x)
     domain_.wrap(x);
   for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -44,8 +49,9 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
     else if (particles_.phase[i] == Phase::Soil)
       particles_.mu[i] = cfg_.soil.viscosity;
   const auto has = [&](Phase ph) {
-    return std::find(particles_.phase.begin(), particles_.phase.end(), ph) !=
-           particles_.phase.end();
+    const bool here =
+        std::find(particles_.phase.begin(), particles_.phase.end(), ph) != particles_.phase.end();
+    return ranks_ ? ranks_->any(here) : here;
   };
   has_soil_ = has(Phase::Soil);
   rigid_ = RigidBodies<D>(particles_, cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
@@ -54,6 +60,14 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles)
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
   interface_.water_density = cfg_.water.density;
+  if (ranks_) {
+    check_distributable(has(Phase::ElasticSoil));
+    ranks_->migrate(particles_, [&](Particles<D>& owned) {
+      if (cfg_.neighbours.reorder_every > 0)
+        owned.permute(NeighbourList<D>::morton_order(owned.x, domain_, kernel_.support()));
+    });
+    ppe_.distribute(ranks_.get());
+  }
   interface_.soil_density = cfg_.soil.density;
   solid_ = ElasticSolid<D>(particles_, kernel_, domain_, {cfg_.soil.elastic, cfg_.soil.density});
   update_neighbours();
@@ -198,13 +212,15 @@ template <int D>
 double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const {
   const auto& P = particles_;
   double vmax = 0.0, amax = 0.0, numax = 0.0;
+  const std::size_t n = owned();
 #pragma omp parallel for reduction(max : vmax, amax, numax) schedule(static)
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid(P.phase[i])) continue;
     vmax = std::max(vmax, P.v[i].norm());
     amax = std::max(amax, acc[i].norm());
     if (!implicit_viscosity_) numax = std::max(numax, (P.mu[i] + P.mu_t[i]) / P.rho0[i]);
   }
+  vmax = max_over_ranks(vmax), amax = max_over_ranks(amax), numax = max_over_ranks(numax);
   const double h = kernel_.h();
   const auto& t = cfg_.time;
   double dt = t.dt_max;
@@ -248,7 +264,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   auto& P = particles_;
   const std::size_t n = P.size();
 
-  reorder_if_due();
+  if (!ranks_) reorder_if_due(); // over ranks, at each migration
   update_neighbours();
   rigid_.locate(P);
   s.neighbour_seconds = seconds_since(t0);
@@ -256,11 +272,13 @@ StepStats Simulation<D>::step(double dt_cap) {
   const SphContext<D> c = context();
 
   // Viscosity and predictor velocity (Eq. 12-13).
-  const WallVelocities<D> wall_v = wall_velocities(c);
+  WallVelocities<D> wall_v = wall_velocities(c);
+  share(wall_v.slip), share(wall_v.no_slip);
   water_viscosity(c, wall_v.slip, cfg_.water, cfg_.turbulence);
   if (has_soil_) soil_viscosity(c, wall_v.no_slip, cfg_.soil);
   if (interface_.present && cfg_.suspension.enabled)
     suspension_viscosity(c, wall_v.no_slip, interface_, cfg_);
+  share(P.mu), share(P.mu_t);
   const bool log_law = cfg_.turbulence.enabled && cfg_.turbulence.wall_function;
   std::vector<Vec<D>> acc(n, Vec<D>::Zero());
   double dt = 0.0;
@@ -282,6 +300,7 @@ StepStats Simulation<D>::step(double dt_cap) {
     for (std::size_t i = 0; i < n; ++i)
       if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
   }
+  share(v_star);
 
   const std::vector<Vec<D>> held = held_forces(c, wall_v.no_slip, log_law);
 
@@ -289,6 +308,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   // at x_n, not at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g,
   // which puts spurious sources along them (docs/method.md, "Choices that differ").
   flag_free_surface(c);
+  share(P.surface);
   if (coupled_) {
     coupled_projection(c, v_star, held, dt, s);
   } else {
@@ -326,15 +346,14 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.step = steps_;
   s.time = time_;
   s.dt = dt;
-  s.particles = n;
-  double vmax = 0.0, ke = 0.0, mass = 0.0, soil_mass = 0.0;
-  std::size_t soil_count = 0;
+  const std::size_t own = owned();
+  double vmax = 0.0, ke = 0.0, mass = 0.0, soil_mass = 0.0, soil_count = 0.0;
 #pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass, soil_mass, soil_count)      \
     schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < own; ++i) {
     if (P.phase[i] == Phase::Soil || P.phase[i] == Phase::ElasticSoil) { // flowing or elastic
       soil_mass += P.m[i];
-      ++soil_count;
+      soil_count += 1.0;
     }
     if (!is_fluid(P.phase[i])) continue;
     const double v2 = P.v[i].squaredNorm();
@@ -342,16 +361,54 @@ StepStats Simulation<D>::step(double dt_cap) {
     ke += 0.5 * P.m[i] * v2;
     mass += P.m[i];
   }
-  s.max_speed = vmax;
-  s.kinetic_energy = ke;
-  s.total_mass = mass;
-  s.soil_mass = soil_mass;
-  s.soil_particles = soil_count;
+  s.particles = static_cast<std::size_t>(sum_over_ranks(static_cast<double>(own)));
+  s.max_speed = max_over_ranks(vmax);
+  s.kinetic_energy = sum_over_ranks(ke);
+  s.total_mass = sum_over_ranks(mass);
+  s.soil_mass = sum_over_ranks(soil_mass);
+  s.soil_particles = static_cast<std::size_t>(sum_over_ranks(soil_count));
   s.wall_seconds = seconds_since(t0);
   s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds -
                     s.ppe.solve_seconds - s.viscous.seconds;
   check_health(s);
+  synchronise_ranks();
   return s;
+}
+
+template <int D>
+void Simulation<D>::synchronise_ranks() {
+  if (!ranks_) return;
+  if (!ranks_->migration_due(particles_)) {
+    ranks_->share(particles_);
+    return;
+  }
+  ranks_->migrate(particles_, [&](Particles<D>& owned) {
+    if (cfg_.neighbours.reorder_every > 0)
+      owned.permute(NeighbourList<D>::morton_order(owned.x, domain_, kernel_.support()));
+  });
+}
+
+template <int D>
+void Simulation<D>::check_distributable(bool elastic) const {
+  std::vector<std::string> missing;
+  if (!cfg_.free_bodies.empty()) missing.push_back("free structures (free_bodies)");
+  if (elastic) missing.push_back("elastic soil");
+  if (interface_.present) missing.push_back("water and soil together");
+  if (implicit_viscosity_)
+    missing.push_back("the implicit viscous solve (viscosity.solve: implicit, soil's default)");
+  for (int a = 0; a < D; ++a)
+    if (domain_.periodic[a]) missing.push_back("periodic boundaries");
+  const auto& ps = cfg_.pressure;
+  if (ps.solver != LinearSolver::CG ||
+      (ps.preconditioner != Preconditioner::AMG && ps.preconditioner != Preconditioner::Jacobi))
+    missing.push_back("a pressure solver other than cg with amg or jacobi");
+  if (missing.empty()) return;
+  std::string list;
+  for (const auto& m : missing)
+    list += (list.empty() ? "" : ", ") + m;
+  throw ConfigError(fmt::format("not yet on several MPI ranks (docs/parallel.md): {}; run this "
+                                "scene on one rank",
+                                list));
 }
 
 template <int D>
@@ -393,12 +450,7 @@ std::vector<double> Simulation<D>::soil_concentration() const {
 
 template <int D>
 Vec<D> Simulation<D>::body_force(int body, bool water_only) {
-  const SphContext<D> c = context();
-  const auto& P = particles_;
-  Vec<D> f = Vec<D>::Zero();
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.body[i] == body && !is_fluid(P.phase[i])) f += water_load(c, i, water_only);
-  return f;
+  return body_load(context(), body, water_only);
 }
 
 template <int D>
@@ -444,7 +496,7 @@ void Simulation<D>::check_health(const StepStats& s) const {
   const auto context = fmt::format("step {}, t = {:.6g} s, dt = {:.3g} s", s.step, s.time, s.dt);
   // The state first: a NaN makes the solvers fail too, and is the cause to report.
   std::size_t nan = 0, escaped = 0, first_nan = 0, first_escaped = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  for (std::size_t i = 0; i < owned(); ++i) {
     if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::ElasticSoil && rigid_.body_of(i) < 0)
       continue;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i])) {
@@ -453,15 +505,24 @@ void Simulation<D>::check_health(const StepStats& s) const {
       first_escaped = i;
     }
   }
+  // Over several ranks: the counts of all, the first particle of the lowest rank that has one.
+  const auto first_over_ranks = [&](std::size_t& count, std::size_t first) {
+    const std::string here = count > 0 ? where(first) : std::string();
+    if (!ranks_) return here;
+    count = static_cast<std::size_t>(ranks_->sum(static_cast<long>(count)));
+    return ranks_->first_text(here);
+  };
+  const std::string nan_at = first_over_ranks(nan, first_nan);
+  const std::string escaped_at = first_over_ranks(escaped, first_escaped);
   if (nan > 0)
     throw BlowUp(fmt::format("{}: NaN or Inf in {} particle(s), the first {}; lower time.cfl or "
                              "check the scene",
-                             context, nan, where(first_nan)));
+                             context, nan, nan_at));
   if (escaped > 0)
     throw BlowUp(
         fmt::format("{}: {} particle(s) left the domain, the first {}; enlarge `domain` or check "
                     "that walls enclose the fluid (wall layers must cover the kernel support)",
-                    context, escaped, where(first_escaped)));
+                    context, escaped, escaped_at));
   if (s.dt < cfg_.time.dt_min)
     throw BlowUp(
         fmt::format("{}: time step fell below time.dt_min = {:.3g} s (max |v| = {:.3g} m/s); "

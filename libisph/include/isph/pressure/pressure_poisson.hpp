@@ -9,6 +9,12 @@
 
 namespace isph {
 
+template <int D>
+class DistributedParticles;
+
+struct Solution;
+class SparseSolver;
+
 struct PressureStats {
   int unknowns = 0;
   int iterations = 0;
@@ -61,6 +67,10 @@ public:
   /// pressure.clamp_negative clamps the others; null or empty: none. The caller keeps it alive
   /// and current.
   void keep_suction(const std::vector<std::uint8_t>* where) { suction_ = where; }
+  /// Over several ranks (docs/parallel.md): the store is `ranks`' owned particles and ghosts; the
+  /// system's rows are the owned particles', numbered globally, solved over all ranks. The caller
+  /// keeps it alive; null (the default): one rank.
+  void distribute(const DistributedParticles<D>* ranks);
   /// What carries over from one solve to the next (the last unclamped solution, the next warm
   /// start; the matrix the AMG hierarchy was built from, so that a restored run rebuilds the very
   /// same hierarchy), for a checkpoint. restore() takes the particle ids of the store order saved.
@@ -97,12 +107,21 @@ private:
   /// set to p = 0 (as a free surface), as the global closed-domain case fixes the mean. Returns
   /// whether it pinned any (the system must then be assembled again).
   bool pin_islands(Particles<D>& P);
+  /// pin_islands() over several ranks: an island may span them, so each is labelled by its
+  /// smallest particle id, found by alternating the components within each rank with the ghosts'
+  /// labels until no label changes on any rank; its fluid particle of the smallest id is pinned.
+  bool pin_islands_over_ranks(Particles<D>& P);
+  /// solve_system()'s solve over several ranks: the owned rows, their columns in the global
+  /// numbering, by `solver` (made over the ranks' communicator); the ghosts' pressures from their
+  /// owners.
+  Solution solve_over_ranks(SparseSolver& solver, double tolerance);
   /// Solves the assembled system to the relative residual `tolerance` (the iterative solvers;
   /// from the last solution) and scatters the pressures (0 off the system) to the particles.
   void solve_system(Particles<D>& P, PressureStats& st, double tolerance);
   struct Impl;
   PressureSettings settings_;
   const std::vector<std::uint8_t>* suction_ = nullptr;
+  const DistributedParticles<D>* ranks_ = nullptr;
   std::unique_ptr<Impl> impl_;
 };
 

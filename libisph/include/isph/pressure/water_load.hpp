@@ -22,4 +22,15 @@ Vec<D> water_load(const SphContext<D>& c, std::size_t i, bool water_only = false
   return c.volume(i) * f;
 }
 
+/// The water's pressure force on the particles seeded from scene body `body`, the sum of
+/// water_load() over them [N, or N/m in 2D].
+template <int D>
+Vec<D> body_load(const SphContext<D>& c, int body, bool water_only = false) {
+  const auto& P = c.particles;
+  Vec<D> f = Vec<D>::Zero();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.body[i] == body && !is_fluid(P.phase[i])) f += water_load(c, i, water_only);
+  return f;
+}
+
 } // namespace isph

@@ -5,6 +5,7 @@
 #include "isph/core/config.hpp"
 #include "isph/core/material_interface.hpp"
 #include "isph/core/sph.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include "isph/pressure/pressure_poisson.hpp"
 #include "isph/scheme/step_stats.hpp"
 #include "isph/soil/elastic.hpp"
@@ -17,7 +18,12 @@ namespace isph {
 template <int D>
 class Simulation {
 public:
-  Simulation(const SimulationConfig& cfg, Particles<D> particles);
+  /// `particles`: on one rank every particle of the scene. With a communicator of several ranks
+  /// (docs/parallel.md) each rank passes any share of them (the scene's particles once over all
+  /// ranks); they are partitioned, and particles() is then this rank's owned particles followed
+  /// by its ghosts (owned() of them its own). ConfigError for what does not yet run on several
+  /// ranks.
+  Simulation(const SimulationConfig& cfg, Particles<D> particles, MPI_Comm comm = MPI_COMM_NULL);
 
   /// Advances one step with dt no larger than dt_cap (used to land on output times).
   /// Throws BlowUp with a diagnosis when the state becomes unphysical; std::invalid_argument
@@ -27,6 +33,10 @@ public:
   double time() const { return time_; }
   long steps() const { return steps_; }
   const Particles<D>& particles() const { return particles_; }
+  /// The particles of particles() this rank owns, its first slots (all of them on one rank).
+  std::size_t owned() const { return ranks_ ? ranks_->owned() : particles_.size(); }
+  /// The ranks the run is spread over; null on one rank.
+  const DistributedParticles<D>* ranks() const { return ranks_.get(); }
   /// The water's pressure force on the particles seeded from scene body `body` (fixed or free),
   /// summed from water_load() [N, or N/m in 2D]; with water_only, of the water alone (not the
   /// flowing soil's, which carries a structure standing on it).
@@ -65,6 +75,22 @@ private:
   /// Builds the neighbour lists at positions x (the particles' own, or a checkpoint's).
   void build_neighbours(const std::vector<Vec<D>>& x);
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
+  /// Over several ranks: the owners' values of a per-slot field into the ghosts (nothing on one
+  /// rank), after a phase that computed it, before one that reads it at neighbours.
+  template <class T>
+  void share(std::vector<T>& field) const {
+    if (ranks_) ranks_->share(field);
+  }
+  /// Reductions over the ranks (the value itself on one rank).
+  double max_over_ranks(double v) const { return ranks_ ? ranks_->max(v) : v; }
+  double sum_over_ranks(double v) const { return ranks_ ? ranks_->sum(v) : v; }
+  /// Over several ranks, at the end of a step: a migration when one is due, else the owners'
+  /// fields into every ghost, so that between steps the store is as on one rank around every
+  /// owned particle.
+  void synchronise_ranks();
+  /// Refuses, over several ranks, what is not distributed yet (docs/parallel.md); `elastic`:
+  /// whether a rank holds elastic soil.
+  void check_distributable(bool elastic) const;
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
   Vec<D> pressure_step(const SphContext<D>& c, std::size_t i, double dt) const;
@@ -95,6 +121,7 @@ private:
   double coupling_tolerance(double dt) const;
 
   SimulationConfig cfg_;
+  std::unique_ptr<DistributedParticles<D>> ranks_; ///< null on one rank
   Domain<D> domain_;
   Kernel kernel_;
   Particles<D> particles_;

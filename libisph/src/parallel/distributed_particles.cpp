@@ -1,0 +1,94 @@
+#include "isph/parallel/distributed_particles.hpp"
+#include "linear/hypre_amg.hpp"
+
+namespace isph {
+
+void start_mpi() {
+  start_hypre();
+}
+
+template <int D>
+DistributedParticles<D>::DistributedParticles(MPI_Comm comm, double support, double skin,
+                                              PartitionMethod method)
+    : comm_(comm), width_(support + skin), skin_(skin), decomposition_(comm, method) {}
+
+template <int D>
+MigrationStats DistributedParticles<D>::migrate(Particles<D>& P,
+                                                const std::function<void(Particles<D>&)>& reorder) {
+  if (layered_) P.for_each_field([&](auto& field) { field.resize(owned_); }); // the ghosts go
+  const MigrationStats st = decomposition_.partition(P);
+  if (reorder) reorder(P);
+  GhostLayer<D> layer = decomposition_.ghosts(P, width_);
+  owned_ = P.size();
+  const std::vector<long> first = first_numbers(comm_, static_cast<long>(owned_));
+  first_ = first[rank()];
+  total_ = sum(static_cast<long>(owned_));
+  x_at_migration_ = P.x;
+  sent_ = std::move(layer.sent);
+  send_count_ = std::move(layer.send_count);
+  recv_count_ = std::move(layer.recv_count);
+  ghost_global_ = std::move(layer.global);
+  P.append(layer.particles);
+  layered_ = true;
+  halo_.ghosts = static_cast<long>(ghost_global_.size());
+  halo_.sent = static_cast<long>(sent_.size());
+  halo_.neighbours = 0;
+  for (const int c : recv_count_)
+    halo_.neighbours += c > 0;
+  double bytes = 0.0;
+  P.for_each_field([&](const auto& field) { bytes += sizeof(field[0]); });
+  halo_.bytes_per_refresh = bytes * static_cast<double>(halo_.ghosts);
+  ++halo_.migrations;
+  return st;
+}
+
+template <int D>
+bool DistributedParticles<D>::migration_due(const Particles<D>& P) const {
+  double moved = 0.0;
+  for (std::size_t i = 0; i < owned_; ++i)
+    moved = std::max(moved, (P.x[i] - x_at_migration_[i]).template lpNorm<Eigen::Infinity>());
+  return any(moved > 0.5 * skin_);
+}
+
+template <int D>
+void DistributedParticles<D>::share(Particles<D>& P) const {
+  P.for_each_field([&](auto& field) { share(field); });
+}
+
+template <int D>
+double DistributedParticles<D>::reduce(double local, MPI_Op op) const {
+  double out = local;
+  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, op, comm_);
+  return out;
+}
+
+template <int D>
+long DistributedParticles<D>::sum(long local) const {
+  long out = local;
+  MPI_Allreduce(&local, &out, 1, MPI_LONG, MPI_SUM, comm_);
+  return out;
+}
+
+template <int D>
+bool DistributedParticles<D>::any(bool local) const {
+  int in = local, out = 0;
+  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, comm_);
+  return out != 0;
+}
+
+template <int D>
+std::string DistributedParticles<D>::first_text(const std::string& local) const {
+  int mine = local.empty() ? size() : rank(), from = size();
+  MPI_Allreduce(&mine, &from, 1, MPI_INT, MPI_MIN, comm_);
+  if (from == size()) return {};
+  int length = static_cast<int>(local.size());
+  MPI_Bcast(&length, 1, MPI_INT, from, comm_);
+  std::string text = rank() == from ? local : std::string(length, ' ');
+  MPI_Bcast(text.data(), length, MPI_CHAR, from, comm_);
+  return text;
+}
+
+template class DistributedParticles<2>;
+template class DistributedParticles<3>;
+
+} // namespace isph
