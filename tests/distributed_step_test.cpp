@@ -1,5 +1,5 @@
-// The whole step over 1, 2 and 3 ranks against the same scene on one rank: a hydrostatic tank and
-// a dry dam break built from particles, run on every rank over MPI_COMM_WORLD and, for reference,
+// The whole step over 1, 2 and 3 ranks against the same scene on one rank: a hydrostatic tank, a
+// dry dam break, a Bingham soil column and a dam break over a soil bed built from particles, run on every rank over MPI_COMM_WORLD and, for reference,
 // alone on rank 0. Checked: the particle count and mass over the ranks exact and every id owned
 // exactly once at every step (no particle lost or doubled by a migration), and positions,
 // velocities and pressures equal to the one-rank run's within what the PPE's tolerance leaves
@@ -8,6 +8,7 @@
 #include "isph/scheme/time_loop.hpp"
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <gtest/gtest.h>
 #include <map>
 
@@ -19,22 +20,31 @@ int world_rank() {
   return r;
 }
 
-/// Water `water_w` x `water_h` at the left of a box `box_w` wide with three wall layers.
-isph::Particles<2> box_of_water(double dx, double water_w, double water_h, double box_w) {
+/// What fills a box: the phase at a lattice point inside it, or Wall for none.
+using Fill = std::function<isph::Phase(const isph::Vec<2>&)>;
+
+/// A box `box_w` wide and `2 height` high with three wall layers (walls of 1000 kg/m^3), filled
+/// by `fill` on the lattice of spacing dx (water 1000 kg/m^3, soil `soil_rho`).
+isph::Particles<2> box(double dx, double box_w, double height, const Fill& fill,
+                       double soil_rho) {
   isph::Particles<2> P;
-  const double rho = 1000.0, mass = rho * dx * dx;
   const int layers = 3, nx = static_cast<int>(box_w / dx + 0.5),
-            ny = static_cast<int>(2 * water_h / dx + 0.5);
+            ny = static_cast<int>(2 * height / dx + 0.5);
   for (int i = -layers; i < nx + layers; ++i)
     for (int j = -layers; j < ny; ++j) {
       const isph::Vec<2> x((i + 0.5) * dx, (j + 0.5) * dx);
       const bool inside = i >= 0 && i < nx && j >= 0;
-      const bool water = inside && x[0] < water_w && x[1] < water_h;
-      if (inside && !water) continue;
-      P.add(x, isph::Vec<2>::Zero(), mass, rho, water ? isph::Phase::Water : isph::Phase::Wall,
-            water ? 0 : 1);
+      const isph::Phase ph = inside ? fill(x) : isph::Phase::Wall;
+      if (inside && ph == isph::Phase::Wall) continue;
+      const double rho = ph == isph::Phase::Soil ? soil_rho : 1000.0;
+      P.add(x, isph::Vec<2>::Zero(), rho * dx * dx, rho, ph, ph == isph::Phase::Wall ? 1 : 0);
     }
   return P;
+}
+
+/// A column `w` x `h` of `fluid` at the left of the box.
+Fill column(double w, double h, isph::Phase fluid) {
+  return [=](const isph::Vec<2>& x) { return x[0] < w && x[1] < h ? fluid : isph::Phase::Wall; };
 }
 
 struct State {
@@ -74,7 +84,7 @@ State gather_owned(const isph::Simulation<2>& sim) {
   return s;
 }
 
-void compare_with_one_rank(const char* name, double water_w, double water_h, double box_w,
+void compare_with_one_rank(const char* name, const Fill& fill, double height, double box_w,
                            double end, double x_tol, double v_tol, double p_tol) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
@@ -85,13 +95,13 @@ void compare_with_one_rank(const char* name, double water_w, double water_h, dou
   cfg.time.end = end;
   cfg.pressure.tolerance = 1e-10;
   cfg.domain_lo = {-6 * dx, -6 * dx, 0.0};
-  cfg.domain_hi = {box_w + 6 * dx, 3 * water_h, 0.0};
+  cfg.domain_hi = {box_w + 6 * dx, 3 * height, 0.0};
   isph::validate(cfg);
-  const isph::Particles<2> everything = box_of_water(dx, water_w, water_h, box_w);
+  const isph::Particles<2> everything = box(dx, box_w, height, fill, cfg.soil.density);
   const std::size_t count = everything.size();
-  double water_mass = 0.0;
+  double fluid_mass = 0.0;
   for (std::size_t i = 0; i < count; ++i)
-    if (everything.phase[i] == isph::Phase::Water) water_mass += everything.m[i];
+    if (isph::is_fluid(everything.phase[i])) fluid_mass += everything.m[i];
 
   isph::Simulation<2> spread(cfg, isph::share_of_seeded(everything, MPI_COMM_WORLD),
                              MPI_COMM_WORLD);
@@ -103,7 +113,7 @@ void compare_with_one_rank(const char* name, double water_w, double water_h, dou
   isph::run_until<2>(spread, end, [&](const isph::StepStats& s) {
     ++steps;
     EXPECT_EQ(s.particles, count) << name << " step " << s.step;
-    EXPECT_NEAR(s.total_mass, water_mass, 1e-12 * water_mass) << name << " step " << s.step;
+    EXPECT_NEAR(s.total_mass, fluid_mass, 1e-12 * fluid_mass) << name << " step " << s.step;
     const State st = gather_owned(spread);
     if (rank == 0) {
       EXPECT_EQ(st.by_id.size(), count) << name << " step " << s.step;
@@ -133,12 +143,31 @@ void compare_with_one_rank(const char* name, double water_w, double water_h, dou
   EXPECT_LE(dp_max, p_tol) << name;
 }
 
+using isph::Phase;
+
 TEST(DistributedStep, HydrostaticTankAsOnOneRank) {
-  compare_with_one_rank("hydrostatic tank", 0.5, 0.5, 0.5, 0.2, 1e-9, 1e-7, 1e-4);
+  compare_with_one_rank("hydrostatic tank", column(0.5, 0.5, Phase::Water), 0.5, 0.5, 0.2, 1e-9,
+                        1e-7, 1e-4);
 }
 
 TEST(DistributedStep, DamBreakAsOnOneRank) {
-  compare_with_one_rank("dry dam break", 0.3, 0.6, 1.2, 0.1, 1e-9, 1e-7, 1e-4);
+  compare_with_one_rank("dry dam break", column(0.3, 0.6, Phase::Water), 0.6, 1.2, 0.1, 1e-9,
+                        1e-7, 1e-4);
+}
+
+TEST(DistributedStep, BinghamSoilColumnAsOnOneRank) {
+  // The soil's viscous predictor is implicit (a CG solve a component over the ranks, to 1e-8).
+  compare_with_one_rank("Bingham soil column", column(0.2, 0.3, Phase::Soil), 0.3, 0.6, 0.05,
+                        1e-9, 1e-6, 1e-3);
+}
+
+TEST(DistributedStep, DamBreakOverASoilBedAsOnOneRank) {
+  // Louvain's case in small: water over a soil bed, the interface (half-space fractions, the
+  // segment densities) and the suspension layers across the ranks' cuts.
+  const Fill water_on_soil = [](const isph::Vec<2>& x) {
+    return x[1] < 0.1 ? Phase::Soil : x[0] < 0.3 && x[1] < 0.5 ? Phase::Water : Phase::Wall;
+  };
+  compare_with_one_rank("dam break over soil", water_on_soil, 0.5, 1.0, 0.05, 1e-9, 1e-6, 1e-3);
 }
 
 } // namespace

@@ -16,36 +16,34 @@ class RunView {
 public:
   explicit RunView(isph::Simulation<D>& sim) : sim_(sim) {}
 
-  /// Over several ranks: every rank's owned particles to rank 0 (collective; nothing on one rank).
+  /// Over several ranks: every rank's owned particles (and their soil concentration) to rank 0.
+  /// Collective; nothing on one rank.
   void gather() {
     const auto* ranks = sim_.ranks();
     if (!ranks) return;
-    const auto& P = sim_.particles();
-    std::vector<std::uint32_t> own(sim_.owned());
+    const std::size_t owned = sim_.owned();
+    std::vector<std::uint32_t> own(owned);
     std::iota(own.begin(), own.end(), 0u);
-    const isph::Particles<D> mine = P.gather(own);
-    const int n = static_cast<int>(mine.size()), root = 0;
+    const isph::Particles<D> mine = sim_.particles().gather(own);
+    std::vector<double> concentration = sim_.soil_concentration();
+    concentration.resize(owned);
+    const int n = static_cast<int>(owned);
     std::vector<int> counts(ranks->size(), 0);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, ranks->comm());
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, ranks->comm());
     isph::Particles<D> all;
-    isph::for_each_field_pair(all, mine, [&](auto& to, const auto& from) {
-      using T = typename std::decay_t<decltype(from)>::value_type;
-      std::vector<int> bytes(counts.size()), at(counts.size(), 0);
-      for (std::size_t r = 0; r < counts.size(); ++r) {
-        bytes[r] = counts[r] * static_cast<int>(sizeof(T));
-        if (r > 0) at[r] = at[r - 1] + bytes[r - 1];
-      }
-      to.resize(ranks->rank() == root ? (at.back() + bytes.back()) / sizeof(T) : 0);
-      MPI_Gatherv(from.data(), n * static_cast<int>(sizeof(T)), MPI_BYTE, to.data(), bytes.data(),
-                  at.data(), MPI_BYTE, root, ranks->comm());
-    });
-    if (ranks->rank() != root) return;
+    isph::for_each_field_pair(all, mine,
+                              [&](auto& to, const auto& from) { to = to_root(from, counts); });
+    const std::vector<double> all_concentration = to_root(concentration, counts);
+    if (ranks->rank() != 0) return;
     // By id: the same order whatever the rank count, the partition or the renumbering.
     std::vector<std::uint32_t> order(all.size());
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(),
               [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
     all_ = all.gather(order);
+    concentration_.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      concentration_[k] = all_concentration[order[k]];
     lists_.build(all_.x, sim_.domain(), sim_.kernel());
   }
 
@@ -56,12 +54,7 @@ public:
   const isph::Domain<D>& domain() const { return sim_.domain(); }
   const isph::RigidBodies<D>& rigid_bodies() const { return sim_.rigid_bodies(); }
   std::vector<double> soil_concentration() const {
-    if (!sim_.ranks()) return sim_.soil_concentration();
-    // Several ranks run no water-soil interface yet (Simulation refuses one): 1 in soil, else 0.
-    std::vector<double> c(all_.size(), 0.0);
-    for (std::size_t i = 0; i < all_.size(); ++i)
-      c[i] = all_.phase[i] == isph::Phase::Soil || all_.phase[i] == isph::Phase::ElasticSoil;
-    return c;
+    return sim_.ranks() ? concentration_ : sim_.soil_concentration();
   }
   /// The SPH context of particles().
   isph::SphContext<D> context() {
@@ -77,8 +70,24 @@ public:
   bool writes() const { return !sim_.ranks() || sim_.ranks()->rank() == 0; }
 
 private:
+  /// This rank's values to rank 0, rank after rank (`counts` on rank 0: each rank's number).
+  template <class T>
+  std::vector<T> to_root(const std::vector<T>& mine, const std::vector<int>& counts) const {
+    const auto* ranks = sim_.ranks();
+    std::vector<int> bytes(counts.size()), at(counts.size(), 0);
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+      bytes[r] = counts[r] * static_cast<int>(sizeof(T));
+      if (r > 0) at[r] = at[r - 1] + bytes[r - 1];
+    }
+    std::vector<T> out(ranks->rank() == 0 ? (at.back() + bytes.back()) / sizeof(T) : 0);
+    MPI_Gatherv(mine.data(), static_cast<int>(mine.size() * sizeof(T)), MPI_BYTE, out.data(),
+                bytes.data(), at.data(), MPI_BYTE, 0, ranks->comm());
+    return out;
+  }
+
   isph::Simulation<D>& sim_;
   isph::Particles<D> all_;
+  std::vector<double> concentration_;
   isph::NeighbourList<D> lists_;
 };
 

@@ -1,4 +1,5 @@
 #include "isph/core/material_interface.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -46,8 +47,8 @@ double HalfSpaceFraction::inverse(double c) const {
 }
 
 template <int D>
-void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H,
-                      MaterialInterface<D>& out) {
+void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H, MaterialInterface<D>& out,
+                      const DistributedParticles<D>* ranks) {
   const auto& P = c.particles;
   const std::size_t n = P.size();
   out.soil_fraction.assign(n, 0.0);
@@ -72,6 +73,7 @@ void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H,
     });
     if (all > 0.0) soil[i] = in_soil >= 0.5 * all ? 1.0 : 0.0;
   }
+  if (ranks) ranks->share(soil);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_fluid(P.phase[i])) continue;
@@ -91,11 +93,13 @@ void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H,
     const double g = grad.norm();
     if (g > 0.0) out.normal[i] = grad / g;
   }
+  if (!ranks) return;
+  ranks->share(out.soil_fraction), ranks->share(out.distance), ranks->share(out.normal);
 }
 
 template void locate_interface(const SphContext<2>&, const HalfSpaceFraction&,
-                               MaterialInterface<2>&);
+                               MaterialInterface<2>&, const DistributedParticles<2>*);
 template void locate_interface(const SphContext<3>&, const HalfSpaceFraction&,
-                               MaterialInterface<3>&);
+                               MaterialInterface<3>&, const DistributedParticles<3>*);
 
 } // namespace isph

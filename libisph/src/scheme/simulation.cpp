@@ -268,7 +268,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   update_neighbours();
   rigid_.locate(P);
   s.neighbour_seconds = seconds_since(t0);
-  if (interface_.present) locate_interface(context(), half_space_, interface_);
+  if (interface_.present) locate_interface(context(), half_space_, interface_, ranks_.get());
   const SphContext<D> c = context();
 
   // Viscosity and predictor velocity (Eq. 12-13).
@@ -288,7 +288,8 @@ StepStats Simulation<D>::step(double dt_cap) {
     for (std::size_t i = 0; i < n; ++i)
       if (is_fluid(P.phase[i])) acc[i] = gravity_;
     dt = choose_dt(acc, dt_cap);
-    s.viscous = implicit_predictor(c, gravity_, dt, log_law, cfg_.dx, cfg_.viscosity, v_star);
+    s.viscous =
+        implicit_predictor(c, gravity_, dt, log_law, cfg_.dx, cfg_.viscosity, v_star, ranks_.get());
   } else {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -393,9 +394,6 @@ void Simulation<D>::check_distributable(bool elastic) const {
   std::vector<std::string> missing;
   if (!cfg_.free_bodies.empty()) missing.push_back("free structures (free_bodies)");
   if (elastic) missing.push_back("elastic soil");
-  if (interface_.present) missing.push_back("water and soil together");
-  if (implicit_viscosity_)
-    missing.push_back("the implicit viscous solve (viscosity.solve: implicit, soil's default)");
   for (int a = 0; a < D; ++a)
     if (domain_.periodic[a]) missing.push_back("periodic boundaries");
   const auto& ps = cfg_.pressure;

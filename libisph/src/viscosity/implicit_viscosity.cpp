@@ -1,4 +1,5 @@
 #include "isph/viscosity/implicit_viscosity.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include "isph/viscosity/viscosity.hpp"
 #include "linear/sparse_solver.hpp"
 #include <chrono>
@@ -9,19 +10,30 @@ namespace isph {
 template <int D>
 ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, double dt,
                                 bool log_law, double dx, const ViscositySettings& s,
-                                std::vector<Vec<D>>& v_star) {
+                                std::vector<Vec<D>>& v_star, const DistributedParticles<D>* ranks) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto& P = c.particles;
-  const std::size_t n = P.size();
-  std::vector<int> index(n, -1), rows;
-  for (std::size_t i = 0; i < n; ++i)
+  const std::size_t n = P.size(), owned = ranks ? ranks->owned() : n;
+  // The row of each fluid particle (-1 elsewhere), over several ranks in the global numbering of
+  // the owned fluid particles (a ghost's from its owner).
+  std::vector<long> index(n, -1);
+  std::vector<int> rows;
+  for (std::size_t i = 0; i < owned; ++i)
     if (is_fluid(P.phase[i])) {
-      index[i] = static_cast<int>(rows.size());
+      index[i] = static_cast<long>(rows.size());
       rows.push_back(static_cast<int>(i));
     }
   const int unknowns = static_cast<int>(rows.size());
+  long total = unknowns;
+  if (ranks) {
+    const long first = first_numbers(ranks->comm(), unknowns)[ranks->rank()];
+    for (const int i : rows)
+      index[i] += first;
+    ranks->share(index);
+    total = ranks->sum(total);
+  }
   v_star = P.v;
-  if (unknowns == 0) return {};
+  if (total == 0) return {};
 
   // Row r (particle i), times m_i, K = -m_i k dt >= 0:
   //   (m_i + sum_j K_ij + 2 sum_w K_iw) u_i - sum_j K_ij u_j = m_i (v_i + dt a_i) + 2 sum_w K_iw
@@ -40,7 +52,7 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
   }
   for (int r = 0; r < unknowns; ++r)
     offset[r + 1] += offset[r];
-  CsrMatrix A(unknowns, unknowns);
+  CsrMatrix A(unknowns, static_cast<int>(total));
   A.resizeNonZeros(offset[unknowns]);
   std::copy(offset.begin(), offset.end(), A.outerIndexPtr());
   int* col = A.innerIndexPtr();
@@ -61,14 +73,15 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
     const double mu_w = wall_viscosity(c, i, log_law, dx);
     int k = offset[r];
     int diag = -1;
+    const long row = index[i];
     double d = P.m[i];
     Vec<D> rhs = P.m[i] * (P.v[i] + dt * (gravity - pressure_acc[r]));
     c.for_each_pair(i, [&](const Pair<D>& q) {
       const double K = -P.m[i] * viscous_coefficient(c, i, q, mu_i, mu_w) * dt;
       if (index[q.j] >= 0) {
         d += K;
-        if (diag < 0 && index[q.j] > r) diag = k++;
-        col[k] = index[q.j];
+        if (diag < 0 && index[q.j] > row) diag = k++;
+        col[k] = static_cast<int>(index[q.j]);
         val[k++] = -K;
       } else {
         d += 2.0 * K;
@@ -76,7 +89,7 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
       }
     });
     if (diag < 0) diag = k++;
-    col[diag] = r;
+    col[diag] = static_cast<int>(row);
     val[diag] = d;
     coupling = std::max(coupling, d / P.m[i] - 1.0);
     for (int a = 0; a < D; ++a) {
@@ -85,11 +98,13 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
     }
   }
 
+  if (ranks) coupling = ranks->max(coupling); // one preconditioner on every rank
   ViscousStats st;
   SolverChoice choice;
   choice.preconditioner = coupling >= 1.0 ? Preconditioner::AMG : Preconditioner::Jacobi;
   choice.max_iterations = s.max_iterations;
-  const auto solver = make_sparse_solver(choice); // CG: the system is symmetric positive definite
+  // CG: the system is symmetric positive definite.
+  const auto solver = make_sparse_solver(choice, false, ranks ? ranks->comm() : MPI_COMM_NULL);
   solver->set_matrix(A, MatrixChange::Pattern);
   for (int a = 0; a < D; ++a) {
     const Solution sol = solver->solve(b[a], x[a], s.tolerance);
@@ -109,8 +124,10 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
 }
 
 template ViscousStats implicit_predictor<2>(const SphContext<2>&, const Vec<2>&, double, bool,
-                                            double, const ViscositySettings&, std::vector<Vec<2>>&);
+                                            double, const ViscositySettings&, std::vector<Vec<2>>&,
+                                            const DistributedParticles<2>*);
 template ViscousStats implicit_predictor<3>(const SphContext<3>&, const Vec<3>&, double, bool,
-                                            double, const ViscositySettings&, std::vector<Vec<3>>&);
+                                            double, const ViscositySettings&, std::vector<Vec<3>>&,
+                                            const DistributedParticles<3>*);
 
 } // namespace isph

@@ -8,6 +8,9 @@
 
 namespace isph {
 
+template <int D>
+class DistributedParticles;
+
 /// The soil fraction H(s) seen by a particle at signed distance s (> 0 inside) from a flat
 /// interface, on the initial lattice of spacing dx with the interface between two rows: exact at
 /// s = (m + 1/2) dx (the discrete kernel sums; the continuous half-space integral differs from them
@@ -43,9 +46,10 @@ struct MaterialInterface {
 
 /// Fills `out` from the current positions: c_i by Shepard's ratio over the neighbours (walls taking
 /// the material next to them), the distance as H^{-1}(c_i) (exact on the lattice for a flat
-/// interface), the normal along the gradient of the soil indicator.
+/// interface), the normal along the gradient of the soil indicator. Over several ranks (`ranks`,
+/// else null) the ghosts' values are their owners'.
 template <int D>
-void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H,
-                      MaterialInterface<D>& out);
+void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H, MaterialInterface<D>& out,
+                      const DistributedParticles<D>* ranks = nullptr);
 
 } // namespace isph

@@ -7,6 +7,9 @@
 
 namespace isph {
 
+template <int D>
+class DistributedParticles;
+
 struct ViscousStats {
   int iterations = 0; ///< CG iterations, all components
   double seconds = 0.0;
@@ -25,10 +28,13 @@ struct ViscousStats {
 /// k_ij = m_j k_ji) and positive definite (the mass on the diagonal): CG per component from v as
 /// the guess, preconditioned by BoomerAMG where the viscous coupling dominates the mass (dt nu /
 /// h^2 of order one or more: soil at its Bingham cap) and by the diagonal otherwise. Walls and
-/// structures keep their velocity in v_star.
+/// structures keep their velocity in v_star. Over several ranks (`ranks`, else null): the rows of
+/// the owned fluid particles, numbered over all ranks, solved over them; v_star is then this
+/// rank's owned particles' (the ghosts' from their owners: DistributedParticles::share).
 template <int D>
 ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, double dt,
                                 bool log_law, double dx, const ViscositySettings& s,
-                                std::vector<Vec<D>>& v_star);
+                                std::vector<Vec<D>>& v_star,
+                                const DistributedParticles<D>* ranks = nullptr);
 
 } // namespace isph
