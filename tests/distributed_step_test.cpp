@@ -1,9 +1,10 @@
 // The whole step over 1, 2 and 3 ranks against the same scene on one rank: a hydrostatic tank, a
-// dry dam break, a Bingham soil column and a dam break over a soil bed built from particles, run on every rank over MPI_COMM_WORLD and, for reference,
-// alone on rank 0. Checked: the particle count and mass over the ranks exact and every id owned
-// exactly once at every step (no particle lost or doubled by a migration), and positions,
-// velocities and pressures equal to the one-rank run's within what the PPE's tolerance leaves
-// (the two solve to 1e-10 with differently ordered sums: docs/parallel.md).
+// dry dam break, a Bingham soil column and a dam break over a soil bed built from particles, run on
+// every rank over MPI_COMM_WORLD and, for reference, alone on rank 0. Checked: the particle count
+// and mass over the ranks exact and every id owned exactly once at every step (no particle lost or
+// doubled by a migration), and positions, velocities and pressures equal to the one-rank run's
+// within what the PPE's tolerance leaves (the two solve to 1e-10 with differently ordered sums:
+// docs/parallel.md).
 #include "isph/scheme/simulation.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include <algorithm>
@@ -25,8 +26,7 @@ using Fill = std::function<isph::Phase(const isph::Vec<2>&)>;
 
 /// A box `box_w` wide and `2 height` high with three wall layers (walls of 1000 kg/m^3), filled
 /// by `fill` on the lattice of spacing dx (water 1000 kg/m^3, soil `soil_rho`).
-isph::Particles<2> box(double dx, double box_w, double height, const Fill& fill,
-                       double soil_rho) {
+isph::Particles<2> box(double dx, double box_w, double height, const Fill& fill, double soil_rho) {
   isph::Particles<2> P;
   const int layers = 3, nx = static_cast<int>(box_w / dx + 0.5),
             ny = static_cast<int>(2 * height / dx + 0.5);
@@ -37,7 +37,9 @@ isph::Particles<2> box(double dx, double box_w, double height, const Fill& fill,
       const isph::Phase ph = inside ? fill(x) : isph::Phase::Wall;
       if (inside && ph == isph::Phase::Wall) continue;
       const double rho = ph == isph::Phase::Soil ? soil_rho : 1000.0;
-      P.add(x, isph::Vec<2>::Zero(), rho * dx * dx, rho, ph, ph == isph::Phase::Wall ? 1 : 0);
+      // Bodies: 0 the fluid, 1 the walls, 2 a structure.
+      const int body = ph == isph::Phase::Wall ? 1 : ph == isph::Phase::Structure ? 2 : 0;
+      P.add(x, isph::Vec<2>::Zero(), rho * dx * dx, rho, ph, static_cast<std::uint16_t>(body));
     }
   return P;
 }
@@ -85,7 +87,8 @@ State gather_owned(const isph::Simulation<2>& sim) {
 }
 
 void compare_with_one_rank(const char* name, const Fill& fill, double height, double box_w,
-                           double end, double x_tol, double v_tol, double p_tol) {
+                           double end, double x_tol, double v_tol, double p_tol,
+                           bool free_structure = false) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const int rank = world_rank();
@@ -96,6 +99,7 @@ void compare_with_one_rank(const char* name, const Fill& fill, double height, do
   cfg.pressure.tolerance = 1e-10;
   cfg.domain_lo = {-6 * dx, -6 * dx, 0.0};
   cfg.domain_hi = {box_w + 6 * dx, 3 * height, 0.0};
+  if (free_structure) cfg.free_bodies = {2}, cfg.structure.density = 500.0;
   isph::validate(cfg);
   const isph::Particles<2> everything = box(dx, box_w, height, fill, cfg.soil.density);
   const std::size_t count = everything.size();
@@ -132,6 +136,7 @@ void compare_with_one_rank(const char* name, const Fill& fill, double height, do
     ASSERT_NE(it, got.by_id.end()) << name << ": id " << P.id[i] << " missing";
     const auto& g = it->second;
     dx_max = std::max({dx_max, std::abs(g[0] - P.x[i][0]), std::abs(g[1] - P.x[i][1])});
+
     dv_max = std::max({dv_max, std::abs(g[2] - P.v[i][0]), std::abs(g[3] - P.v[i][1])});
     dp_max = std::max(dp_max, std::abs(g[4] - P.p[i]));
   }
@@ -151,14 +156,14 @@ TEST(DistributedStep, HydrostaticTankAsOnOneRank) {
 }
 
 TEST(DistributedStep, DamBreakAsOnOneRank) {
-  compare_with_one_rank("dry dam break", column(0.3, 0.6, Phase::Water), 0.6, 1.2, 0.1, 1e-9,
-                        1e-7, 1e-4);
+  compare_with_one_rank("dry dam break", column(0.3, 0.6, Phase::Water), 0.6, 1.2, 0.1, 1e-9, 1e-7,
+                        1e-4);
 }
 
 TEST(DistributedStep, BinghamSoilColumnAsOnOneRank) {
   // The soil's viscous predictor is implicit (a CG solve a component over the ranks, to 1e-8).
-  compare_with_one_rank("Bingham soil column", column(0.2, 0.3, Phase::Soil), 0.3, 0.6, 0.05,
-                        1e-9, 1e-6, 1e-3);
+  compare_with_one_rank("Bingham soil column", column(0.2, 0.3, Phase::Soil), 0.3, 0.6, 0.05, 1e-9,
+                        1e-6, 1e-3);
 }
 
 TEST(DistributedStep, DamBreakOverASoilBedAsOnOneRank) {
@@ -168,6 +173,17 @@ TEST(DistributedStep, DamBreakOverASoilBedAsOnOneRank) {
     return x[1] < 0.1 ? Phase::Soil : x[0] < 0.3 && x[1] < 0.5 ? Phase::Water : Phase::Wall;
   };
   compare_with_one_rank("dam break over soil", water_on_soil, 0.5, 1.0, 0.05, 1e-9, 1e-6, 1e-3);
+}
+
+TEST(DistributedStep, BoxDroppedIntoWaterAsOnOneRank) {
+  // A free box (500 kg/m^3) across the ranks' cut, dropped onto a pool: its load and drag summed
+  // over the ranks, the coupling's quasi-Newton least squares over every rank's iterates.
+  const Fill pool_and_box = [](const isph::Vec<2>& x) {
+    if (x[1] < 0.3) return Phase::Water;
+    return x[0] > 0.3 && x[0] < 0.7 && x[1] > 0.34 && x[1] < 0.44 ? Phase::Structure : Phase::Wall;
+  };
+  compare_with_one_rank("box dropped into water", pool_and_box, 0.4, 1.0, 0.15, 1e-9, 1e-6, 1e-3,
+                        true);
 }
 
 } // namespace

@@ -1,4 +1,5 @@
 #include "isph/bodies/contact.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,14 +17,16 @@ void add_contact_forces(const SphContext<D>& c, const RigidBodies<D>& bodies,
     return q.r < dx && !is_fluid(P.phase[q.j]) && bodies.body_of(q.j) != bodies.body_of(i);
   };
   const std::vector<std::size_t> members = bodies.slots(P);
-  std::vector<int> contacts(bodies.count(), 0);
+  // Each body's contacts over all its particles (over several ranks, each counts its own).
+  std::vector<double> contacts(bodies.count(), 0.0);
   for (const std::size_t i : members)
     c.for_each_pair(i, [&](const Pair<D>& q) { contacts[bodies.body_of(i)] += touches(i, q); });
+  if (bodies.ranks()) bodies.ranks()->sum_in_place(contacts);
 
   const double omega = 2.0 * std::numbers::pi / (s.period_steps * dt);
   const auto share = [&](std::size_t i) {
     const int b = bodies.body_of(i);
-    if (b >= 0) return bodies.mass(b) / std::max(contacts[b], 1);
+    if (b >= 0) return bodies.mass(b) / std::max(contacts[b], 1.0);
     return P.phase[i] == Phase::ElasticSoil ? P.m[i] : std::numeric_limits<double>::infinity();
   };
   for (const std::size_t i : members)

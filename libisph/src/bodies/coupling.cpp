@@ -1,4 +1,5 @@
 #include "isph/bodies/coupling.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include <Eigen/QR>
 
 namespace isph {
@@ -7,7 +8,8 @@ template <int D>
 CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
                               const Particles<D>& P, const Vec<D>& gravity, double dt,
                               const CouplingSettings& s, double tolerance,
-                              std::vector<Vec<D>>& v_star, const CoupledProjection<D>& project) {
+                              std::vector<Vec<D>>& v_star, const CoupledProjection<D>& project,
+                              const DistributedParticles<D>* ranks) {
   const std::size_t n = P.size();
   CouplingStats out;
   std::vector<std::size_t> moving;
@@ -17,6 +19,22 @@ CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
     moving.insert(moving.end(), slots.begin(), slots.end());
   }
   const Eigen::Index m = static_cast<Eigen::Index>(moving.size()) * D;
+  // Over several ranks the least squares see every rank's rows, rank after rank.
+  std::vector<int> rows_of(ranks ? ranks->size() : 1, static_cast<int>(m)),
+      first_of(rows_of.size());
+  if (ranks) {
+    const int mine = static_cast<int>(m);
+    MPI_Allgather(&mine, 1, MPI_INT, rows_of.data(), 1, MPI_INT, ranks->comm());
+  }
+  for (std::size_t r = 1; r < rows_of.size(); ++r)
+    first_of[r] = first_of[r - 1] + rows_of[r - 1];
+  const auto everyones_rows = [&](const Eigen::VectorXd& mine) {
+    if (!ranks) return mine;
+    Eigen::VectorXd all(first_of.back() + rows_of.back());
+    MPI_Allgatherv(mine.data(), static_cast<int>(mine.size()), MPI_DOUBLE, all.data(),
+                   rows_of.data(), first_of.data(), MPI_DOUBLE, ranks->comm());
+    return all;
+  };
   std::vector<Vec<D>> force(n, Vec<D>::Zero()), v_end(n, Vec<D>::Zero());
   const auto answer = [&] {
     for (const CoupledPartner<D>* p : partners)
@@ -41,7 +59,8 @@ CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
     double worst = 0.0;
     for (Eigen::Index q = 0; q < m; q += D)
       worst = std::max(worst, r.template segment<D>(q).norm());
-    out.residual = worst;
+    out.residual = ranks ? ranks->max(worst) : worst;
+    worst = out.residual;
     if (worst <= tolerance) break;
     if (walls_changed) outputs.clear(), residuals.clear();
     outputs.push_back(result);
@@ -54,12 +73,13 @@ CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
     // squares.
     const int last = static_cast<int>(outputs.size()) - 1;
     const int columns = std::min(last, s.history);
-    Eigen::MatrixXd V(m, columns), W(m, columns);
+    const Eigen::Index rows = ranks ? first_of.back() + rows_of.back() : m;
+    Eigen::MatrixXd V(rows, columns), W(m, columns);
     for (int col = 0; col < columns; ++col) {
-      V.col(col) = residuals[last - col] - residuals[last - col - 1];
+      V.col(col) = everyones_rows(residuals[last - col] - residuals[last - col - 1]);
       W.col(col) = outputs[last - col] - outputs[last - col - 1];
     }
-    const Eigen::VectorXd alpha = V.colPivHouseholderQr().solve(-r);
+    const Eigen::VectorXd alpha = V.colPivHouseholderQr().solve(everyones_rows(-r));
     x = result + W * alpha;
   }
   return out;
@@ -68,10 +88,12 @@ CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
 template CouplingStats couple_to_water<2>(const std::vector<CoupledPartner<2>*>&,
                                           const Particles<2>&, const Vec<2>&, double,
                                           const CouplingSettings&, double, std::vector<Vec<2>>&,
-                                          const CoupledProjection<2>&);
+                                          const CoupledProjection<2>&,
+                                          const DistributedParticles<2>*);
 template CouplingStats couple_to_water<3>(const std::vector<CoupledPartner<3>*>&,
                                           const Particles<3>&, const Vec<3>&, double,
                                           const CouplingSettings&, double, std::vector<Vec<3>>&,
-                                          const CoupledProjection<3>&);
+                                          const CoupledProjection<3>&,
+                                          const DistributedParticles<3>*);
 
 } // namespace isph

@@ -1,4 +1,5 @@
 #include "isph/bodies/rigid.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -99,23 +100,42 @@ Vec<D> RigidBodies<D>::particle_velocity(const Body& b, const Vec<D>& r) const {
 template <int D>
 void RigidBodies<D>::locate(const Particles<D>& P) {
   if (empty()) return;
-  slot_of_id_ = slots_by_id(P);
+  owned_ = ranks_ ? ranks_->owned() : P.size();
+  std::uint32_t top = 0;
+  for (const auto id : P.id)
+    top = std::max(top, id);
+  for (const auto& b : bodies_)
+    for (const auto id : b.ids)
+      top = std::max(top, id);
+  slot_of_id_.assign(top + 1, kAbsent);
+  for (std::size_t i = 0; i < P.size(); ++i)
+    slot_of_id_[P.id[i]] = static_cast<std::uint32_t>(i);
   body_of_slot_.assign(P.size(), -1);
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     for (const auto id : bodies_[k].ids)
-      body_of_slot_[slot_of_id_[id]] = static_cast<int>(k);
+      if (slot_of_id_[id] != kAbsent) body_of_slot_[slot_of_id_[id]] = static_cast<int>(k);
+}
+
+template <int D>
+void RigidBodies<D>::sum_over_ranks(std::vector<double>& values) const {
+  if (ranks_) ranks_->sum_in_place(values);
 }
 
 template <int D>
 void RigidBodies<D>::set_drag(const std::vector<double>& drag) {
-  for (auto& b : bodies_) {
-    b.drag = b.spin_drag = 0.0;
+  std::vector<double> sums(2 * bodies_.size(), 0.0);
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const Body& b = bodies_[k];
     for (std::size_t p = 0; p < b.ids.size(); ++p) {
-      const double c = drag[slot_of_id_[b.ids[p]]];
-      b.drag += c;
-      b.spin_drag += c * (b.R * b.r0[p]).squaredNorm();
+      const std::uint32_t i = slot_of_id_[b.ids[p]];
+      if (i == kAbsent || i >= owned_) continue; // another rank's
+      sums[2 * k] += drag[i];
+      sums[2 * k + 1] += drag[i] * (b.R * b.r0[p]).squaredNorm();
     }
   }
+  sum_over_ranks(sums);
+  for (std::size_t k = 0; k < bodies_.size(); ++k)
+    bodies_[k].drag = sums[2 * k], bodies_[k].spin_drag = sums[2 * k + 1];
 }
 
 template <int D>
@@ -146,18 +166,30 @@ int RigidBodies<D>::predict(const Particles<D>&, const Vec<D>& gravity, double d
 template <int D>
 int RigidBodies<D>::respond(const Particles<D>&, const Vec<D>& gravity,
                             const std::vector<Vec<D>>& force, double dt) {
+  std::vector<double> load(2 * D * bodies_.size(), 0.0); // each body's force, then its torque
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     Body& b = bodies_[k];
     b = start_[k];
     b.force.setZero();
     b.torque.setZero();
     for (std::size_t p = 0; p < b.ids.size(); ++p) {
-      const Vec<D>& f = force[slot_of_id_[b.ids[p]]];
-      b.force += f;
-      b.torque += moment<D>(b.R * b.r0[p], f);
+      const std::uint32_t i = slot_of_id_[b.ids[p]];
+      if (i == kAbsent || i >= owned_) continue; // another rank's
+      b.force += force[i];
+      b.torque += moment<D>(b.R * b.r0[p], force[i]);
     }
-    advance(b, gravity, dt);
+    for (int a = 0; a < D; ++a)
+      load[2 * D * k + a] = b.force[a], load[2 * D * k + D + a] = b.torque[a];
   }
+  if (ranks_) {
+    sum_over_ranks(load);
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      for (int a = 0; a < D; ++a)
+        bodies_[k].force[a] = load[2 * D * k + a], bodies_[k].torque[a] = load[2 * D * k + D + a];
+    }
+  }
+  for (auto& b : bodies_)
+    advance(b, gravity, dt);
   return 0;
 }
 
@@ -165,7 +197,8 @@ template <int D>
 void RigidBodies<D>::velocity(std::vector<Vec<D>>& v) const {
   for (const auto& b : bodies_)
     for (std::size_t p = 0; p < b.ids.size(); ++p)
-      v[slot_of_id_[b.ids[p]]] = particle_velocity(b, b.R * b.r0[p]);
+      if (const std::uint32_t i = slot_of_id_[b.ids[p]]; i != kAbsent)
+        v[i] = particle_velocity(b, b.R * b.r0[p]);
 }
 
 template <int D>
@@ -173,7 +206,7 @@ std::vector<std::size_t> RigidBodies<D>::slots(const Particles<D>&) const {
   std::vector<std::size_t> out;
   for (const auto& b : bodies_)
     for (const auto id : b.ids)
-      out.push_back(slot_of_id_[id]);
+      if (const std::uint32_t i = slot_of_id_[id]; i != kAbsent && i < owned_) out.push_back(i);
   return out;
 }
 
@@ -181,7 +214,8 @@ template <int D>
 void RigidBodies<D>::commit(Particles<D>& P) const {
   for (const auto& b : bodies_)
     for (std::size_t p = 0; p < b.ids.size(); ++p) {
-      const std::size_t i = slot_of_id_[b.ids[p]];
+      const std::uint32_t i = slot_of_id_[b.ids[p]];
+      if (i == kAbsent) continue;
       const Vec<D> r = b.R * b.r0[p];
       P.x[i] = b.c + r;
       P.v[i] = particle_velocity(b, r);

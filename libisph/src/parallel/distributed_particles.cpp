@@ -1,5 +1,7 @@
 #include "isph/parallel/distributed_particles.hpp"
 #include "linear/hypre_amg.hpp"
+#include <algorithm>
+#include <numeric>
 
 namespace isph {
 
@@ -77,6 +79,35 @@ bool DistributedParticles<D>::any(bool local) const {
 }
 
 template <int D>
+void DistributedParticles<D>::sum_in_place(std::vector<double>& values) const {
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
+                comm_);
+}
+
+template <int D>
+Particles<D> everyones(MPI_Comm comm, const Particles<D>& mine) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  // Every rank sends its particles to every rank.
+  std::vector<std::uint32_t> slots;
+  std::vector<int> send_count(ranks, static_cast<int>(mine.size()));
+  for (int r = 0; r < ranks; ++r)
+    for (std::size_t i = 0; i < mine.size(); ++i)
+      slots.push_back(static_cast<std::uint32_t>(i));
+  const Particles<D> out = mine.gather(slots);
+  const std::vector<int> recv_count = receive_counts(comm, send_count);
+  Particles<D> all;
+  for_each_field_pair(all, out, [&](auto& to, const auto& from) {
+    to = exchange_field(comm, from, send_count, recv_count);
+  });
+  std::vector<std::uint32_t> order(all.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
+  return all.gather(order);
+}
+
+template <int D>
 std::string DistributedParticles<D>::first_text(const std::string& local) const {
   int mine = local.empty() ? size() : rank(), from = size();
   MPI_Allreduce(&mine, &from, 1, MPI_INT, MPI_MIN, comm_);
@@ -88,6 +119,8 @@ std::string DistributedParticles<D>::first_text(const std::string& local) const 
   return text;
 }
 
+template Particles<2> everyones<2>(MPI_Comm, const Particles<2>&);
+template Particles<3> everyones<3>(MPI_Comm, const Particles<3>&);
 template class DistributedParticles<2>;
 template class DistributedParticles<3>;
 

@@ -219,8 +219,11 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
     }
   }
   if (!ranks_) return any;
+  // What the ghosts decided (from their part of a support) is replaced by their owners' decisions.
   ranks_->share(changed), ranks_->share(P.surface);
-  return ranks_->any(any);
+  const auto owned = static_cast<std::ptrdiff_t>(ranks_->owned());
+  return ranks_->any(std::find(changed.begin(), changed.begin() + owned, 1) !=
+                     changed.begin() + owned);
 }
 
 template <int D>

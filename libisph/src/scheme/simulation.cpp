@@ -54,7 +54,9 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
     return ranks_ ? ranks_->any(here) : here;
   };
   has_soil_ = has(Phase::Soil);
-  rigid_ = RigidBodies<D>(particles_, cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
+  rigid_ = RigidBodies<D>(ranks_ ? everyones(comm, free_body_particles()) : particles_,
+                          cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
+  rigid_.distribute(ranks_.get());
   coupled_ = has(Phase::Water) && (has(Phase::ElasticSoil) || !rigid_.empty());
   interface_.present = has(Phase::Water) && has_soil_;
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
@@ -76,6 +78,18 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
     solid_.prestress_geostatic(
         particles_, gravity_, cfg_.dx,
         coupled_ && start == InitialStress::Geostatic ? rest_load() : std::vector<Vec<D>>{});
+}
+
+template <int D>
+Particles<D> Simulation<D>::free_body_particles() const {
+  const auto& P = particles_;
+  std::vector<std::uint32_t> slots;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.phase[i] == Phase::Structure &&
+        std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
+            cfg_.free_bodies.end())
+      slots.push_back(static_cast<std::uint32_t>(i));
+  return P.gather(slots);
 }
 
 template <int D>
@@ -310,6 +324,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   // which puts spurious sources along them (docs/method.md, "Choices that differ").
   flag_free_surface(c);
   share(P.surface);
+  if (!rigid_.empty()) share(suction_);
   if (coupled_) {
     coupled_projection(c, v_star, held, dt, s);
   } else {
@@ -392,7 +407,6 @@ void Simulation<D>::synchronise_ranks() {
 template <int D>
 void Simulation<D>::check_distributable(bool elastic) const {
   std::vector<std::string> missing;
-  if (!cfg_.free_bodies.empty()) missing.push_back("free structures (free_bodies)");
   if (elastic) missing.push_back("elastic soil");
   for (int a = 0; a < D; ++a)
     if (domain_.periodic[a]) missing.push_back("periodic boundaries");
@@ -456,6 +470,7 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
                                        const std::vector<Vec<D>>& held, double dt, StepStats& s) {
   const auto project = [&](int k, const std::vector<std::size_t>& moving,
                            std::vector<Vec<D>>& force) {
+    share(v_star); // the moving walls' velocities, set at the owned slots
     // The walls held at p = 0 may change in the first iterations (the soil's surface rows wet or
     // dry), which restarts the quasi-Newton history; then they are kept, so that it converges.
     // The set must follow the moving soil and body (docs/method.md, "The wall condition's rules").
@@ -476,7 +491,7 @@ void Simulation<D>::coupled_projection(const SphContext<D>& c, std::vector<Vec<D
   };
   const CouplingStats cs =
       couple_to_water<D>({&solid_, &rigid_}, particles_, gravity_, dt, cfg_.coupling,
-                         coupling_tolerance(dt), v_star, project);
+                         coupling_tolerance(dt), v_star, project, ranks_.get());
   s.coupling_iterations = cs.iterations;
   s.coupling_residual = cs.residual;
   s.solid_substeps = cs.substeps;

@@ -12,6 +12,9 @@
 
 namespace isph {
 
+template <int D>
+class DistributedParticles;
+
 /// What the water's projection is coupled to each step: particles of the store that the water
 /// sees as moving walls, moved by their own dynamics under the water's load.
 template <int D>
@@ -58,11 +61,14 @@ using CoupledProjection = std::function<bool(int iteration, const std::vector<st
 /// added mass, many times the soil's mass that a load reaches within a step (rho_s c_p dt per
 /// unit area), makes a single exchange per step unstable and plain (even Aitken-relaxed)
 /// iteration diverge or crawl. Leaves the partners' velocities in v_star at their slots and the
-/// partners at the last response (not committed).
+/// partners at the last response (not committed). Over several ranks (`ranks`, else null) the
+/// partners' slots are the owned ones, the mismatch is the largest over the ranks and the
+/// quasi-Newton least squares are solved on every rank from every rank's iterates.
 template <int D>
 CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
                               const Particles<D>& P, const Vec<D>& gravity, double dt,
                               const CouplingSettings& s, double tolerance,
-                              std::vector<Vec<D>>& v_star, const CoupledProjection<D>& project);
+                              std::vector<Vec<D>>& v_star, const CoupledProjection<D>& project,
+                              const DistributedParticles<D>* ranks = nullptr);
 
 } // namespace isph

@@ -16,12 +16,22 @@
 namespace isph {
 
 template <int D>
+class DistributedParticles;
+
+template <int D>
 class RigidBodies final : public CoupledPartner<D> {
 public:
   RigidBodies() = default;
   /// The structure particles of the scene bodies `free` (indices as in Particles::body), each
-  /// body of the given density with particles of volume dx^D.
+  /// body of the given density with particles of volume dx^D. `P` holds every particle of the
+  /// bodies (over several ranks: everyones()).
   RigidBodies(const Particles<D>& P, const std::vector<int>& free, double density, double dx);
+
+  /// Over several ranks (docs/parallel.md): every rank holds every body's motion, its own
+  /// particles of them are the store's owned ones, and the loads and drags are summed over the
+  /// ranks. The caller keeps `ranks` alive; null: one rank.
+  void distribute(const DistributedParticles<D>* ranks) { ranks_ = ranks; }
+  const DistributedParticles<D>* ranks() const { return ranks_; }
 
   bool empty() const { return bodies_.empty(); }
   std::size_t count() const { return bodies_.size(); }
@@ -32,8 +42,8 @@ public:
   /// The rotation from the body's initial orientation.
   const Mat<D>& rotation(std::size_t b) const { return bodies_[b].R; }
 
-  /// Finds the bodies' particles in the store (after a renumbering); called once a step before
-  /// the others.
+  /// Finds the bodies' particles in the store (after a renumbering; over several ranks, those
+  /// this rank holds, owned or ghost); called once a step before the others.
   void locate(const Particles<D>& P);
   /// The body of store slot i, or -1 (as of the last locate()).
   int body_of(std::size_t i) const { return body_of_slot_.empty() ? -1 : body_of_slot_[i]; }
@@ -49,7 +59,7 @@ public:
   int respond(const Particles<D>& P, const Vec<D>& gravity, const std::vector<Vec<D>>& force,
               double dt) override;
   void velocity(std::vector<Vec<D>>& v) const override;
-  /// The store slots of the bodies' particles, as of the last locate().
+  /// The store slots of the bodies' particles this rank owns, as of the last locate().
   std::vector<std::size_t> slots(const Particles<D>& P) const override;
   void commit(Particles<D>& P) const override;
 
@@ -77,11 +87,18 @@ private:
     f(b.c), f(b.V), f(b.R), f(b.omega), f(b.force), f(b.torque), f(b.drag), f(b.spin_drag);
   }
   void advance(Body& b, const Vec<D>& gravity, double dt) const;
+  /// Sums per-body values over the ranks (nothing on one rank): `values` holds `per_body` of them
+  /// for each body in turn.
+  void sum_over_ranks(std::vector<double>& values) const;
+  /// The store slot of particle `id`, kAbsent where this rank holds no copy of it.
+  static constexpr std::uint32_t kAbsent = 0xffffffffu;
   Vec<D> particle_velocity(const Body& b, const Vec<D>& r) const;
 
   std::vector<Body> bodies_, start_;
   std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed by locate()
   std::vector<int> body_of_slot_;
+  std::size_t owned_ = 0; ///< the store's owned slots, as of locate()
+  const DistributedParticles<D>* ranks_ = nullptr;
 };
 
 } // namespace isph

@@ -34,6 +34,11 @@ Particles<D> share_of_seeded(const Particles<D>& all, MPI_Comm comm) {
   return all.gather(mine);
 }
 
+/// Every rank's particles `mine` on every rank, sorted by id (the bodies' particles, for what is
+/// built from a body's whole: its mass, centre and inertia). Collective.
+template <int D>
+Particles<D> everyones(MPI_Comm comm, const Particles<D>& mine);
+
 /// Starts MPI (under a launcher, or as a single process) once per process, with hypre, and
 /// finalises both at exit.
 void start_mpi();
@@ -89,6 +94,8 @@ public:
   double sum(double local) const { return reduce(local, MPI_SUM); }
   long sum(long local) const;
   bool any(bool local) const;
+  /// Each entry summed over the ranks (every rank the same values). Collective.
+  void sum_in_place(std::vector<double>& values) const;
   /// The text of the lowest rank whose `local` is not empty (empty where none is). Collective.
   std::string first_text(const std::string& local) const;
 

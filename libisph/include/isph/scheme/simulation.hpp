@@ -88,6 +88,8 @@ private:
   /// fields into every ghost, so that between steps the store is as on one rank around every
   /// owned particle.
   void synchronise_ranks();
+  /// The particles of the free bodies this rank holds.
+  Particles<D> free_body_particles() const;
   /// Refuses, over several ranks, what is not distributed yet (docs/parallel.md); `elastic`:
   /// whether a rank holds elastic soil.
   void check_distributable(bool elastic) const;
