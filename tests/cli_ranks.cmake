@@ -1,7 +1,8 @@
 # `isph run` on 2 ranks under mpiexec against the same scene on one rank: it runs to its end,
 # writes the same outputs (frames, diagnostics) and takes the same steps, with the kinetic energy
 # equal to 1e-4 (the PPE's tolerance, 1e-6, and differently ordered sums); a scene with what does
-# not run on several ranks yet is refused (exit code 2, a message, nothing written).
+# not run on several ranks yet is refused (exit code 2, a message, nothing written), and a rank
+# that fails alone takes the run down.
 include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 file(REMOVE_RECURSE ${OUT})
 set(args run ${SCENE} --end-time 0.02 --set time.output_interval=0.01 --quiet)
@@ -43,4 +44,13 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "not yet on several MPI ranks" OR
    EXISTS ${OUT}/refused/particles.h5)
   message(FATAL_ERROR "a scene not yet distributed: expected exit code 2, the message and no "
                       "frames, got ${rc}: ${err}")
+endif()
+# Rank 0 alone fails (it cannot make the output directory) while the other rank steps on: the run
+# stops with rank 0's message and a non-zero exit code, not a hang (the test's timeout).
+execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe ${ISPH} run ${SCENE} --end-time 0.02
+                        --out /proc/no-such-dir/out --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 120)
+if(rc EQUAL 0 OR NOT err MATCHES "isph: rank 0: .*cannot create directories")
+  message(FATAL_ERROR "one rank failing: expected a non-zero exit code and rank 0's message, "
+                      "got ${rc}: ${err}")
 endif()
