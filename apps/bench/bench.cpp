@@ -100,9 +100,11 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   if (const auto* R = sim.ranks()) {
     const isph::HaloStats h = R->halo();
     fmt::print("\nrank 0 of {}: {} owned, {} ghosts from {} rank(s), {} copies sent, {:.0f} kB a "
-               "refresh of every field; {} migrations in {} steps\n",
+               "refresh of every field; {} migrations in {} steps; {:.1f} ghost exchanges and "
+               "{:.0f} kB sent a step (the ghost layer's, the PPE solver's own not counted)\n",
                ranks, sim.owned(), h.ghosts, h.neighbours, h.sent, 1e-3 * h.bytes_per_refresh,
-               h.migrations, count);
+               h.migrations, count, static_cast<double>(h.exchanges) / count,
+               1e-3 * h.bytes_sent / count);
   }
   std::fflush(stdout);
 }

@@ -17,6 +17,11 @@ HYPRE_Solver make_boomeramg();
 /// (make_boomeramg()). The caller destroys it (HYPRE_ParCSRPCGDestroy).
 HYPRE_Solver make_amg_pcg(MPI_Comm comm, HYPRE_Solver amg);
 
+/// One CG iteration of the hierarchy `amg` (set up) in fine-matrix products, over all ranks of
+/// `comm`: 1 for CG's product, and on each level l but the coarsest 3 nnz(A_l) (a sweep down, the
+/// residual, a sweep up) and 2 nnz(P_l) (restriction and interpolation), over nnz(A_0).
+double cycle_products(HYPRE_Solver amg, MPI_Comm comm);
+
 /// The last solve of `pcg`: its iterations, and whether its relative residual reached rel_tol.
 AmgResult pcg_result(HYPRE_Solver pcg, double rel_tol);
 

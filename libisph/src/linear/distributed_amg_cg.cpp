@@ -124,22 +124,7 @@ void DistributedAmgCg::setup(const CsrMatrix& A) {
     I.pcg = make_amg_pcg(I.comm, I.amg);
   }
   HYPRE_ParCSRPCGSetup(I.pcg, I.matrix(), par(I.b), par(I.x));
-  if (!I.jacobi) {
-    // AmgCg's count over this rank's levels, weighted by its share of the fine matrix's entries.
-    auto* data = reinterpret_cast<hypre_ParAMGData*>(I.amg);
-    const int levels = hypre_ParAMGDataNumLevels(data);
-    hypre_ParCSRMatrix** Al = hypre_ParAMGDataAArray(data);
-    hypre_ParCSRMatrix** Pl = hypre_ParAMGDataPArray(data);
-    const auto entries = [](hypre_ParCSRMatrix* M) {
-      return static_cast<double>(hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(M)) +
-                                 hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixOffd(M)));
-    };
-    double sums[2] = {0.0, entries(Al[0])};
-    for (int l = 0; l + 1 < levels; ++l)
-      sums[0] += 3.0 * entries(Al[l]) + 2.0 * entries(Pl[l]);
-    MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, I.comm);
-    I.products = 1.0 + (sums[1] > 0.0 ? sums[0] / sums[1] : 0.0);
-  }
+  if (!I.jacobi) I.products = cycle_products(I.amg, I.comm);
 }
 
 void DistributedAmgCg::use(const CsrMatrix& A) {

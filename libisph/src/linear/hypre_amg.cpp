@@ -85,21 +85,19 @@ double entries(hypre_ParCSRMatrix* M) {
                              hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixOffd(M)));
 }
 
-/// One CG iteration of the hierarchy `amg` (set up) in fine-matrix products: 1 for CG's product,
-/// and on each level l but the coarsest 3 nnz(A_l) (a sweep down, the residual, a sweep up) and
-/// 2 nnz(P_l) (restriction and interpolation), over nnz(A_0).
-double cycle_products(HYPRE_Solver amg) {
+} // namespace
+
+double cycle_products(HYPRE_Solver amg, MPI_Comm comm) {
   auto* data = reinterpret_cast<hypre_ParAMGData*>(amg);
   const int levels = hypre_ParAMGDataNumLevels(data);
   hypre_ParCSRMatrix** A = hypre_ParAMGDataAArray(data);
   hypre_ParCSRMatrix** P = hypre_ParAMGDataPArray(data);
-  double visited = 0.0;
+  double sums[2] = {0.0, entries(A[0])}; // the levels' entries visited, the fine matrix's
   for (int l = 0; l + 1 < levels; ++l)
-    visited += 3.0 * entries(A[l]) + 2.0 * entries(P[l]);
-  return 1.0 + visited / entries(A[0]);
+    sums[0] += 3.0 * entries(A[l]) + 2.0 * entries(P[l]);
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, comm);
+  return 1.0 + sums[0] / sums[1];
 }
-
-} // namespace
 
 HYPRE_Solver make_boomeramg() {
   HYPRE_Solver amg = nullptr;
@@ -196,7 +194,7 @@ void AmgCg::setup(const CsrMatrix& A) {
   HYPRE_ParCSRPCGSetup(I.pcg, reinterpret_cast<HYPRE_ParCSRMatrix>(I.A),
                        reinterpret_cast<HYPRE_ParVector>(I.b),
                        reinterpret_cast<HYPRE_ParVector>(I.x));
-  I.products = cycle_products(I.amg);
+  I.products = cycle_products(I.amg, MPI_COMM_SELF);
 }
 
 double AmgCg::products_per_iteration() const {

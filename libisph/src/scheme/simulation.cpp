@@ -64,10 +64,7 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
   interface_.water_density = cfg_.water.density;
   if (ranks_) {
     check_distributable(has(Phase::ElasticSoil));
-    ranks_->migrate(particles_, [&](Particles<D>& owned) {
-      if (cfg_.neighbours.reorder_every > 0)
-        owned.permute(NeighbourList<D>::morton_order(owned.x, domain_, kernel_.support()));
-    });
+    migrate();
     ppe_.distribute(ranks_.get());
   }
   interface_.soil_density = cfg_.soil.density;
@@ -398,6 +395,11 @@ void Simulation<D>::synchronise_ranks() {
     ranks_->share(particles_);
     return;
   }
+  migrate();
+}
+
+template <int D>
+void Simulation<D>::migrate() {
   ranks_->migrate(particles_, [&](Particles<D>& owned) {
     if (cfg_.neighbours.reorder_every > 0)
       owned.permute(NeighbourList<D>::morton_order(owned.x, domain_, kernel_.support()));

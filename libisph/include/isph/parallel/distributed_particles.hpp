@@ -19,6 +19,8 @@ struct HaloStats {
   int neighbours = 0;             ///< ranks it receives ghosts from
   double bytes_per_refresh = 0.0; ///< what it receives when every field is refreshed
   long migrations = 0;            ///< migrate() calls so far
+  long exchanges = 0;     ///< share() calls of one array so far (each one MPI_Alltoallv)
+  double bytes_sent = 0.0; ///< what they sent from this rank so far
 };
 
 /// Of a store that every rank of `comm` made alike (the scene seeded on each), the share this rank
@@ -74,6 +76,8 @@ public:
     for (std::size_t k = 0; k < sent_.size(); ++k)
       out[k] = field[sent_[k]];
     exchange_values(comm_, out.data(), send_count_, field + owned_, recv_count_);
+    ++halo_.exchanges;
+    halo_.bytes_sent += static_cast<double>(sizeof(T) * sent_.size());
   }
 
   std::size_t owned() const { return owned_; }
@@ -112,7 +116,7 @@ private:
   std::vector<int> send_count_, recv_count_;
   std::vector<long> ghost_global_;
   std::vector<Vec<D>> x_at_migration_; ///< the owned particles' positions at the last migrate()
-  HaloStats halo_;
+  mutable HaloStats halo_; ///< its counters count the const share()s too
 };
 
 } // namespace isph

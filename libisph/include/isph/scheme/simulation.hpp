@@ -88,6 +88,9 @@ private:
   /// fields into every ghost, so that between steps the store is as on one rank around every
   /// owned particle.
   void synchronise_ranks();
+  /// Over several ranks: partitions the particles anew (DistributedParticles::migrate), the owned
+  /// ones in Morton order where neighbours.reorder_every > 0.
+  void migrate();
   /// The particles of the free bodies this rank holds.
   Particles<D> free_body_particles() const;
   /// Refuses, over several ranks, what is not distributed yet (docs/parallel.md); `elastic`:
