@@ -88,7 +88,7 @@ State gather_owned(const isph::Simulation<2>& sim) {
 
 void compare_with_one_rank(const char* name, const Fill& fill, double height, double box_w,
                            double end, double x_tol, double v_tol, double p_tol,
-                           bool free_structure = false) {
+                           double structure_density = 0.0) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   const int rank = world_rank();
@@ -99,7 +99,7 @@ void compare_with_one_rank(const char* name, const Fill& fill, double height, do
   cfg.pressure.tolerance = 1e-10;
   cfg.domain_lo = {-6 * dx, -6 * dx, 0.0};
   cfg.domain_hi = {box_w + 6 * dx, 3 * height, 0.0};
-  if (free_structure) cfg.free_bodies = {2}, cfg.structure.density = 500.0;
+  if (structure_density > 0.0) cfg.free_bodies = {2}, cfg.structure.density = structure_density;
   isph::validate(cfg);
   const isph::Particles<2> everything = box(dx, box_w, height, fill, cfg.soil.density);
   const std::size_t count = everything.size();
@@ -183,7 +183,28 @@ TEST(DistributedStep, BoxDroppedIntoWaterAsOnOneRank) {
     return x[0] > 0.3 && x[0] < 0.7 && x[1] > 0.34 && x[1] < 0.44 ? Phase::Structure : Phase::Wall;
   };
   compare_with_one_rank("box dropped into water", pool_and_box, 0.4, 1.0, 0.15, 1e-9, 1e-6, 1e-3,
-                        true);
+                        500.0);
+}
+
+TEST(DistributedStep, BoxOnTheFloorAsOnOneRank) {
+  // A concrete box (2800 kg/m^3) standing on the floor of a pool across the ranks' cut: its
+  // contact with the floor (the springs' share of the body's mass over every rank's contacts).
+  const Fill pool_and_box = [](const isph::Vec<2>& x) {
+    if (x[0] > 0.3 && x[0] < 0.7 && x[1] < 0.1) return Phase::Structure;
+    return x[1] < 0.2 ? Phase::Water : Phase::Wall;
+  };
+  compare_with_one_rank("box on the floor", pool_and_box, 0.3, 1.0, 0.1, 1e-9, 1e-6, 1e-3, 2800.0);
+}
+
+TEST(DistributedStep, BoxOnASoilBedAsOnOneRank) {
+  // A concrete box standing on a soil bed under water, across the ranks' cut: the soil's suction
+  // beside a free body, the implicit viscous drag on it, the gap rules.
+  const Fill bed_and_box = [](const isph::Vec<2>& x) {
+    if (x[1] < 0.1) return Phase::Soil;
+    if (x[0] > 0.3 && x[0] < 0.7 && x[1] < 0.2) return Phase::Structure;
+    return x[1] < 0.25 ? Phase::Water : Phase::Wall;
+  };
+  compare_with_one_rank("box on a soil bed", bed_and_box, 0.3, 1.0, 0.1, 1e-9, 1e-6, 1e-3, 2800.0);
 }
 
 } // namespace
