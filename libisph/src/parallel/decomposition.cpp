@@ -77,19 +77,27 @@ struct Decomposition<D>::Zoltan {
 
 namespace {
 
+/// What the callbacks read: the store being partitioned and its particles' weights.
+template <int D>
+struct Partitioned {
+  const Particles<D>* P;
+  const std::vector<float>* weights;
+};
+
 template <int D>
 int number_of_particles(void* data, int* ierr) {
   *ierr = ZOLTAN_OK;
-  return static_cast<int>(static_cast<const Particles<D>*>(data)->size());
+  return static_cast<int>(static_cast<const Partitioned<D>*>(data)->P->size());
 }
 
 template <int D>
-void particle_list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int, float*,
-                   int* ierr) {
-  const auto& P = *static_cast<const Particles<D>*>(data);
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    gids[i] = P.id[i];
+void particle_list(void* data, int, int, ZOLTAN_ID_PTR gids, ZOLTAN_ID_PTR lids, int weight_dim,
+                   float* weights, int* ierr) {
+  const auto& in = *static_cast<const Partitioned<D>*>(data);
+  for (std::size_t i = 0; i < in.P->size(); ++i) {
+    gids[i] = in.P->id[i];
     lids[i] = static_cast<ZOLTAN_ID_TYPE>(i);
+    if (weight_dim > 0) weights[i] = in.weights ? (*in.weights)[i] : 1.0f;
   }
   *ierr = ZOLTAN_OK;
 }
@@ -103,7 +111,7 @@ int dimensions(void*, int* ierr) {
 template <int D>
 void positions(void* data, int, int, int n, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, int dim, double* xyz,
                int* ierr) {
-  const auto& P = *static_cast<const Particles<D>*>(data);
+  const auto& P = *static_cast<const Partitioned<D>*>(data)->P;
   for (int k = 0; k < n; ++k)
     for (int a = 0; a < dim; ++a)
       xyz[k * dim + a] = P.x[lids[k]][a];
@@ -126,7 +134,7 @@ Decomposition<D>::Decomposition(MPI_Comm comm, PartitionMethod method, double im
   Zoltan_Set_Param(zz, "LB_METHOD", method == PartitionMethod::RCB ? "RCB" : "HSFC");
   Zoltan_Set_Param(zz, "NUM_GID_ENTRIES", "1");
   Zoltan_Set_Param(zz, "NUM_LID_ENTRIES", "1");
-  Zoltan_Set_Param(zz, "OBJ_WEIGHT_DIM", "0");
+  Zoltan_Set_Param(zz, "OBJ_WEIGHT_DIM", "1");
   Zoltan_Set_Param(zz, "RETURN_LISTS", "EXPORT");
   Zoltan_Set_Param(zz, "KEEP_CUTS", "1"); // for Zoltan_LB_Box_Assign
   Zoltan_Set_Param(zz, "IMBALANCE_TOL", std::to_string(imbalance_tolerance).c_str());
@@ -138,10 +146,13 @@ Decomposition<D>::~Decomposition() {
 }
 
 template <int D>
-MigrationStats Decomposition<D>::partition(Particles<D>& owned) {
+MigrationStats Decomposition<D>::partition(Particles<D>& owned, const std::vector<float>* weights) {
+  if (weights && weights->size() != owned.size())
+    throw std::invalid_argument("Decomposition::partition: one weight a particle");
   Zoltan_Struct* zz = zoltan_->zz;
   // The callbacks read the store being partitioned.
-  void* data = &owned;
+  Partitioned<D> in{&owned, weights};
+  void* data = &in;
   Zoltan_Set_Num_Obj_Fn(zz, number_of_particles<D>, data);
   Zoltan_Set_Obj_List_Fn(zz, particle_list<D>, data);
   Zoltan_Set_Num_Geom_Fn(zz, dimensions<D>, data);

@@ -16,9 +16,14 @@ DistributedParticles<D>::DistributedParticles(MPI_Comm comm, double support, dou
 
 template <int D>
 MigrationStats DistributedParticles<D>::migrate(Particles<D>& P,
-                                                const std::function<void(Particles<D>&)>& reorder) {
+                                                const std::function<void(Particles<D>&)>& reorder,
+                                                const std::function<float(Phase)>& cost) {
   if (layered_) P.for_each_field([&](auto& field) { field.resize(owned_); }); // the ghosts go
-  const MigrationStats st = decomposition_.partition(P);
+  std::vector<float> weights;
+  if (cost)
+    for (const Phase ph : P.phase)
+      weights.push_back(cost(ph));
+  const MigrationStats st = decomposition_.partition(P, cost ? &weights : nullptr);
   if (reorder) reorder(P);
   GhostLayer<D> layer = decomposition_.ghosts(P, width_);
   owned_ = P.size();

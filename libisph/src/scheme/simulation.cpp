@@ -400,10 +400,17 @@ void Simulation<D>::synchronise_ranks() {
 
 template <int D>
 void Simulation<D>::migrate() {
-  ranks_->migrate(particles_, [&](Particles<D>& owned) {
-    if (cfg_.neighbours.reorder_every > 0)
-      owned.permute(NeighbourList<D>::morton_order(owned.x, domain_, kernel_.support()));
-  });
+  // A fixed boundary particle costs a step about a tenth of a fluid one (no pairs among the
+  // fixed ones, a PPE row only where it faces fluid); balanced by counts, the 3D dam break's
+  // walls (68 % of its particles) left one rank with all the water (docs/parallel.md).
+  const auto cost = [](Phase ph) { return is_fluid(ph) ? 1.0f : 0.1f; };
+  ranks_->migrate(
+      particles_,
+      [&](Particles<D>& owned) {
+        if (cfg_.neighbours.reorder_every > 0)
+          owned.permute(NeighbourList<D>::morton_order(owned.x, domain_, kernel_.support()));
+      },
+      cost);
 }
 
 template <int D>

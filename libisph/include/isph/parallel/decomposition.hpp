@@ -54,8 +54,9 @@ public:
   /// Partitions the particles the ranks own (`owned`, each rank its own) by position and moves
   /// each one, with every field, to the rank whose region holds it; the cuts are kept for
   /// ranks_touching() and ghosts(). Collective. Particles keep their ids; a rank holds them by
-  /// the rank they came from (exchange_particles).
-  MigrationStats partition(Particles<D>& owned);
+  /// the rank they came from (exchange_particles). `weights` (one a particle, else null: all
+  /// alike): what each particle costs, which the partition balances instead of the counts.
+  MigrationStats partition(Particles<D>& owned, const std::vector<float>* weights = nullptr);
 
   /// The ranks whose regions (the last partition's) intersect the box [lo, hi], in ascending
   /// order, this rank's own included where it does.

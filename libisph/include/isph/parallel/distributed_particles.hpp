@@ -19,8 +19,8 @@ struct HaloStats {
   int neighbours = 0;             ///< ranks it receives ghosts from
   double bytes_per_refresh = 0.0; ///< what it receives when every field is refreshed
   long migrations = 0;            ///< migrate() calls so far
-  long exchanges = 0;     ///< share() calls of one array so far (each one MPI_Alltoallv)
-  double bytes_sent = 0.0; ///< what they sent from this rank so far
+  long exchanges = 0;             ///< share() calls of one array so far (each one MPI_Alltoallv)
+  double bytes_sent = 0.0;        ///< what they sent from this rank so far
 };
 
 /// Of a store that every rank of `comm` made alike (the scene seeded on each), the share this rank
@@ -55,10 +55,12 @@ public:
                        PartitionMethod method = PartitionMethod::RCB);
 
   /// Partitions the particles anew: drops the ghosts of P, moves every owned particle to the rank
-  /// whose region holds it (Decomposition::partition), lets `reorder` renumber the owned ones
-  /// (the Morton order, or nothing), then appends the new ghost layer. Collective.
+  /// whose region holds it (Decomposition::partition, balancing `cost` of each particle where
+  /// given, else their counts), lets `reorder` renumber the owned ones (the Morton order, or
+  /// nothing), then appends the new ghost layer. Collective.
   MigrationStats migrate(Particles<D>& P,
-                         const std::function<void(Particles<D>&)>& reorder = nullptr);
+                         const std::function<void(Particles<D>&)>& reorder = nullptr,
+                         const std::function<float(Phase)>& cost = nullptr);
   /// Whether a particle of any rank has moved half the skin since the last migrate(), after which
   /// the ghost layer may miss one of its neighbours. Collective.
   bool migration_due(const Particles<D>& P) const;
@@ -116,7 +118,7 @@ private:
   std::vector<int> send_count_, recv_count_;
   std::vector<long> ghost_global_;
   std::vector<Vec<D>> x_at_migration_; ///< the owned particles' positions at the last migrate()
-  mutable HaloStats halo_; ///< its counters count the const share()s too
+  mutable HaloStats halo_;             ///< its counters count the const share()s too
 };
 
 } // namespace isph
