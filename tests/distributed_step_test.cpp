@@ -35,11 +35,16 @@ isph::Particles<2> box(double dx, double box_w, double height, const Fill& fill,
       const isph::Vec<2> x((i + 0.5) * dx, (j + 0.5) * dx);
       const bool inside = i >= 0 && i < nx && j >= 0;
       const isph::Phase ph = inside ? fill(x) : isph::Phase::Wall;
+      // Off the lattice by up to 1e-6 dx (the same on every rank), so that no pair lies at exactly
+      // the kernel's support, where whether it is a neighbour is a matter of rounding.
+      const double k = std::sin(12.9898 * i + 78.233 * j) * 43758.5453;
+      const isph::Vec<2> off(k - std::floor(k) - 0.5, std::cos(k) * 0.5);
       if (inside && ph == isph::Phase::Wall) continue;
       const double rho = ph == isph::Phase::Soil ? soil_rho : 1000.0;
       // Bodies: 0 the fluid, 1 the walls, 2 a structure.
       const int body = ph == isph::Phase::Wall ? 1 : ph == isph::Phase::Structure ? 2 : 0;
-      P.add(x, isph::Vec<2>::Zero(), rho * dx * dx, rho, ph, static_cast<std::uint16_t>(body));
+      P.add(x + 1e-6 * dx * off, isph::Vec<2>::Zero(), rho * dx * dx, rho, ph,
+            static_cast<std::uint16_t>(body));
     }
   return P;
 }
