@@ -4,6 +4,7 @@
 #include <HYPRE_IJ_mv.h>
 #include <_hypre_parcsr_ls.h>
 #include <_hypre_parcsr_mv.h>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -13,22 +14,64 @@ namespace isph {
 
 namespace {
 
-/// This rank's rows [first, first + A.rows()) of a hypre IJ matrix holding A.
-HYPRE_IJMatrix ij_matrix(MPI_Comm comm, int first, const CsrMatrix& A) {
+/// This rank's rows [first, first + A.rows()) of the global matrix (`global` rows and columns),
+/// built straight in hypre's ParCSR form (through its IJ interface it took a quarter of the
+/// distributed solve: docs/performance.md): the columns in [first, first + n) go to the diagonal
+/// block, with the diagonal first in each row as hypre's smoothers read it, the others to the
+/// off-diagonal block over their sorted global numbers.
+hypre_ParCSRMatrix* to_parcsr(MPI_Comm comm, int first, int global, const CsrMatrix& A) {
   const int n = static_cast<int>(A.rows());
-  // An empty block is legal in hypre's IJ interface (iupper = ilower - 1).
-  HYPRE_IJMatrix M = nullptr;
-  HYPRE_IJMatrixCreate(comm, first, first + n - 1, first, first + n - 1, &M);
-  HYPRE_IJMatrixSetObjectType(M, HYPRE_PARCSR);
-  std::vector<int> per_row(n);
-  for (int r = 0; r < n; ++r)
-    per_row[r] = A.outerIndexPtr()[r + 1] - A.outerIndexPtr()[r];
-  HYPRE_IJMatrixSetRowSizes(M, per_row.data());
-  HYPRE_IJMatrixInitialize(M);
-  std::vector<HYPRE_BigInt> rows(n), cols(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
-  std::iota(rows.begin(), rows.end(), first);
-  HYPRE_IJMatrixSetValues(M, n, per_row.data(), rows.data(), cols.data(), A.valuePtr());
-  HYPRE_IJMatrixAssemble(M);
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  const auto local = [&](int c) { return c >= first && c < first + n; };
+  std::vector<int> offd_columns;
+  int nnz_diag = 0;
+  for (int e = 0; e < outer[n]; ++e)
+    if (local(inner[e]))
+      ++nnz_diag;
+    else
+      offd_columns.push_back(inner[e]);
+  const int nnz_offd = static_cast<int>(offd_columns.size());
+  std::sort(offd_columns.begin(), offd_columns.end());
+  offd_columns.erase(std::unique(offd_columns.begin(), offd_columns.end()), offd_columns.end());
+  HYPRE_BigInt starts[2] = {first, first + n};
+  hypre_ParCSRMatrix* M =
+      hypre_ParCSRMatrixCreate(comm, global, global, starts, starts,
+                               static_cast<int>(offd_columns.size()), nnz_diag, nnz_offd);
+  hypre_ParCSRMatrixInitialize(M);
+  hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
+  hypre_CSRMatrix* o = hypre_ParCSRMatrixOffd(M);
+  int *di = hypre_CSRMatrixI(d), *dj = hypre_CSRMatrixJ(d), *oi = hypre_CSRMatrixI(o),
+      *oj = hypre_CSRMatrixJ(o);
+  double *dv = hypre_CSRMatrixData(d), *ov = hypre_CSRMatrixData(o);
+  std::copy(offd_columns.begin(), offd_columns.end(), hypre_ParCSRMatrixColMapOffd(M));
+  di[0] = oi[0] = 0;
+  for (int r = 0; r < n; ++r) {
+    int kd = di[r] + 1, ko = oi[r]; // the row's first place is the diagonal's
+    bool diagonal = false;
+    for (int e = outer[r]; e < outer[r + 1]; ++e) {
+      const int c = inner[e];
+      if (c == first + r) {
+        dj[di[r]] = r, dv[di[r]] = value[e], diagonal = true;
+      } else if (local(c)) {
+        dj[kd] = c - first, dv[kd++] = value[e];
+      } else {
+        oj[ko] = static_cast<int>(std::lower_bound(offd_columns.begin(), offd_columns.end(), c) -
+                                  offd_columns.begin());
+        ov[ko++] = value[e];
+      }
+    }
+    if (!diagonal) { // a row without one: close the gap
+      std::copy(dj + di[r] + 1, dj + kd, dj + di[r]);
+      std::copy(dv + di[r] + 1, dv + kd, dv + di[r]);
+      --kd;
+    }
+    di[r + 1] = kd, oi[r + 1] = ko;
+  }
+  hypre_ParCSRMatrixSetNumNonzeros(M);
+  hypre_ParCSRMatrixSetDNumNonzeros(M);
+  hypre_MatvecCommPkgCreate(M);
   return M;
 }
 
@@ -40,13 +83,6 @@ HYPRE_IJVector ij_vector(MPI_Comm comm, int first, int n) {
   HYPRE_IJVectorInitialize(v);
   HYPRE_IJVectorAssemble(v);
   return v;
-}
-
-template <class T>
-T* object(HYPRE_IJMatrix M) {
-  void* o = nullptr;
-  HYPRE_IJMatrixGetObject(M, &o);
-  return static_cast<T*>(o);
 }
 
 double* local_data(HYPRE_IJVector v) {
@@ -67,7 +103,8 @@ struct DistributedAmgCg::Impl {
   MPI_Comm comm;
   bool jacobi;
   int n = 0, first = 0;
-  HYPRE_IJMatrix A = nullptr; ///< the matrix to solve (that of the last setup or use)
+  int global = 0;                  ///< the global matrix's rows
+  hypre_ParCSRMatrix* A = nullptr; ///< the matrix to solve (that of the last setup or use)
   HYPRE_IJVector b = nullptr, x = nullptr;
   HYPRE_Solver pcg = nullptr, amg = nullptr;
   double products = 1.0;
@@ -75,7 +112,7 @@ struct DistributedAmgCg::Impl {
   void release() {
     if (amg) HYPRE_BoomerAMGDestroy(amg);
     if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
-    if (A) HYPRE_IJMatrixDestroy(A);
+    if (A) hypre_ParCSRMatrixDestroy(A);
     if (b) HYPRE_IJVectorDestroy(b);
     if (x) HYPRE_IJVectorDestroy(x);
     amg = pcg = nullptr;
@@ -85,7 +122,7 @@ struct DistributedAmgCg::Impl {
     products = 1.0;
     HYPRE_ClearAllErrors();
   }
-  HYPRE_ParCSRMatrix matrix() const { return object<hypre_ParCSRMatrix>(A); }
+  HYPRE_ParCSRMatrix matrix() const { return reinterpret_cast<HYPRE_ParCSRMatrix>(A); }
 };
 
 DistributedAmgCg::DistributedAmgCg(MPI_Comm comm, bool jacobi)
@@ -110,7 +147,9 @@ void DistributedAmgCg::setup(const CsrMatrix& A) {
   int rank = 0;
   MPI_Comm_rank(I.comm, &rank);
   if (rank == 0) I.first = 0; // MPI_Exscan leaves rank 0's result undefined
-  I.A = ij_matrix(I.comm, I.first, A);
+  I.global = 0;
+  MPI_Allreduce(&I.n, &I.global, 1, MPI_INT, MPI_SUM, I.comm);
+  I.A = to_parcsr(I.comm, I.first, I.global, A);
   I.b = ij_vector(I.comm, I.first, I.n);
   I.x = ij_vector(I.comm, I.first, I.n);
   if (I.jacobi) {
@@ -131,8 +170,8 @@ void DistributedAmgCg::use(const CsrMatrix& A) {
   auto& I = *impl_;
   if (I.pcg == nullptr || A.rows() != I.n)
     throw std::logic_error("DistributedAmgCg::use: rows differ from the setup's");
-  HYPRE_IJMatrixDestroy(I.A);
-  I.A = ij_matrix(I.comm, I.first, A);
+  hypre_ParCSRMatrixDestroy(I.A);
+  I.A = to_parcsr(I.comm, I.first, I.global, A);
 }
 
 double DistributedAmgCg::products_per_iteration() const {
