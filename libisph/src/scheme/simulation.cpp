@@ -380,11 +380,11 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.total_mass = sum_over_ranks(mass);
   s.soil_mass = sum_over_ranks(soil_mass);
   s.soil_particles = static_cast<std::size_t>(sum_over_ranks(soil_count));
+  check_health(s);
+  synchronise_ranks(); // timed with the step (the ghosts' refresh or a migration)
   s.wall_seconds = seconds_since(t0);
   s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds -
                     s.ppe.solve_seconds - s.viscous.seconds;
-  check_health(s);
-  synchronise_ranks();
   return s;
 }
 
