@@ -4,7 +4,9 @@
 /// one-rank and the distributed CG. Internal to libisph's linear solvers (it names hypre's types).
 #include "linear/hypre_amg.hpp"
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
+#include <vector>
 
 namespace isph {
 
@@ -21,6 +23,19 @@ HYPRE_Solver make_amg_pcg(MPI_Comm comm, HYPRE_Solver amg);
 /// `comm`: 1 for CG's product, and on each level l but the coarsest 3 nnz(A_l) (a sweep down, the
 /// residual, a sweep up) and 2 nnz(P_l) (restriction and interpolation), over nnz(A_0).
 double cycle_products(HYPRE_Solver amg, MPI_Comm comm);
+
+/// This rank's rows [first, first + A.rows()) of the global matrix (`global` rows and columns;
+/// on one rank first = 0, global = A.rows()) in hypre's ParCSR form, built straight (through
+/// hypre's IJ interface it took a quarter of the distributed solve: docs/performance.md): the
+/// columns in [first, first + n) go to the diagonal block, with the diagonal first in each row as
+/// hypre's smoothers read it, the others to the off-diagonal block over their sorted global
+/// numbers. The caller destroys it (hypre_ParCSRMatrixDestroy).
+hypre_ParCSRMatrix* to_parcsr(MPI_Comm comm, int first, int global, const CsrMatrix& A);
+
+/// Writes A's rows into M's blocks again (M made by to_parcsr() for A's pattern, `offd_columns`
+/// its off-diagonal block's global columns: none on one rank).
+void fill_blocks(const CsrMatrix& A, int first, const std::vector<int>& offd_columns,
+                 hypre_ParCSRMatrix* M);
 
 /// The last solve of `pcg`: its iterations, and whether its relative residual reached rel_tol.
 AmgResult pcg_result(HYPRE_Solver pcg, double rel_tol);

@@ -14,67 +14,6 @@ namespace isph {
 
 namespace {
 
-/// This rank's rows [first, first + A.rows()) of the global matrix (`global` rows and columns),
-/// built straight in hypre's ParCSR form (through its IJ interface it took a quarter of the
-/// distributed solve: docs/performance.md): the columns in [first, first + n) go to the diagonal
-/// block, with the diagonal first in each row as hypre's smoothers read it, the others to the
-/// off-diagonal block over their sorted global numbers.
-hypre_ParCSRMatrix* to_parcsr(MPI_Comm comm, int first, int global, const CsrMatrix& A) {
-  const int n = static_cast<int>(A.rows());
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* value = A.valuePtr();
-  const auto local = [&](int c) { return c >= first && c < first + n; };
-  std::vector<int> offd_columns;
-  int nnz_diag = 0;
-  for (int e = 0; e < outer[n]; ++e)
-    if (local(inner[e]))
-      ++nnz_diag;
-    else
-      offd_columns.push_back(inner[e]);
-  const int nnz_offd = static_cast<int>(offd_columns.size());
-  std::sort(offd_columns.begin(), offd_columns.end());
-  offd_columns.erase(std::unique(offd_columns.begin(), offd_columns.end()), offd_columns.end());
-  HYPRE_BigInt starts[2] = {first, first + n};
-  hypre_ParCSRMatrix* M =
-      hypre_ParCSRMatrixCreate(comm, global, global, starts, starts,
-                               static_cast<int>(offd_columns.size()), nnz_diag, nnz_offd);
-  hypre_ParCSRMatrixInitialize(M);
-  hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
-  hypre_CSRMatrix* o = hypre_ParCSRMatrixOffd(M);
-  int *di = hypre_CSRMatrixI(d), *dj = hypre_CSRMatrixJ(d), *oi = hypre_CSRMatrixI(o),
-      *oj = hypre_CSRMatrixJ(o);
-  double *dv = hypre_CSRMatrixData(d), *ov = hypre_CSRMatrixData(o);
-  std::copy(offd_columns.begin(), offd_columns.end(), hypre_ParCSRMatrixColMapOffd(M));
-  di[0] = oi[0] = 0;
-  for (int r = 0; r < n; ++r) {
-    int kd = di[r] + 1, ko = oi[r]; // the row's first place is the diagonal's
-    bool diagonal = false;
-    for (int e = outer[r]; e < outer[r + 1]; ++e) {
-      const int c = inner[e];
-      if (c == first + r) {
-        dj[di[r]] = r, dv[di[r]] = value[e], diagonal = true;
-      } else if (local(c)) {
-        dj[kd] = c - first, dv[kd++] = value[e];
-      } else {
-        oj[ko] = static_cast<int>(std::lower_bound(offd_columns.begin(), offd_columns.end(), c) -
-                                  offd_columns.begin());
-        ov[ko++] = value[e];
-      }
-    }
-    if (!diagonal) { // a row without one: close the gap
-      std::copy(dj + di[r] + 1, dj + kd, dj + di[r]);
-      std::copy(dv + di[r] + 1, dv + kd, dv + di[r]);
-      --kd;
-    }
-    di[r + 1] = kd, oi[r + 1] = ko;
-  }
-  hypre_ParCSRMatrixSetNumNonzeros(M);
-  hypre_ParCSRMatrixSetDNumNonzeros(M);
-  hypre_MatvecCommPkgCreate(M);
-  return M;
-}
-
 /// This rank's block [first, first + n) of a hypre IJ vector.
 HYPRE_IJVector ij_vector(MPI_Comm comm, int first, int n) {
   HYPRE_IJVector v = nullptr;

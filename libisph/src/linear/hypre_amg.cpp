@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <mpi.h>
 #include <stdexcept>
+#include <vector>
 
 namespace isph {
 
@@ -34,41 +35,6 @@ struct MpiSession {
   }
 };
 
-/// hypre's serial CSR form of A: one rank owns every row, the diagonal stored first in each row
-/// (hypre's smoothers read it there).
-void copy_rows(const CsrMatrix& A, hypre_ParCSRMatrix* M) {
-  const int n = static_cast<int>(A.rows());
-  hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
-  const int* outer = A.outerIndexPtr();
-  const int* inner = A.innerIndexPtr();
-  const double* value = A.valuePtr();
-  int* row = hypre_CSRMatrixI(d);
-  int* col = hypre_CSRMatrixJ(d);
-  double* val = hypre_CSRMatrixData(d);
-  std::copy(outer, outer + n + 1, row);
-#pragma omp parallel for schedule(static)
-  for (int r = 0; r < n; ++r) {
-    int k = outer[r] + 1;
-    for (int e = outer[r]; e < outer[r + 1]; ++e) {
-      const int at = inner[e] == r ? outer[r] : k++;
-      col[at] = inner[e];
-      val[at] = value[e];
-    }
-  }
-}
-
-hypre_ParCSRMatrix* to_parcsr(const CsrMatrix& A) {
-  const int n = static_cast<int>(A.rows());
-  HYPRE_BigInt starts[2] = {0, n};
-  hypre_ParCSRMatrix* M = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0,
-                                                   static_cast<int>(A.nonZeros()), 0);
-  hypre_ParCSRMatrixInitialize(M);
-  copy_rows(A, M);
-  hypre_ParCSRMatrixSetNumNonzeros(M);
-  hypre_ParCSRMatrixSetDNumNonzeros(M);
-  return M;
-}
-
 hypre_ParVector* make_vector(int n) {
   HYPRE_BigInt starts[2] = {0, n};
   hypre_ParVector* v = hypre_ParVectorCreate(MPI_COMM_SELF, n, starts);
@@ -86,6 +52,71 @@ double entries(hypre_ParCSRMatrix* M) {
 }
 
 } // namespace
+
+void fill_blocks(const CsrMatrix& A, int first, const std::vector<int>& offd_columns,
+                 hypre_ParCSRMatrix* M) {
+  const int n = static_cast<int>(A.rows());
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  const auto local = [&](int c) { return c >= first && c < first + n; };
+  hypre_CSRMatrix* d = hypre_ParCSRMatrixDiag(M);
+  hypre_CSRMatrix* o = hypre_ParCSRMatrixOffd(M);
+  int *di = hypre_CSRMatrixI(d), *dj = hypre_CSRMatrixJ(d), *oi = hypre_CSRMatrixI(o),
+      *oj = hypre_CSRMatrixJ(o);
+  double *dv = hypre_CSRMatrixData(d), *ov = hypre_CSRMatrixData(o);
+  // Each row's place in the two blocks, then the rows (independent) in parallel.
+  di[0] = oi[0] = 0;
+  for (int r = 0; r < n; ++r) {
+    int in_diag = 0;
+    for (int e = outer[r]; e < outer[r + 1]; ++e)
+      in_diag += local(inner[e]);
+    di[r + 1] = di[r] + in_diag;
+    oi[r + 1] = oi[r] + (outer[r + 1] - outer[r] - in_diag);
+  }
+#pragma omp parallel for schedule(static)
+  for (int r = 0; r < n; ++r) {
+    // The diagonal first where the row has one.
+    const bool diagonal =
+        std::find(inner + outer[r], inner + outer[r + 1], first + r) != inner + outer[r + 1];
+    int kd = di[r] + diagonal, ko = oi[r];
+    for (int e = outer[r]; e < outer[r + 1]; ++e) {
+      const int c = inner[e];
+      if (c == first + r) {
+        dj[di[r]] = r, dv[di[r]] = value[e];
+      } else if (local(c)) {
+        dj[kd] = c - first, dv[kd++] = value[e];
+      } else {
+        oj[ko] = static_cast<int>(std::lower_bound(offd_columns.begin(), offd_columns.end(), c) -
+                                  offd_columns.begin());
+        ov[ko++] = value[e];
+      }
+    }
+  }
+}
+
+hypre_ParCSRMatrix* to_parcsr(MPI_Comm comm, int first, int global, const CsrMatrix& A) {
+  const int n = static_cast<int>(A.rows());
+  const int* inner = A.innerIndexPtr();
+  const int nnz = static_cast<int>(A.nonZeros());
+  std::vector<int> offd_columns;
+  for (int e = 0; e < nnz; ++e)
+    if (inner[e] < first || inner[e] >= first + n) offd_columns.push_back(inner[e]);
+  const int nnz_offd = static_cast<int>(offd_columns.size());
+  std::sort(offd_columns.begin(), offd_columns.end());
+  offd_columns.erase(std::unique(offd_columns.begin(), offd_columns.end()), offd_columns.end());
+  HYPRE_BigInt starts[2] = {first, first + n};
+  hypre_ParCSRMatrix* M =
+      hypre_ParCSRMatrixCreate(comm, global, global, starts, starts,
+                               static_cast<int>(offd_columns.size()), nnz - nnz_offd, nnz_offd);
+  hypre_ParCSRMatrixInitialize(M);
+  std::copy(offd_columns.begin(), offd_columns.end(), hypre_ParCSRMatrixColMapOffd(M));
+  fill_blocks(A, first, offd_columns, M);
+  hypre_ParCSRMatrixSetNumNonzeros(M);
+  hypre_ParCSRMatrixSetDNumNonzeros(M);
+  hypre_MatvecCommPkgCreate(M);
+  return M;
+}
 
 double cycle_products(HYPRE_Solver amg, MPI_Comm comm) {
   auto* data = reinterpret_cast<hypre_ParAMGData*>(amg);
@@ -165,7 +196,7 @@ struct AmgCg::Impl {
   }
   void replace_matrix(const CsrMatrix& M) {
     if (A) hypre_ParCSRMatrixDestroy(A);
-    A = to_parcsr(M);
+    A = to_parcsr(MPI_COMM_SELF, 0, n, M);
   }
 };
 
@@ -213,7 +244,7 @@ void AmgCg::refresh(const CsrMatrix& A) {
   if (I.n == 0 || A.rows() != I.n ||
       A.nonZeros() != hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(I.A)))
     throw std::logic_error("AmgCg::refresh: matrix pattern differs from the one held");
-  copy_rows(A, I.A);
+  fill_blocks(A, 0, {}, I.A);
 }
 
 AmgResult AmgCg::solve(const Eigen::VectorXd& b, Eigen::VectorXd& p, double rel_tol, int max_it) {
