@@ -74,11 +74,8 @@ private:
   template <class T>
   std::vector<T> to_root(const std::vector<T>& mine, const std::vector<int>& counts) const {
     const auto* ranks = sim_.ranks();
-    std::vector<int> bytes(counts.size()), at(counts.size(), 0);
-    for (std::size_t r = 0; r < counts.size(); ++r) {
-      bytes[r] = counts[r] * static_cast<int>(sizeof(T));
-      if (r > 0) at[r] = at[r - 1] + bytes[r - 1];
-    }
+    std::vector<int> bytes;
+    const std::vector<int> at = isph::byte_blocks<T>(counts, bytes);
     std::vector<T> out(ranks->rank() == 0 ? (at.back() + bytes.back()) / sizeof(T) : 0);
     MPI_Gatherv(mine.data(), static_cast<int>(mine.size() * sizeof(T)), MPI_BYTE, out.data(),
                 bytes.data(), at.data(), MPI_BYTE, 0, ranks->comm());

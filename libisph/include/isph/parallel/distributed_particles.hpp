@@ -88,7 +88,6 @@ public:
   long global_number(std::size_t i) const {
     return i < owned_ ? first_ + static_cast<long>(i) : ghost_global_[i - owned_];
   }
-  long first_number() const { return first_; }
   long total() const { return total_; } ///< particles over all ranks
   HaloStats halo() const { return halo_; }
   MPI_Comm comm() const { return comm_; }
@@ -96,7 +95,6 @@ public:
   int size() const { return decomposition_.size(); }
 
   double max(double local) const { return reduce(local, MPI_MAX); }
-  double min(double local) const { return reduce(local, MPI_MIN); }
   double sum(double local) const { return reduce(local, MPI_SUM); }
   long sum(long local) const;
   bool any(bool local) const;

@@ -20,21 +20,26 @@ inline std::vector<int> receive_counts(MPI_Comm comm, const std::vector<int>& se
 /// received rank by rank (recv_count[r] from rank r) to `in`, which must have room for them. The
 /// element type travels as bytes (MPI's int counts: below 2^31 bytes a field between two ranks).
 /// Collective.
+/// The bytes of count[r] values of type T for each rank r (into `bytes`) and where each rank's
+/// block starts when they lie rank after rank (returned): the counts and displacements of MPI's
+/// v-collectives over MPI_BYTE.
+template <class T>
+std::vector<int> byte_blocks(const std::vector<int>& count, std::vector<int>& bytes) {
+  std::vector<int> at(count.size(), 0);
+  bytes.resize(count.size());
+  for (std::size_t r = 0; r < count.size(); ++r) {
+    bytes[r] = count[r] * static_cast<int>(sizeof(T));
+    if (r > 0) at[r] = at[r - 1] + bytes[r - 1];
+  }
+  return at;
+}
+
 template <class T>
 void exchange_values(MPI_Comm comm, const T* out, const std::vector<int>& send_count, T* in,
                      const std::vector<int>& recv_count) {
-  const auto bytes_at = [](const std::vector<int>& count, std::vector<int>& bytes) {
-    std::vector<int> at(count.size(), 0);
-    bytes.resize(count.size());
-    for (std::size_t r = 0; r < count.size(); ++r) {
-      bytes[r] = count[r] * static_cast<int>(sizeof(T));
-      if (r > 0) at[r] = at[r - 1] + bytes[r - 1];
-    }
-    return at;
-  };
   std::vector<int> send_bytes, recv_bytes;
-  const std::vector<int> send_at = bytes_at(send_count, send_bytes);
-  const std::vector<int> recv_at = bytes_at(recv_count, recv_bytes);
+  const std::vector<int> send_at = byte_blocks<T>(send_count, send_bytes);
+  const std::vector<int> recv_at = byte_blocks<T>(recv_count, recv_bytes);
   MPI_Alltoallv(out, send_bytes.data(), send_at.data(), MPI_BYTE, in, recv_bytes.data(),
                 recv_at.data(), MPI_BYTE, comm);
 }
