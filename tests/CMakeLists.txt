@@ -100,11 +100,10 @@ foreach(ranks 1 2 3)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 endforeach()
 
-# `isph run` under mpiexec on 2 ranks against one rank, and a scene refused on several ranks.
+# `isph run` under mpiexec on 2 ranks against one rank, and a setting refused on several ranks.
 add_test(NAME mpi.cli_run_on_two_ranks
   COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
           -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml
-          -DREFUSED=${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_elastic_bed_2d.yaml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_ranks -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
 set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")

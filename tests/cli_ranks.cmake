@@ -1,6 +1,7 @@
 # `isph run` on 2 ranks under mpiexec against the same scene on one rank: it runs to its end,
 # writes the same outputs (frames, diagnostics) and takes the same steps, with the kinetic energy
-# equal to 1e-4 (the PPE's tolerance, 1e-6, and differently ordered sums); a scene with what does
+# equal to 1e-4 (the PPE's tolerance, 1e-6, and differently ordered sums), also after its
+# checkpoint is restarted on 3 ranks; a setting that does
 # not run on several ranks yet is refused (exit code 2, a message, nothing written), and a rank
 # that fails alone takes the run down.
 include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
@@ -20,29 +21,50 @@ foreach(f particles.h5 particles.xmf diagnostics.csv scene.yaml)
     message(FATAL_ERROR "isph run on 2 ranks did not write ${f}")
   endif()
 endforeach()
-file(READ ${OUT}/np2/particles.xmf xmf)
-string(REGEX MATCHALL "<Grid Name=\"frame_" frames "${xmf}")
-list(LENGTH frames n)
-if(NOT n EQUAL 3)
-  message(FATAL_ERROR "expected 3 frames (t = 0, 0.01, 0.02) from 2 ranks, found ${n}")
-endif()
-# The last diagnostics row of each: step, then the kinetic energy (column 9).
-execute_process(COMMAND awk -F, "FNR > 1 { last[FILENAME] = $0 } END {
-    split(last[ARGV[1]], a); split(last[ARGV[2]], b);
-    d = a[9] - b[9]; if (d < 0) d = -d;
-    printf \"%s %s %g %g\", a[1], b[1], a[9], b[9];
-    exit !(a[1] == b[1] && a[4] == b[4] && d <= 1e-4 * a[9]) }"
-                        ${OUT}/np1/diagnostics.csv ${OUT}/np2/diagnostics.csv
-                RESULT_VARIABLE rc OUTPUT_VARIABLE both)
+# The frames a run's particles.xmf lists.
+function(expect_frames dir expected what)
+  file(READ ${dir}/particles.xmf xmf)
+  string(REGEX MATCHALL "<Grid Name=\"frame_" frames "${xmf}")
+  list(LENGTH frames n)
+  if(NOT n EQUAL expected)
+    message(FATAL_ERROR "expected ${expected} frames ${what}, found ${n}")
+  endif()
+endfunction()
+expect_frames(${OUT}/np2 3 "(t = 0, 0.01, 0.02) from 2 ranks")
+# The last diagnostics rows of two runs: the same step, particle count and, to 1e-4, kinetic energy
+# (column 9).
+function(expect_same_end a b what)
+  execute_process(COMMAND awk -F, "FNR > 1 { last[FILENAME] = $0 } END {
+      split(last[ARGV[1]], a); split(last[ARGV[2]], b);
+      d = a[9] - b[9]; if (d < 0) d = -d;
+      printf \"%s %s %g %g\", a[1], b[1], a[9], b[9];
+      exit !(a[1] == b[1] && a[4] == b[4] && d <= 1e-4 * a[9]) }" ${a}/diagnostics.csv
+                          ${b}/diagnostics.csv RESULT_VARIABLE rc OUTPUT_VARIABLE both)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} (steps, steps, kinetic energies): ${both}")
+  endif()
+  message(STATUS "${what}: steps and kinetic energies ${both}")
+endfunction()
+expect_same_end(${OUT}/np1 ${OUT}/np2 "2 ranks against 1")
+# The checkpoint of 2 ranks, restarted on 3 (partitioned anew), against one rank's run restarted.
+execute_process(COMMAND ${MPIEXEC} -n 3 --oversubscribe ${ISPH} run --restart ${OUT}/np2
+                        --end-time 0.03 --quiet RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "2 ranks against 1 (steps, steps, kinetic energies): ${both}")
+  message(FATAL_ERROR "a restart of 2 ranks' checkpoint on 3 ranks failed with exit code ${rc}")
 endif()
-message(STATUS "steps and kinetic energy on 1 and 2 ranks: ${both}")
-execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe ${ISPH} run ${REFUSED} --out ${OUT}/refused
-                        --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "not yet on several MPI ranks" OR
+execute_process(COMMAND ${ISPH} run --restart ${OUT}/np1 --end-time 0.03 --quiet
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "a restart on 1 rank failed with exit code ${rc}")
+endif()
+expect_frames(${OUT}/np2 4 "after the restart on 3 ranks")
+expect_same_end(${OUT}/np1 ${OUT}/np2 "restarted on 3 ranks against 1")
+# A direct PPE solver (sparse Cholesky) is not distributed.
+execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe ${ISPH} run ${SCENE} --out ${OUT}/refused
+                        --set pressure.solver=cholmod --quiet RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "not yet on several MPI ranks.*a pressure solver" OR
    EXISTS ${OUT}/refused/particles.h5)
-  message(FATAL_ERROR "a scene not yet distributed: expected exit code 2, the message and no "
+  message(FATAL_ERROR "a setting not yet distributed: expected exit code 2, the message and no "
                       "frames, got ${rc}: ${err}")
 endif()
 # Rank 0 alone fails (it cannot make the output directory) while the other rank steps on: the run

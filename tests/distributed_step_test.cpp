@@ -40,7 +40,8 @@ isph::Particles<2> box(double dx, double box_w, double height, const Fill& fill,
       const double k = std::sin(12.9898 * i + 78.233 * j) * 43758.5453;
       const isph::Vec<2> off(k - std::floor(k) - 0.5, std::cos(k) * 0.5);
       if (inside && ph == isph::Phase::Wall) continue;
-      const double rho = ph == isph::Phase::Soil ? soil_rho : 1000.0;
+      const bool soil = ph == isph::Phase::Soil || ph == isph::Phase::ElasticSoil;
+      const double rho = soil ? soil_rho : 1000.0;
       // Bodies: 0 the fluid, 1 the walls, 2 a structure.
       const int body = ph == isph::Phase::Wall ? 1 : ph == isph::Phase::Structure ? 2 : 0;
       P.add(x + 1e-6 * dx * off, isph::Vec<2>::Zero(), rho * dx * dx, rho, ph,
@@ -210,6 +211,16 @@ TEST(DistributedStep, BoxOnASoilBedAsOnOneRank) {
     return x[1] < 0.25 ? Phase::Water : Phase::Wall;
   };
   compare_with_one_rank("box on a soil bed", bed_and_box, 0.3, 1.0, 0.1, 1e-9, 1e-6, 1e-3, 2800.0);
+}
+
+TEST(DistributedStep, DamBreakOverAnElasticBedAsOnOneRank) {
+  // The elastic soil, held whole by every rank (the loads on it from the ranks that own its
+  // particles): its geostatic start under the water at rest, its coupling with the water.
+  const Fill water_on_elastic_soil = [](const isph::Vec<2>& x) {
+    return x[1] < 0.1 ? Phase::ElasticSoil : x[0] < 0.3 && x[1] < 0.4 ? Phase::Water : Phase::Wall;
+  };
+  compare_with_one_rank("dam break over an elastic bed", water_on_elastic_soil, 0.4, 1.0, 0.05,
+                        1e-9, 1e-6, 1e-3);
 }
 
 } // namespace

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The checkpoint's layout version (the "isph run" section); bump when the layout changes.
-constexpr int checkpoint_version = 3; // 3: the probes log
+constexpr int checkpoint_version = 4; // 4: the rank count, the outputs' state as one text
 
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
@@ -323,12 +323,13 @@ struct FrameClock {
   long next_frame = 1;
 };
 
-/// The run's outputs and its checkpoint, DIR/checkpoint.isph: the scene as run, the outputs'
-/// lengths (frames, log bytes), the metrics so far and the simulation's state.
+/// The run's outputs and its checkpoint, DIR/checkpoint.isph: the scene as run, the thread and
+/// rank counts, the outputs' state (frames and log lengths, the metrics so far; one text, which
+/// the ranks that write no output read past) and the simulation's state.
 template <int D>
 class RunOutputs {
 public:
-  /// `sim` at t = 0; `resume` (else null): the checkpoint's reader, after the scene.
+  /// `sim` at t = 0; `resume` (else null): a reader of the checkpoint's outputs' state.
   RunOutputs(scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim, RunView<D>& view,
              isph::StateReader* resume)
       : sc_(sc), out_(out), sim_(sim), view_(view), clock_(sim.config()) {
@@ -378,21 +379,25 @@ public:
     probes_->flush();
     ++clock_.next_frame;
   }
-  void checkpoint() {
+  /// Collective over several ranks (the simulation's save(); see write_checkpoint()).
+  void checkpoint(int ranks) {
     diag_->flush();
+    isph::StateWriter own;
+    own.section("outputs");
+    own.value(clock_.next_frame);
+    own.value(frames_->frames());
+    own.value(diag_->bytes());
+    profiles_->save(own);
+    probes_->save(own);
+    metrics_->save(own);
     isph::StateWriter w;
     w.section("isph run");
     w.value(checkpoint_version);
     w.text(fs::absolute(sc_.file).string());
     w.text(sc_.resolved_yaml);
     w.value(omp_get_max_threads());
-    w.section("outputs");
-    w.value(clock_.next_frame);
-    w.value(frames_->frames());
-    w.value(diag_->bytes());
-    profiles_->save(w);
-    probes_->save(w);
-    metrics_->save(w);
+    w.value(ranks);
+    w.text(own.bytes());
     sim_.save(w);
     isph::write_state_file(out_ / "checkpoint.isph", w.bytes());
     checkpoint_time_ = sim_.time();
@@ -448,9 +453,20 @@ bool stop_requested(const isph::Simulation<D>& sim) {
   return sim.ranks() ? sim.ranks()->any(here) : here;
 }
 
+/// Writes DIR/checkpoint.isph from rank 0; collective over several ranks, where the others only
+/// take part in gathering the simulation's state.
+template <int D>
+void write_checkpoint(RunOutputs<D>* outputs, const isph::Simulation<D>& sim, int ranks) {
+  if (outputs) return outputs->checkpoint(ranks);
+  isph::StateWriter unused;
+  sim.save(unused);
+}
+
+/// `resume` (else null): the checkpoint's reader at the simulation's state; `resume_outputs`:
+/// one of its outputs' state (rank 0's only).
 template <int D>
 int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader* resume,
-            MPI_Comm comm, int rank, int ranks) {
+            isph::StateReader* resume_outputs, MPI_Comm comm, int rank, int ranks) {
   const bool root = rank == 0;
   quiet = quiet || !root;
   auto particles = scene::seed_particles<D>(sc);
@@ -464,7 +480,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
   view.gather();
   // Over several ranks rank 0 writes every output from the gathered view; the others keep time.
   std::unique_ptr<RunOutputs<D>> outputs =
-      root ? std::make_unique<RunOutputs<D>>(sc, out, sim, view, resume) : nullptr;
+      root ? std::make_unique<RunOutputs<D>>(sc, out, sim, view, resume_outputs) : nullptr;
   // The other ranks keep the frames' and the probes' times, to gather the particles with rank 0.
   FrameClock own_clock(cfg);
   FrameClock& clock = outputs ? outputs->clock() : own_clock;
@@ -473,12 +489,14 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
   ProbeClock& probe_clock = outputs ? outputs->probe_clock() : own_probe_clock;
   if (resume) {
     sim.restore(*resume);
-    outputs->resumed();
+    if (outputs) outputs->resumed();
+    if (!resume->done() || (resume_outputs && !resume_outputs->done()))
+      throw isph::StateError(resume->fmt("longer than the state it holds (another version?)"));
+    if (ranks > 1) { // the other ranks keep rank 0's clocks
+      MPI_Bcast(&clock.next_frame, 1, MPI_LONG, 0, comm);
+      MPI_Bcast(&probe_clock.next, 1, MPI_DOUBLE, 0, comm);
+    }
   }
-  if (resume && !resume->done())
-    throw isph::StateError(resume->fmt("longer than the state it holds (another version?)"));
-  if (!quiet && ranks > 1)
-    fmt::print(stderr, "isph: warning: no checkpoints over several ranks yet (docs/parallel.md)\n");
   if (!quiet)
     fmt::print(stderr,
                "isph: {}D, {} particles, dx = {} m, h = {} m, {} {} s, end {} s, {}{} "
@@ -508,27 +526,28 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
       progress.update(s);
       if ((stopped = stop_requested(sim))) return isph::Continue::Stop;
       const auto now = std::chrono::steady_clock::now();
-      if (outputs && ranks == 1 &&
-          ((every.every_steps > 0 && sim.steps() % every.every_steps == 0) ||
-           (every.every_minutes > 0 &&
-            std::chrono::duration<double>(now - last_checkpoint).count() >=
-                60.0 * every.every_minutes))) {
-        outputs->checkpoint();
+      bool due = every.every_steps > 0 && sim.steps() % every.every_steps == 0;
+      if (every.every_minutes > 0) { // rank 0's clock decides for all
+        const bool late = root && std::chrono::duration<double>(now - last_checkpoint).count() >=
+                                      60.0 * every.every_minutes;
+        due = due || (sim.ranks() ? sim.ranks()->any(late) : late);
+      }
+      if (due) {
+        write_checkpoint(outputs.get(), sim, ranks);
         last_checkpoint = now;
       }
       return isph::Continue::Yes;
     };
     isph::run_until<D>(sim, cfg.time.end, after, [&] { return clock.next_output(); });
     if (stopped) {
-      if (outputs && ranks == 1) outputs->checkpoint();
+      write_checkpoint(outputs.get(), sim, ranks);
       progress.done();
       if (root)
-        fmt::print(stderr, "isph: stopped by signal {} at t = {:.6g} s; {}\n",
-                   static_cast<int>(stop_signal), sim.time(),
-                   ranks == 1
-                       ? "checkpoint written; continue with: isph run --restart " + out.string()
-                       : "the frames so far are kept in " + out.string() +
-                             " (no checkpoint over several ranks yet)");
+        fmt::print(stderr,
+                   "isph: stopped by signal {} at t = {:.6g} s; checkpoint written; continue "
+                   "with: {}isph run --restart {}\n",
+                   static_cast<int>(stop_signal), sim.time(), ranks > 1 ? "mpirun -np N " : "",
+                   out.string());
       return Interrupted;
     }
   } catch (const isph::BlowUp& e) {
@@ -553,9 +572,9 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
   }
   progress.update(s, true);
   progress.done();
+  if (outputs) outputs->finish();
+  write_checkpoint(outputs.get(), sim, ranks); // a finished run can be taken further: --restart
   if (!outputs) return Ok;
-  outputs->finish();
-  if (ranks == 1) outputs->checkpoint(); // a finished run can be taken further: --restart DIR
   if (!quiet)
     fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall{}\n", sim.steps(),
                outputs->frames(),
@@ -584,10 +603,10 @@ int run(const RunOptions& opt) {
   const fs::path out = restart           ? opt.restart
                        : opt.out.empty() ? fs::path("runs") / opt.scene.stem()
                                          : opt.out;
-  std::string saved;
-  std::unique_ptr<isph::StateReader> resume;
+  std::string saved, saved_outputs;
+  std::unique_ptr<isph::StateReader> resume, resume_outputs;
   try {
-    if (restart) {
+    if (restart) { // every rank reads the checkpoint
       const fs::path file = out / "checkpoint.isph";
       saved = isph::read_state_file(file);
       resume = std::make_unique<isph::StateReader>(saved, file.string());
@@ -595,12 +614,17 @@ int run(const RunOptions& opt) {
       if (resume->value<int>() != checkpoint_version)
         throw isph::StateError(resume->fmt("written by another version of isph"));
       const std::string scene_file = resume->text(), yaml = resume->text();
-      const int threads = resume->value<int>();
-      if (threads != omp_get_max_threads() && !opt.quiet)
-        fmt::print(stderr,
-                   "isph: warning: the checkpoint was written with {} threads, this run has {}: "
-                   "it goes on, but not bit for bit as the run would have (--threads {})\n",
-                   threads, omp_get_max_threads(), threads);
+      const int threads = resume->value<int>(), saved_ranks = resume->value<int>();
+      saved_outputs = resume->text();
+      if (rank == 0)
+        resume_outputs = std::make_unique<isph::StateReader>(saved_outputs, file.string());
+      if ((threads != omp_get_max_threads() || saved_ranks != ranks || ranks > 1) && !opt.quiet)
+        say(fmt::format("warning: the checkpoint was written on {} rank(s) x {} threads, this run "
+                        "has {} x {}: it goes on, but not bit for bit as the run would have ({})",
+                        saved_ranks, threads, ranks, omp_get_max_threads(),
+                        saved_ranks > 1 || ranks > 1
+                            ? "over several ranks a restart partitions the particles anew"
+                            : fmt::format("--threads {}", threads)));
       sc = scene::parse_scene(yaml, scene_file, overrides);
       sc.file = scene_file;
     } else {
@@ -613,14 +637,11 @@ int run(const RunOptions& opt) {
     say(fmt::format("cannot restart: {}", e.what()));
     return InputError;
   }
-  if (ranks > 1 && restart) {
-    say("a restart does not run on several MPI ranks yet (docs/parallel.md): restart on one rank");
-    return InputError;
-  }
   try {
-    return sc.config.dim == 2
-               ? run_dim<2>(sc, out, opt.quiet, resume.get(), MPI_COMM_WORLD, rank, ranks)
-               : run_dim<3>(sc, out, opt.quiet, resume.get(), MPI_COMM_WORLD, rank, ranks);
+    return sc.config.dim == 2 ? run_dim<2>(sc, out, opt.quiet, resume.get(), resume_outputs.get(),
+                                           MPI_COMM_WORLD, rank, ranks)
+                              : run_dim<3>(sc, out, opt.quiet, resume.get(), resume_outputs.get(),
+                                           MPI_COMM_WORLD, rank, ranks);
   } catch (const scene::SceneError& e) {
     say(e.what());
     return InputError;

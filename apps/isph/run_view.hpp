@@ -7,7 +7,6 @@
 #include "isph/core/operators.hpp"
 #include "isph/pressure/water_load.hpp"
 #include "isph/scheme/simulation.hpp"
-#include <numeric>
 
 namespace app {
 
@@ -21,29 +20,11 @@ public:
   void gather() {
     const auto* ranks = sim_.ranks();
     if (!ranks) return;
-    const std::size_t owned = sim_.owned();
-    std::vector<std::uint32_t> own(owned);
-    std::iota(own.begin(), own.end(), 0u);
-    const isph::Particles<D> mine = sim_.particles().gather(own);
     std::vector<double> concentration = sim_.soil_concentration();
-    concentration.resize(owned);
-    const int n = static_cast<int>(owned);
-    std::vector<int> counts(ranks->size(), 0);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, ranks->comm());
-    isph::Particles<D> all;
-    isph::for_each_field_pair(all, mine,
-                              [&](auto& to, const auto& from) { to = to_root(from, counts); });
-    const std::vector<double> all_concentration = to_root(concentration, counts);
-    if (ranks->rank() != 0) return;
     // By id: the same order whatever the rank count, the partition or the renumbering.
-    std::vector<std::uint32_t> order(all.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::sort(order.begin(), order.end(),
-              [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
-    all_ = all.gather(order);
-    concentration_.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-      concentration_[k] = all_concentration[order[k]];
+    all_ = isph::on_root(ranks->comm(), sim_.particles(), sim_.owned(), &concentration);
+    if (ranks->rank() != 0) return;
+    concentration_ = std::move(concentration);
     lists_.build(all_.x, sim_.domain(), sim_.kernel());
   }
 
@@ -70,18 +51,6 @@ public:
   bool writes() const { return !sim_.ranks() || sim_.ranks()->rank() == 0; }
 
 private:
-  /// This rank's values to rank 0, rank after rank (`counts` on rank 0: each rank's number).
-  template <class T>
-  std::vector<T> to_root(const std::vector<T>& mine, const std::vector<int>& counts) const {
-    const auto* ranks = sim_.ranks();
-    std::vector<int> bytes;
-    const std::vector<int> at = isph::byte_blocks<T>(counts, bytes);
-    std::vector<T> out(ranks->rank() == 0 ? (at.back() + bytes.back()) / sizeof(T) : 0);
-    MPI_Gatherv(mine.data(), static_cast<int>(mine.size() * sizeof(T)), MPI_BYTE, out.data(),
-                bytes.data(), at.data(), MPI_BYTE, 0, ranks->comm());
-    return out;
-  }
-
   isph::Simulation<D>& sim_;
   isph::Particles<D> all_;
   std::vector<double> concentration_;

@@ -102,18 +102,14 @@ void RigidBodies<D>::locate(const Particles<D>& P) {
   if (empty()) return;
   owned_ = ranks_ ? ranks_->owned() : P.size();
   std::uint32_t top = 0;
-  for (const auto id : P.id)
-    top = std::max(top, id);
   for (const auto& b : bodies_)
     for (const auto id : b.ids)
       top = std::max(top, id);
-  slot_of_id_.assign(top + 1, kAbsent);
-  for (std::size_t i = 0; i < P.size(); ++i)
-    slot_of_id_[P.id[i]] = static_cast<std::uint32_t>(i);
+  slot_of_id_ = slots_by_id(P, top);
   body_of_slot_.assign(P.size(), -1);
   for (std::size_t k = 0; k < bodies_.size(); ++k)
     for (const auto id : bodies_[k].ids)
-      if (slot_of_id_[id] != kAbsent) body_of_slot_[slot_of_id_[id]] = static_cast<int>(k);
+      if (slot_of_id_[id] != kAbsentSlot) body_of_slot_[slot_of_id_[id]] = static_cast<int>(k);
 }
 
 template <int D>
@@ -128,7 +124,7 @@ void RigidBodies<D>::set_drag(const std::vector<double>& drag) {
     const Body& b = bodies_[k];
     for (std::size_t p = 0; p < b.ids.size(); ++p) {
       const std::uint32_t i = slot_of_id_[b.ids[p]];
-      if (i == kAbsent || i >= owned_) continue; // another rank's
+      if (i == kAbsentSlot || i >= owned_) continue; // another rank's
       sums[2 * k] += drag[i];
       sums[2 * k + 1] += drag[i] * (b.R * b.r0[p]).squaredNorm();
     }
@@ -174,7 +170,7 @@ int RigidBodies<D>::respond(const Particles<D>&, const Vec<D>& gravity,
     b.torque.setZero();
     for (std::size_t p = 0; p < b.ids.size(); ++p) {
       const std::uint32_t i = slot_of_id_[b.ids[p]];
-      if (i == kAbsent || i >= owned_) continue; // another rank's
+      if (i == kAbsentSlot || i >= owned_) continue; // another rank's
       b.force += force[i];
       b.torque += moment<D>(b.R * b.r0[p], force[i]);
     }
@@ -197,7 +193,7 @@ template <int D>
 void RigidBodies<D>::velocity(std::vector<Vec<D>>& v) const {
   for (const auto& b : bodies_)
     for (std::size_t p = 0; p < b.ids.size(); ++p)
-      if (const std::uint32_t i = slot_of_id_[b.ids[p]]; i != kAbsent)
+      if (const std::uint32_t i = slot_of_id_[b.ids[p]]; i != kAbsentSlot)
         v[i] = particle_velocity(b, b.R * b.r0[p]);
 }
 
@@ -206,7 +202,7 @@ std::vector<std::size_t> RigidBodies<D>::slots(const Particles<D>&) const {
   std::vector<std::size_t> out;
   for (const auto& b : bodies_)
     for (const auto id : b.ids)
-      if (const std::uint32_t i = slot_of_id_[id]; i != kAbsent && i < owned_) out.push_back(i);
+      if (const std::uint32_t i = slot_of_id_[id]; i != kAbsentSlot && i < owned_) out.push_back(i);
   return out;
 }
 
@@ -215,7 +211,7 @@ void RigidBodies<D>::commit(Particles<D>& P) const {
   for (const auto& b : bodies_)
     for (std::size_t p = 0; p < b.ids.size(); ++p) {
       const std::uint32_t i = slot_of_id_[b.ids[p]];
-      if (i == kAbsent) continue;
+      if (i == kAbsentSlot) continue;
       const Vec<D> r = b.R * b.r0[p];
       P.x[i] = b.c + r;
       P.v[i] = particle_velocity(b, r);

@@ -114,13 +114,17 @@ void AmgCgSolver<Amg>::restore(StateReader& r, Eigen::Index rows) {
   r.array(values, inner.size(), "the AMG matrix's values");
   if (outer.front() != 0 || outer.back() != static_cast<int>(inner.size()))
     throw StateError(r.fmt("the saved AMG matrix is inconsistent"));
+  int setup_iterations = 0, solves_since_setup = 0;
+  r.value(setup_iterations), r.value(solves_since_setup);
+  // A hierarchy saved by one rank does not fit a partition's rows: the first solve builds one.
+  if constexpr (std::is_same_v<Amg, DistributedAmgCg>) return;
   CsrMatrix M(rows, rows);
   M.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
   std::copy(outer.begin(), outer.end(), M.outerIndexPtr());
   std::copy(inner.begin(), inner.end(), M.innerIndexPtr());
   std::copy(values.begin(), values.end(), M.valuePtr());
   setup(M);
-  r.value(setup_iterations_), r.value(solves_since_setup_);
+  setup_iterations_ = setup_iterations, solves_since_setup_ = solves_since_setup;
 }
 
 } // namespace

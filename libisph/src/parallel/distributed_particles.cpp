@@ -105,11 +105,15 @@ Particles<D> everyones(MPI_Comm comm, const Particles<D>& mine) {
   for_each_field_pair(all, out, [&](auto& to, const auto& from) {
     to = exchange_field(comm, from, send_count, recv_count);
   });
-  std::vector<std::uint32_t> order(all.size());
+  return all.gather(id_order(all.id));
+}
+
+std::vector<std::uint32_t> id_order(const std::vector<std::uint32_t>& ids) {
+  std::vector<std::uint32_t> order(ids.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(),
-            [&](std::uint32_t a, std::uint32_t b) { return all.id[a] < all.id[b]; });
-  return all.gather(order);
+            [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+  return order;
 }
 
 template <int D>

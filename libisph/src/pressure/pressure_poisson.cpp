@@ -565,8 +565,10 @@ template <int D>
 void PressurePoisson<D>::save(StateWriter& w) const {
   const auto& I = *impl_;
   w.section("pressure");
-  w.value<std::uint8_t>(I.have_solution);
-  if (!I.have_solution) return;
+  // Over several ranks each rank's rows are numbered anew by the restart's partition: the last
+  // solution and the AMG hierarchy do not carry over.
+  w.value<std::uint8_t>(I.have_solution && !ranks_);
+  if (!I.have_solution || ranks_) return;
   w.array(std::vector<double>(I.p.data(), I.p.data() + I.p.size()));
   I.solver->save(w);
 }
@@ -580,6 +582,12 @@ void PressurePoisson<D>::restore(StateReader& r, const std::vector<std::uint32_t
   I.ids = ids;
   if (!I.have_solution) return;
   std::vector<double> p;
+  if (ranks_) { // a one-rank run's: read past it (save())
+    r.array(p);
+    I.solver->restore(r, static_cast<Eigen::Index>(p.size()));
+    I.have_solution = false;
+    return;
+  }
   r.array(p, ids.size(), "the last PPE solution");
   I.p = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
   I.solver->restore(r, static_cast<Eigen::Index>(ids.size()));

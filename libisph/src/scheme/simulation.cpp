@@ -63,12 +63,19 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
   interface_.water_density = cfg_.water.density;
   if (ranks_) {
-    check_distributable(has(Phase::ElasticSoil));
+    check_distributable();
     migrate();
     ppe_.distribute(ranks_.get());
   }
   interface_.soil_density = cfg_.soil.density;
-  solid_ = ElasticSolid<D>(particles_, kernel_, domain_, {cfg_.soil.elastic, cfg_.soil.density});
+  // Over several ranks every rank holds the whole solid, built from every rank's share of it.
+  const Particles<D> solid_members =
+      ranks_ ? everyones(comm,
+                         ElasticSolid<D>::members(particles_, owned(), domain_, kernel_.support()))
+             : Particles<D>();
+  solid_ = ElasticSolid<D>(ranks_ ? solid_members : particles_, kernel_, domain_,
+                           {cfg_.soil.elastic, cfg_.soil.density});
+  solid_.distribute(ranks_.get());
   update_neighbours();
   const InitialStress start = cfg_.soil.elastic.initial_stress;
   if (start != InitialStress::None && solid_.solid_count() > 0)
@@ -187,12 +194,16 @@ void Simulation<D>::reorder_if_due() {
 
 template <int D>
 void Simulation<D>::save(StateWriter& w) const {
+  std::vector<Vec<D>> built = neighbours_.built_at();
+  const Particles<D> gathered =
+      ranks_ ? on_root(ranks_->comm(), particles_, owned(), &built) : Particles<D>();
+  const Particles<D>& P = ranks_ ? gathered : particles_;
   w.section("simulation");
   w.value(D);
-  w.value<std::uint64_t>(particles_.size());
+  w.value<std::uint64_t>(P.size());
   w.value(time_), w.value(steps_), w.value(rebuilds_), w.value(steps_since_reorder_);
-  particles_.for_each_field([&](const auto& field) { w.array(field); });
-  w.array(neighbours_.built_at());
+  P.for_each_field([&](const auto& field) { w.array(field); });
+  w.array(built);
   solid_.save(w);
   rigid_.save(w);
   ppe_.save(w);
@@ -202,21 +213,49 @@ template <int D>
 void Simulation<D>::restore(StateReader& r) {
   r.expect("simulation");
   if (r.value<int>() != D) throw StateError(r.fmt("saved from a run of another dimension"));
-  const std::size_t n = particles_.size();
+  const std::size_t n = ranks_ ? static_cast<std::size_t>(ranks_->total()) : particles_.size();
   if (r.value<std::uint64_t>() != n)
     throw StateError(r.fmt(fmt::format("saved with another particle count than the scene's {}: "
                                        "not a checkpoint of this scene",
                                        n)));
   r.value(time_), r.value(steps_), r.value(rebuilds_), r.value(steps_since_reorder_);
-  particles_.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
+  Particles<D> saved;
+  saved.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
   std::vector<Vec<D>> built;
   r.array(built, n, "the neighbour lists' positions");
-  // The lists as they were: where they were built decides whether the next step rebuilds them
-  // (and so when the next Morton reorder comes), as in the saved run.
-  build_neighbours(built);
+  if (ranks_) {
+    restore_owned(saved);
+  } else {
+    particles_ = std::move(saved);
+    // The lists as they were: where they were built decides whether the next step rebuilds them
+    // (and so when the next Morton reorder comes), as in the saved run.
+    build_neighbours(built);
+  }
   solid_.restore(r);
   rigid_.restore(r);
   ppe_.restore(r, particles_.id);
+}
+
+template <int D>
+void Simulation<D>::restore_owned(const Particles<D>& saved) {
+  // Each rank takes the saved state of the particles it owns, which then go to the ranks whose
+  // regions hold them (a partition anew, on any rank count).
+  const std::vector<std::uint32_t> slot = slots_by_id(saved);
+  std::vector<std::uint32_t> mine(owned());
+  bool lacking = false;
+  for (std::size_t i = 0; i < owned(); ++i) {
+    const std::uint32_t id = particles_.id[i];
+    lacking = lacking || id >= slot.size() || slot[id] == kAbsentSlot;
+    mine[i] = lacking ? 0 : slot[id];
+  }
+  if (ranks_->any(lacking)) // on every rank, or the others would wait in the migration
+    throw StateError("the checkpoint lacks particles of the scene: not a checkpoint of this scene");
+  const Particles<D> own = saved.gather(mine);
+  for_each_field_pair(particles_, own, [&](auto& to, const auto& from) {
+    std::copy(from.begin(), from.end(), to.begin());
+  });
+  migrate();
+  build_neighbours(particles_.x);
 }
 
 template <int D>
@@ -414,9 +453,8 @@ void Simulation<D>::migrate() {
 }
 
 template <int D>
-void Simulation<D>::check_distributable(bool elastic) const {
+void Simulation<D>::check_distributable() const {
   std::vector<std::string> missing;
-  if (elastic) missing.push_back("elastic soil");
   for (int a = 0; a < D; ++a)
     if (domain_.periodic[a]) missing.push_back("periodic boundaries");
   const auto& ps = cfg_.pressure;

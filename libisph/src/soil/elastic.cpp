@@ -1,4 +1,5 @@
 #include "isph/soil/elastic.hpp"
+#include "isph/parallel/distributed_particles.hpp"
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,26 +15,48 @@ Mat<D> hooke_pk2(const ElasticMaterial& mat, const Mat<D>& F) {
   return lambda * E.trace() * Mat<D>::Identity() + 2.0 * G * E;
 }
 
+namespace {
+
+/// The slots below `owned` of the solid's particles, then of the walls within `support` of one of
+/// the solid's particles (the clamp), each in store order.
+template <int D>
+std::vector<std::size_t> solid_then_clamp(const Particles<D>& P, std::size_t owned,
+                                          const Domain<D>& domain, double support) {
+  const std::size_t n = P.size();
+  std::vector<std::size_t> slots;
+  NeighbourList<D> all;
+  all.build(P.x, domain, support);
+  std::vector<char> clamp(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.phase[i] != Phase::ElasticSoil) continue;
+    if (i < owned) slots.push_back(i);
+    for (auto it = all.begin(i); it != all.end(i); ++it)
+      if (P.phase[*it] == Phase::Wall) clamp[*it] = 1;
+  }
+  for (std::size_t i = 0; i < owned; ++i)
+    if (clamp[i]) slots.push_back(i);
+  return slots;
+}
+
+} // namespace
+
+template <int D>
+Particles<D> ElasticSolid<D>::members(const Particles<D>& P, std::size_t owned,
+                                      const Domain<D>& domain, double support) {
+  const std::vector<std::size_t> slots = solid_then_clamp(P, owned, domain, support);
+  return P.gather(std::vector<std::uint32_t>(slots.begin(), slots.end()));
+}
+
 template <int D>
 ElasticSolid<D>::ElasticSolid(const Particles<D>& P, const Kernel& kernel, const Domain<D>& domain,
                               const ElasticMaterial& mat)
     : mat_(mat), kernel_(kernel), domain_(domain) {
-  const std::size_t n = P.size();
   const double support = kernel.support();
-  // The solid first, then the walls within its support (the clamp).
-  std::vector<std::size_t> slots;
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.phase[i] == Phase::ElasticSoil) slots.push_back(i);
-  solid_count_ = slots.size();
-  if (slots.empty()) return;
-  NeighbourList<D> all;
-  all.build(P.x, domain, support);
-  std::vector<char> clamp(n, 0);
-  for (std::size_t k = 0; k < solid_count_; ++k)
-    for (auto it = all.begin(slots[k]); it != all.end(slots[k]); ++it)
-      if (P.phase[*it] == Phase::Wall) clamp[*it] = 1;
-  for (std::size_t i = 0; i < n; ++i)
-    if (clamp[i]) slots.push_back(i);
+  const std::vector<std::size_t> slots = solid_then_clamp(P, P.size(), domain, support);
+  solid_count_ = static_cast<std::size_t>(
+      std::count_if(slots.begin(), slots.end(),
+                    [&](std::size_t i) { return P.phase[i] == Phase::ElasticSoil; }));
+  if (solid_count_ == 0) return;
   const std::size_t m = slots.size();
   ids_.resize(m);
   x_.resize(m);
@@ -126,30 +149,23 @@ void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& g
     return key;
   };
   struct Item {
-    double depth;  ///< position along gravity
-    double weight; ///< per unit lateral area [Pa]
-    long slot;     ///< compact solid slot, -1 for what only loads
+    double depth;     ///< position along gravity
+    double weight;    ///< per unit lateral area [Pa]
+    std::size_t slot; ///< compact slot
   };
   std::map<std::array<long, D>, std::vector<Item>> columns;
   const double area = std::pow(dx, D - 1);
-  std::vector<long> compact(P.size(), -1);
   gather(P);
-  for (std::size_t k = 0; k < ids_.size(); ++k) // the solid and its clamp
-    compact[slot_of_id_[ids_[k]]] = static_cast<long>(k);
+  load_.assign(solid_count_, Vec<D>::Zero());
+  if (!load.empty()) set_load(P, [&](std::size_t i) { return load[i]; });
   // What loads the soil: its weight and `load`; the clamping walls carry on the soil's stress as
   // if they were soil, so that the stress does not jump to zero at them (the jump would push the
   // bottom rows off the floor).
-  load_.assign(solid_count_, Vec<D>::Zero());
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const bool clamp = P.phase[i] == Phase::Wall && compact[i] >= 0;
-    if (P.phase[i] != Phase::ElasticSoil && !clamp) continue;
-    const double m = mat_.density * V0_[compact[i]];
+  for (std::size_t k = 0; k < ids_.size(); ++k) {
+    const double m = mat_.density * V0_[k];
     double w = m * g;
-    if (!clamp && !load.empty()) {
-      load_[compact[i]] = load[i];
-      w += m * load[i].dot(down);
-    }
-    columns[column(P.x[i])].push_back({P.x[i].dot(down), w / area, compact[i]});
+    if (k < solid_count_) w += m * load_[k].dot(down);
+    columns[column(x_[k])].push_back({x_[k].dot(down), w / area, k});
   }
   const double K0 = mat_.law.poisson_ratio / (1.0 - mat_.law.poisson_ratio);
   const Mat<D> vertical = down * down.transpose();
@@ -160,7 +176,7 @@ void ElasticSolid<D>::prestress_geostatic(const Particles<D>& P, const Vec<D>& g
     double above = 0.0;
     for (const auto& it : items) {
       const double sigma_v = -(above + 0.5 * it.weight);
-      if (it.slot >= 0) S0_[it.slot] = sigma_v * (vertical + K0 * lateral);
+      S0_[it.slot] = sigma_v * (vertical + K0 * lateral);
       above += it.weight;
     }
   }
@@ -175,19 +191,45 @@ double ElasticSolid<D>::time_step() const {
 }
 
 template <int D>
+std::size_t ElasticSolid<D>::owned(const Particles<D>& P) const {
+  return ranks_ ? ranks_->owned() : P.size();
+}
+
+template <int D>
 void ElasticSolid<D>::gather(const Particles<D>& P) {
-  slot_of_id_ = slots_by_id(P);
+  slot_of_id_ = slots_by_id(P, *std::max_element(ids_.begin(), ids_.end()));
   for (std::size_t k = 0; k < solid_count_; ++k) {
-    x_[k] = P.x[slot_of_id_[ids_[k]]];
-    v_[k] = P.v[slot_of_id_[ids_[k]]];
+    const std::uint32_t i = slot_of_id_[ids_[k]];
+    if (i == kAbsentSlot) continue; // another rank's, the same in every rank's copy
+    x_[k] = P.x[i];
+    v_[k] = P.v[i];
   }
+}
+
+template <int D>
+template <class F>
+void ElasticSolid<D>::set_load(const Particles<D>& P, F&& load_at) {
+  const std::size_t own = owned(P);
+  std::vector<double> flat(ranks_ ? solid_count_ * D : 0, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < solid_count_; ++k) {
+    const std::uint32_t i = slot_of_id_[ids_[k]];
+    if (i == kAbsentSlot || i >= own) continue;
+    load_[k] = load_at(i);
+    if (ranks_) Eigen::Map<Vec<D>>(flat.data() + k * D) = load_[k];
+  }
+  if (!ranks_) return;
+  ranks_->sum_in_place(flat);
+  for (std::size_t k = 0; k < solid_count_; ++k)
+    load_[k] = Eigen::Map<const Vec<D>>(flat.data() + k * D);
 }
 
 template <int D>
 void ElasticSolid<D>::scatter(Particles<D>& P) const {
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < ids_.size(); ++k) {
-    const std::size_t i = slot_of_id_[ids_[k]];
+    const std::uint32_t i = slot_of_id_[ids_[k]];
+    if (i == kAbsentSlot) continue;
     const Mat<D> F = deformation_gradient(k);
     const double J = F.determinant();
     P.stress[i] = F * (hooke_pk2<D>(mat_, F) + S0_[k]) * F.transpose() / J; // Cauchy stress
@@ -219,7 +261,7 @@ int ElasticSolid<D>::substeps(const Vec<D>& gravity, double dt, const std::vecto
 template <int D>
 std::vector<std::size_t> ElasticSolid<D>::slots(const Particles<D>& P) const {
   std::vector<std::size_t> out;
-  for (std::size_t i = 0; i < P.size(); ++i)
+  for (std::size_t i = 0; i < owned(P); ++i)
     if (P.phase[i] == Phase::ElasticSoil) out.push_back(i);
   return out;
 }
@@ -237,7 +279,7 @@ template <int D>
 void ElasticSolid<D>::velocity(std::vector<Vec<D>>& v) const {
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < solid_count_; ++k)
-    v[slot_of_id_[ids_[k]]] = v_[k];
+    if (const std::uint32_t i = slot_of_id_[ids_[k]]; i != kAbsentSlot) v[i] = v_[k];
 }
 
 template <int D>
@@ -245,13 +287,9 @@ int ElasticSolid<D>::respond(const Particles<D>& P, const Vec<D>& gravity,
                              const std::vector<Vec<D>>& force, double dt) {
   if (empty()) return 0;
   load_.resize(solid_count_); // initial_stress: none leaves it unset
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < solid_count_; ++k) {
-    const std::size_t i = slot_of_id_[ids_[k]];
-    load_[k] = force[i] / P.m[i];
-    x_[k] = x_start_[k];
-    v_[k] = v_start_[k];
-  }
+  set_load(P, [&](std::size_t i) { return Vec<D>(force[i] / P.m[i]); });
+  std::copy(x_start_.begin(), x_start_.end(), x_.begin()); // the clamp after them stays
+  std::copy(v_start_.begin(), v_start_.end(), v_.begin());
   return substeps(gravity, dt, load_);
 }
 

@@ -90,8 +90,6 @@ private:
   /// Sums per-body values over the ranks (nothing on one rank): `values` holds `per_body` of them
   /// for each body in turn.
   void sum_over_ranks(std::vector<double>& values) const;
-  /// The store slot of particle `id`, kAbsent where this rank holds no copy of it.
-  static constexpr std::uint32_t kAbsent = 0xffffffffu;
   Vec<D> particle_velocity(const Body& b, const Vec<D>& r) const;
 
   std::vector<Body> bodies_, start_;

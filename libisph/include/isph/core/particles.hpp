@@ -87,14 +87,17 @@ void for_each_field_pair(Particles<D>& to, const Particles<D>& from, F&& f) {
   });
 }
 
-/// The store's slot of every permanent id (indexed by id), for the models that address
-/// particles by id across the store's reordering.
+/// The slot of an id the store holds no copy of (over several ranks: another rank's particle).
+inline constexpr std::uint32_t kAbsentSlot = 0xffffffffu;
+
+/// The store's slot of every permanent id (indexed by id, at least up to `top`; kAbsentSlot where
+/// the store does not hold it), for the models that address particles by id across the store's
+/// reordering and over ranks.
 template <int D>
-std::vector<std::uint32_t> slots_by_id(const Particles<D>& P) {
-  std::uint32_t top = 0;
+std::vector<std::uint32_t> slots_by_id(const Particles<D>& P, std::uint32_t top = 0) {
   for (const auto id : P.id)
     top = std::max(top, id);
-  std::vector<std::uint32_t> slot(top + 1, 0);
+  std::vector<std::uint32_t> slot(top + 1, kAbsentSlot);
   for (std::size_t i = 0; i < P.size(); ++i)
     slot[P.id[i]] = static_cast<std::uint32_t>(i);
   return slot;

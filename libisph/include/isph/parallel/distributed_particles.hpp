@@ -8,6 +8,7 @@
 #include "isph/parallel/decomposition.hpp"
 #include "isph/parallel/exchange.hpp"
 #include <functional>
+#include <numeric>
 #include <string>
 
 namespace isph {
@@ -40,6 +41,49 @@ Particles<D> share_of_seeded(const Particles<D>& all, MPI_Comm comm) {
 /// built from a body's whole: its mass, centre and inertia). Collective.
 template <int D>
 Particles<D> everyones(MPI_Comm comm, const Particles<D>& mine);
+
+/// The permutation that sorts `ids` ascending: the order of a gathered store whatever the rank
+/// count, the partition or the renumbering.
+std::vector<std::uint32_t> id_order(const std::vector<std::uint32_t>& ids);
+
+/// This rank's values `mine` on rank 0, after those of the ranks before it (nothing elsewhere).
+/// Collective.
+template <class T>
+std::vector<T> to_root(MPI_Comm comm, const std::vector<T>& mine) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  const int n = static_cast<int>(mine.size());
+  std::vector<int> counts(size, 0), bytes;
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  const std::vector<int> at = byte_blocks<T>(counts, bytes);
+  std::vector<T> out(rank == 0 ? (at.back() + bytes.back()) / sizeof(T) : 0);
+  MPI_Gatherv(mine.data(), n * static_cast<int>(sizeof(T)), MPI_BYTE, out.data(), bytes.data(),
+              at.data(), MPI_BYTE, 0, comm);
+  return out;
+}
+
+/// Every rank's first `owned` particles of `P` (its owned ones) on rank 0, sorted by id (an empty
+/// store elsewhere); `extra` (else null), each rank's values for the slots of P, is replaced by
+/// every rank's for those particles in the same order on rank 0. Collective.
+template <int D, class T = double>
+Particles<D> on_root(MPI_Comm comm, const Particles<D>& P, std::size_t owned,
+                     std::vector<T>* extra = nullptr) {
+  std::vector<std::uint32_t> first(owned);
+  std::iota(first.begin(), first.end(), 0u);
+  const Particles<D> mine = P.gather(first);
+  Particles<D> all;
+  for_each_field_pair(all, mine, [&](auto& to, const auto& from) { to = to_root(comm, from); });
+  const std::vector<std::uint32_t> order = id_order(all.id);
+  if (extra) {
+    extra->resize(owned);
+    const std::vector<T> values = to_root(comm, *extra);
+    extra->resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+      (*extra)[k] = values[order[k]];
+  }
+  return all.gather(order);
+}
 
 /// Starts MPI (under a launcher, or as a single process) once per process, with hypre, and
 /// finalises both at exit.

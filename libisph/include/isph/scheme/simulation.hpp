@@ -63,6 +63,10 @@ public:
   /// bodies), for a checkpoint. restore() into a Simulation built from the same scene puts it
   /// where save() was: the steps that follow are bit for bit those of the run saved (with the
   /// same thread count). StateError when the state does not fit this scene.
+  /// Over several ranks both are collective: save() writes on rank 0 (the others' `w` stays
+  /// unused) every rank's owned particles in id order, and restore() on any number of ranks
+  /// partitions the saved particles anew, so that the steps that follow agree with the saved
+  /// run's to the PPE's tolerance, not bit for bit (docs/parallel.md, "Checkpoints").
   void save(StateWriter& w) const;
   void restore(StateReader& r);
   /// Brings the neighbour lists up to date with the current positions.
@@ -93,9 +97,11 @@ private:
   void migrate();
   /// The particles of the free bodies this rank holds.
   Particles<D> free_body_particles() const;
-  /// Refuses, over several ranks, what is not distributed yet (docs/parallel.md); `elastic`:
-  /// whether a rank holds elastic soil.
-  void check_distributable(bool elastic) const;
+  /// restore() over several ranks: the owned particles take their saved state (`saved`: every
+  /// particle's) and migrate to the ranks that now hold them.
+  void restore_owned(const Particles<D>& saved);
+  /// Refuses, over several ranks, what is not distributed yet (docs/parallel.md).
+  void check_distributable() const;
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
   Vec<D> pressure_step(const SphContext<D>& c, std::size_t i, double dt) const;

@@ -58,6 +58,17 @@ public:
   ElasticSolid(const Particles<D>& P, const Kernel& kernel, const Domain<D>& domain,
                const ElasticMaterial& mat);
 
+  /// The particles of phase ElasticSoil among the first `owned` of `P` and the walls among them
+  /// within `support` of one of the solid's particles in `P` (its clamp): over several ranks a
+  /// rank's share of the solid, which everyones() gathers to build it on every rank.
+  static Particles<D> members(const Particles<D>& P, std::size_t owned, const Domain<D>& domain,
+                              double support);
+
+  /// Over several ranks (docs/parallel.md): every rank holds and advances the whole solid (its
+  /// particles in the store are this rank's owned ones and ghosts), the loads on it are set by
+  /// the ranks that own its particles. The caller keeps `ranks` alive; null: one rank.
+  void distribute(const DistributedParticles<D>* ranks) { ranks_ = ranks; }
+
   bool empty() const { return ids_.empty(); }
   /// Number of solid particles, the clamping walls excluded.
   std::size_t solid_count() const { return solid_count_; }
@@ -105,7 +116,14 @@ public:
   Mat<D> deformation_gradient(std::size_t k) const;
 
 private:
+  /// Reads x and v of the solid's particles the store holds (all but on several ranks).
   void gather(const Particles<D>& P);
+  /// load_[k] = load_at(slot) for the solid's particles this rank owns and, over several ranks,
+  /// the others' from their owners (a sum over the ranks with one term not zero, so exact).
+  template <class F>
+  void set_load(const Particles<D>& P, F&& load_at);
+  /// The store's owned slots (all on one rank).
+  std::size_t owned(const Particles<D>& P) const;
   void scatter(Particles<D>& P) const;
   void acceleration(const Vec<D>& gravity, std::vector<Vec<D>>& acc) const;
   /// Sub-steps over dt with an extra acceleration per solid slot (`extra` empty: none).
@@ -126,6 +144,7 @@ private:
   std::vector<std::uint32_t> nbr_;  ///< compact index of each reference neighbour
   std::vector<Vec<D>> grad0_;       ///< grad_k W_kj in the initial configuration
   std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed per gather
+  const DistributedParticles<D>* ranks_ = nullptr;
 };
 
 } // namespace isph
