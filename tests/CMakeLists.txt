@@ -107,3 +107,18 @@ add_test(NAME mpi.cli_run_on_two_ranks
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_ranks -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
 set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+
+# The issue's shipped scenes over short runs on 2 ranks against one: water over Bingham soil, a
+# free seawall on soil, the elastic bed.
+foreach(case louvain_2d:0.1 seawall_on_soil_2d:0.1 dam_break_elastic_bed_2d:0.05)
+  string(REPLACE ":" ";" parts ${case})
+  list(GET parts 0 scene)
+  list(GET parts 1 end)
+  add_test(NAME mpi.scene_on_two_ranks.${scene}
+    COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+            -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/${scene}.yaml -DEND=${end}
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene_ranks/${scene}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_ranks.cmake)
+  set_tests_properties(mpi.scene_on_two_ranks.${scene} PROPERTIES TIMEOUT 600 LABELS mpi
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endforeach()

@@ -6,3 +6,18 @@ function(expect_input_error verb scene out pattern what)
     message(FATAL_ERROR "${what}: expected exit code 2, '${pattern}' and no output, got ${rc}: ${err}")
   endif()
 endfunction()
+
+# The last diagnostics rows of two runs (directories a and b): the same step, particle count and,
+# to 1e-4, kinetic energy (column 9).
+function(expect_same_end a b what)
+  execute_process(COMMAND awk -F, "FNR > 1 { last[FILENAME] = $0 } END {
+      split(last[ARGV[1]], a); split(last[ARGV[2]], b);
+      d = a[9] - b[9]; if (d < 0) d = -d;
+      printf \"%s %s %g %g\", a[1], b[1], a[9], b[9];
+      exit !(a[1] == b[1] && a[4] == b[4] && d <= 1e-4 * a[9]) }" ${a}/diagnostics.csv
+                          ${b}/diagnostics.csv RESULT_VARIABLE rc OUTPUT_VARIABLE both)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} (steps, steps, kinetic energies): ${both}")
+  endif()
+  message(STATUS "${what}: steps and kinetic energies ${both}")
+endfunction()

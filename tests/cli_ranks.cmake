@@ -31,20 +31,6 @@ function(expect_frames dir expected what)
   endif()
 endfunction()
 expect_frames(${OUT}/np2 3 "(t = 0, 0.01, 0.02) from 2 ranks")
-# The last diagnostics rows of two runs: the same step, particle count and, to 1e-4, kinetic energy
-# (column 9).
-function(expect_same_end a b what)
-  execute_process(COMMAND awk -F, "FNR > 1 { last[FILENAME] = $0 } END {
-      split(last[ARGV[1]], a); split(last[ARGV[2]], b);
-      d = a[9] - b[9]; if (d < 0) d = -d;
-      printf \"%s %s %g %g\", a[1], b[1], a[9], b[9];
-      exit !(a[1] == b[1] && a[4] == b[4] && d <= 1e-4 * a[9]) }" ${a}/diagnostics.csv
-                          ${b}/diagnostics.csv RESULT_VARIABLE rc OUTPUT_VARIABLE both)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${what} (steps, steps, kinetic energies): ${both}")
-  endif()
-  message(STATUS "${what}: steps and kinetic energies ${both}")
-endfunction()
 expect_same_end(${OUT}/np1 ${OUT}/np2 "2 ranks against 1")
 # The checkpoint of 2 ranks, restarted on 3 (partitioned anew), against one rank's run restarted.
 execute_process(COMMAND ${MPIEXEC} -n 3 --oversubscribe ${ISPH} run --restart ${OUT}/np2

@@ -1,10 +1,10 @@
-// The whole step over 1, 2 and 3 ranks against the same scene on one rank: a hydrostatic tank, a
-// dry dam break, a Bingham soil column and a dam break over a soil bed built from particles, run on
-// every rank over MPI_COMM_WORLD and, for reference, alone on rank 0. Checked: the particle count
-// and mass over the ranks exact and every id owned exactly once at every step (no particle lost or
-// doubled by a migration), and positions, velocities and pressures equal to the one-rank run's
-// within what the PPE's tolerance leaves (the two solve to 1e-10 with differently ordered sums:
-// docs/parallel.md).
+// The whole step over 1, 2 and 3 ranks against the same scene on one rank: eight cases built from
+// particles (a hydrostatic tank, dam breaks dry and over Bingham or elastic soil, free boxes; see
+// docs/parallel.md), run on every rank over MPI_COMM_WORLD and, for reference, alone on rank 0.
+// Checked: the particle count and mass over the ranks exact and every id owned exactly once at
+// every step (no particle lost or doubled by a migration), and positions, velocities and pressures
+// equal to the one-rank run's within what the PPE's tolerance leaves (the two solve to 1e-10 with
+// differently ordered sums).
 #include "isph/scheme/simulation.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include <algorithm>
