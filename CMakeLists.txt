@@ -35,7 +35,15 @@ endif()
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# Parallel HDF5 (Debian's OpenMPI build): over several MPI ranks every rank writes its particles
+# into the one particles.h5 (docs/parallel.md); one process writes through it as through the
+# serial library.
+set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "isph needs the parallel (MPI) HDF5 library: install libhdf5-openmpi-dev "
+                      "(scripts/install-deps.sh), then configure again in a new build directory")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)

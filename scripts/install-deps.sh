@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libcgal-dev libeigen3-dev libsuitesparse-dev libassimp-dev libosmesa6-dev
-  libhdf5-dev hdf5-tools libgtest-dev libyaml-cpp-dev libcli11-dev
+  libhdf5-openmpi-dev hdf5-tools libgtest-dev libyaml-cpp-dev libcli11-dev
   libspdlog-dev libfmt-dev libpng-dev ffmpeg libhypre-dev mpi-default-dev mpi-default-bin
   libtrilinos-zoltan-dev libptscotch-dev libscotch-dev zlib1g-dev
 )

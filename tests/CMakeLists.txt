@@ -88,7 +88,8 @@ set_tests_properties(soak.long_runs PROPERTIES LABELS soak TIMEOUT 7200)
 # What runs on several ranks (the domain decomposition, CG with AMG over the ranks), on 1, 2 and 3
 # ranks (3 on the 2 cores of CI: oversubscribed).
 add_executable(mpi_tests mpi_main.cpp decomposition_test.cpp distributed_amg_cg_test.cpp
-                         distributed_poisson_test.cpp distributed_step_test.cpp)
+                         distributed_output_test.cpp distributed_poisson_test.cpp
+                         distributed_step_test.cpp)
 target_link_libraries(mpi_tests PRIVATE isph_core GTest::gtest)
 target_include_directories(mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
 foreach(ranks 1 2 3)

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The checkpoint's layout version (the "isph run" section); bump when the layout changes.
-constexpr int checkpoint_version = 4; // 4: the rank count, the outputs' state as one text
+constexpr int checkpoint_version = 4; // 4: the rank and frame counts, the outputs' state as a text
 
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
@@ -323,17 +323,18 @@ struct FrameClock {
   long next_frame = 1;
 };
 
-/// The run's outputs and its checkpoint, DIR/checkpoint.isph: the scene as run, the thread and
-/// rank counts, the outputs' state (frames and log lengths, the metrics so far; one text, which
-/// the ranks that write no output read past) and the simulation's state.
+/// The run's outputs but the frames (rank 0's over several ranks) and its checkpoint,
+/// DIR/checkpoint.isph: the scene as run, the thread, rank and frame counts, the outputs' state
+/// (log lengths, the metrics so far; one text, which the other ranks read past) and the
+/// simulation's state.
 template <int D>
 class RunOutputs {
 public:
-  /// `sim` at t = 0; `resume` (else null): a reader of the checkpoint's outputs' state.
+  /// `sim` at t = 0; `frames`: the run's, frame 0 written unless resumed; `resume` (else null): a
+  /// reader of the checkpoint's outputs' state.
   RunOutputs(scene::Scene& sc, const fs::path& out, isph::Simulation<D>& sim, RunView<D>& view,
-             isph::StateReader* resume)
-      : sc_(sc), out_(out), sim_(sim), view_(view), clock_(sim.config()) {
-    fs::create_directories(out);
+             isph::FrameWriter& frames, isph::StateReader* resume)
+      : sc_(sc), out_(out), sim_(sim), view_(view), frames_(frames), clock_(sim.config()) {
     // An earlier run's diagnosis would contradict this run's outputs (a restart's included: a
     // blow-up writes it again).
     fs::remove(out / "blowup.txt");
@@ -342,13 +343,10 @@ public:
     if (resume) {
       resume->expect("outputs");
       resume->value(clock_.next_frame);
-      const int kept = resume->value<int>();
-      frames_ = std::make_unique<isph::FrameWriter>(out, kept);
       diag_ = std::make_unique<isph::DiagnosticsLog>(out / "diagnostics.csv",
                                                      resume->value<std::uint64_t>());
     } else {
       render::write_structure_meshes(out, structure_meshes(sc));
-      frames_ = std::make_unique<isph::FrameWriter>(out);
       diag_ = std::make_unique<isph::DiagnosticsLog>(out / "diagnostics.csv");
     }
     live_ = std::make_unique<LiveRender>(sc, out, sim.config().dx);
@@ -356,23 +354,20 @@ public:
     profiles_ = std::make_unique<ProfileLog>(sc.profiles, out, view, resume);
     probes_ = std::make_unique<ProbeLog<D>>(sc.probes, out, view, resume);
     metrics_ = std::make_unique<MetricsLog<D>>(sc, out, view, resume);
-    if (resume) return;
-    frames_->write(view.particles(), 0.0, view.soil_concentration());
-    live_->frame(view, 0);
+    if (!resume) live_->frame(view, 0);
   }
 
   /// After the simulation's state is restored (FrameClock::resumed).
   void resumed() { clock_.resumed(sim_.time()); }
   FrameClock& clock() { return clock_; }
   ProbeClock& probe_clock() { return probes_->clock(); }
-  /// Logs a step, and writes a frame when it landed on an output time (the view gathered by the
-  /// caller over several ranks).
+  /// Logs a step, and what goes with a frame when it landed on an output time (the frame written
+  /// and, over several ranks, the view gathered by the caller).
   void step(const isph::StepStats& s) {
     diag_->row(s);
     probes_->step(view_);
     if (!clock_.due(sim_.time())) return;
-    frames_->write(view_.particles(), sim_.time(), view_.soil_concentration());
-    live_->frame(view_, frames_->frames() - 1);
+    live_->frame(view_, frames_.frames() - 1);
     profiles_->frame(view_.particles(), sim_.time());
     metrics_->frame(sim_.time());
     diag_->flush();
@@ -385,7 +380,6 @@ public:
     isph::StateWriter own;
     own.section("outputs");
     own.value(clock_.next_frame);
-    own.value(frames_->frames());
     own.value(diag_->bytes());
     profiles_->save(own);
     probes_->save(own);
@@ -397,6 +391,7 @@ public:
     w.text(sc_.resolved_yaml);
     w.value(omp_get_max_threads());
     w.value(ranks);
+    w.value(frames_.frames());
     w.text(own.bytes());
     sim_.save(w);
     isph::write_state_file(out_ / "checkpoint.isph", w.bytes());
@@ -407,8 +402,8 @@ public:
     diag_->flush();
     probes_->flush();
   }
-  int frames() const { return frames_->frames(); }
-  double last_frame_time() const { return frames_->last_time(); }
+  int frames() const { return frames_.frames(); }
+  double last_frame_time() const { return frames_.last_time(); }
   /// The simulated time of the last checkpoint written (< 0: none by this process).
   double checkpoint_time() const { return checkpoint_time_; }
   const fs::path& images() const { return live_->dir(); }
@@ -418,9 +413,9 @@ private:
   fs::path out_;
   isph::Simulation<D>& sim_;
   RunView<D>& view_;
+  isph::FrameWriter& frames_;
   FrameClock clock_;
   double checkpoint_time_ = -1.0;
-  std::unique_ptr<isph::FrameWriter> frames_;
   std::unique_ptr<isph::DiagnosticsLog> diag_;
   std::unique_ptr<LiveRender> live_;
   std::unique_ptr<ProfileLog> profiles_;
@@ -462,11 +457,28 @@ void write_checkpoint(RunOutputs<D>* outputs, const isph::Simulation<D>& sim, in
   sim.save(unused);
 }
 
-/// `resume` (else null): the checkpoint's reader at the simulation's state; `resume_outputs`:
-/// one of its outputs' state (rank 0's only).
+/// Whether rank 0 reads every rank's particles at each frame: for the renders, the profiles and a
+/// structure's metrics.
+bool frames_read_on_root(const scene::Scene& sc) {
+  const auto structure = [](const scene::Body& b) {
+    return b.kind == scene::Body::Kind::Structure;
+  };
+  return sc.render.enabled || sc.profiles.enabled ||
+         std::any_of(sc.bodies.begin(), sc.bodies.end(), structure);
+}
+
+/// What a restart continues from: the checkpoint's reader at the simulation's state, one of its
+/// outputs' state (rank 0's only, else null) and the frames it follows.
+struct Resume {
+  isph::StateReader* simulation = nullptr;
+  isph::StateReader* outputs = nullptr;
+  int frames = 0;
+};
+
 template <int D>
-int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader* resume,
-            isph::StateReader* resume_outputs, MPI_Comm comm, int rank, int ranks) {
+int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, const Resume& from, MPI_Comm comm,
+            int rank, int ranks) {
+  isph::StateReader* resume = from.simulation;
   const bool root = rank == 0;
   quiet = quiet || !root;
   auto particles = scene::seed_particles<D>(sc);
@@ -478,9 +490,18 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
   const auto& cfg = sim.config();
   RunView<D> view(sim);
   view.gather();
-  // Over several ranks rank 0 writes every output from the gathered view; the others keep time.
+  // Every rank writes its particles into the frames (parallel HDF5); rank 0 the other outputs,
+  // from the gathered view; the others keep time.
+  const MPI_Comm writers = ranks > 1 ? comm : MPI_COMM_NULL;
+  auto frames = resume ? std::make_unique<isph::FrameWriter>(out, from.frames, writers)
+                       : std::make_unique<isph::FrameWriter>(out, writers);
+  const auto write_frame = [&] {
+    frames->write(sim.particles(), sim.time(), sim.soil_concentration(), sim.owned());
+  };
+  if (!resume) write_frame();
   std::unique_ptr<RunOutputs<D>> outputs =
-      root ? std::make_unique<RunOutputs<D>>(sc, out, sim, view, resume_outputs) : nullptr;
+      root ? std::make_unique<RunOutputs<D>>(sc, out, sim, view, *frames, from.outputs) : nullptr;
+  const bool gather_frames = frames_read_on_root(sc);
   // The other ranks keep the frames' and the probes' times, to gather the particles with rank 0.
   FrameClock own_clock(cfg);
   FrameClock& clock = outputs ? outputs->clock() : own_clock;
@@ -490,7 +511,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
   if (resume) {
     sim.restore(*resume);
     if (outputs) outputs->resumed();
-    if (!resume->done() || (resume_outputs && !resume_outputs->done()))
+    if (!resume->done() || (from.outputs && !from.outputs->done()))
       throw isph::StateError(resume->fmt("longer than the state it holds (another version?)"));
     if (ranks > 1) { // the other ranks keep rank 0's clocks
       MPI_Bcast(&clock.next_frame, 1, MPI_LONG, 0, comm);
@@ -516,7 +537,8 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, isph::StateReader
     const auto after = [&](const isph::StepStats& step) {
       s = step;
       const bool frame = clock.due(sim.time()), probe = probes && probe_clock.due(sim.time());
-      if (frame || probe) view.gather();
+      if ((frame && gather_frames) || probe) view.gather();
+      if (frame) write_frame();
       if (outputs) {
         outputs->step(s);
       } else {
@@ -605,6 +627,7 @@ int run(const RunOptions& opt) {
                                          : opt.out;
   std::string saved, saved_outputs;
   std::unique_ptr<isph::StateReader> resume, resume_outputs;
+  int frames = 0;
   try {
     if (restart) { // every rank reads the checkpoint
       const fs::path file = out / "checkpoint.isph";
@@ -615,6 +638,7 @@ int run(const RunOptions& opt) {
         throw isph::StateError(resume->fmt("written by another version of isph"));
       const std::string scene_file = resume->text(), yaml = resume->text();
       const int threads = resume->value<int>(), saved_ranks = resume->value<int>();
+      resume->value(frames);
       saved_outputs = resume->text();
       if (rank == 0)
         resume_outputs = std::make_unique<isph::StateReader>(saved_outputs, file.string());
@@ -638,10 +662,9 @@ int run(const RunOptions& opt) {
     return InputError;
   }
   try {
-    return sc.config.dim == 2 ? run_dim<2>(sc, out, opt.quiet, resume.get(), resume_outputs.get(),
-                                           MPI_COMM_WORLD, rank, ranks)
-                              : run_dim<3>(sc, out, opt.quiet, resume.get(), resume_outputs.get(),
-                                           MPI_COMM_WORLD, rank, ranks);
+    const Resume from{resume.get(), resume_outputs.get(), frames};
+    return sc.config.dim == 2 ? run_dim<2>(sc, out, opt.quiet, from, MPI_COMM_WORLD, rank, ranks)
+                              : run_dim<3>(sc, out, opt.quiet, from, MPI_COMM_WORLD, rank, ranks);
   } catch (const scene::SceneError& e) {
     say(e.what());
     return InputError;

@@ -16,15 +16,47 @@ void check(herr_t status, const char* what) {
   if (status < 0) throw std::runtime_error(fmt::format("HDF5 error while writing {}", what));
 }
 
-void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
+/// Where this process's rows go in a dataset that all of the writers' rows fill, one after the
+/// other in rank order, and the transfer property: one process (`comm` null) writes all of it.
+struct Rows {
+  hsize_t first = 0, count = 0, total = 0;
+  hid_t transfer = H5P_DEFAULT; ///< collective MPI-IO over several ranks
+};
+
+void write_dataset(hid_t group, const char* name, hid_t type, const void* data, const Rows& rows,
                    hsize_t cols) {
-  const hsize_t dims[2] = {rows, cols};
-  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const hsize_t dims[2] = {rows.total, cols}, start[2] = {rows.first, 0},
+                count[2] = {rows.count, cols};
+  const int rank = cols == 1 ? 1 : 2;
+  const hid_t space = H5Screate_simple(rank, dims, nullptr);
   const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (set < 0) throw std::runtime_error(fmt::format("HDF5: cannot create dataset {}", name));
-  check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
+  const hid_t mine = H5Screate_simple(rank, count, nullptr);
+  check(H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr), name);
+  check(H5Dwrite(set, type, mine, space, rows.transfer, data), name);
+  H5Sclose(mine);
   H5Dclose(set);
   H5Sclose(space);
+}
+
+/// File access over the ranks of `comm` (MPI-IO), or the default for one process.
+hid_t file_access(MPI_Comm comm) {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  if (comm != MPI_COMM_NULL) check(H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL), "MPI-IO access");
+  return fapl;
+}
+
+/// `comm` when it has several ranks, else null.
+MPI_Comm writers(MPI_Comm comm) {
+  int size = 1;
+  if (comm != MPI_COMM_NULL) MPI_Comm_size(comm, &size);
+  return size > 1 ? comm : MPI_COMM_NULL;
+}
+
+bool writes_index(MPI_Comm comm) {
+  int rank = 0;
+  if (comm != MPI_COMM_NULL) MPI_Comm_rank(comm, &rank);
+  return rank == 0;
 }
 
 std::string frame_name(std::size_t k) {
@@ -33,19 +65,25 @@ std::string frame_name(std::size_t k) {
 
 } // namespace
 
-FrameWriter::FrameWriter(const fs::path& dir) : dir_(dir) {
-  fs::create_directories(dir_);
+FrameWriter::FrameWriter(const fs::path& dir, MPI_Comm comm) : dir_(dir), comm_(writers(comm)) {
+  if (writes_index(comm_)) fs::create_directories(dir_);
+  if (comm_ != MPI_COMM_NULL) MPI_Barrier(comm_);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  file_ = H5Fcreate((dir_ / "particles.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t fapl = file_access(comm_);
+  file_ = H5Fcreate((dir_ / "particles.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
   if (file_ < 0)
     throw std::runtime_error(fmt::format("cannot create {}", (dir_ / "particles.h5").string()));
   write_xdmf();
 }
 
-FrameWriter::FrameWriter(const fs::path& dir, int keep) : dir_(dir) {
+FrameWriter::FrameWriter(const fs::path& dir, int keep, MPI_Comm comm)
+    : dir_(dir), comm_(writers(comm)) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const fs::path path = dir_ / "particles.h5";
-  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t fapl = file_access(comm_);
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
+  H5Pclose(fapl);
   if (file_ < 0)
     throw std::runtime_error(fmt::format("cannot open {} to resume it", path.string()));
   for (int k = 0; k < keep; ++k) {
@@ -84,8 +122,20 @@ FrameWriter::~FrameWriter() {
 
 template <int D>
 void FrameWriter::write(const Particles<D>& p, double time,
-                        const std::vector<double>& concentration) {
-  const std::size_t n = p.size();
+                        const std::vector<double>& concentration, std::size_t rows) {
+  const std::size_t n = std::min(rows, p.size());
+  Rows at;
+  at.count = at.total = n;
+  if (comm_ != MPI_COMM_NULL) {
+    const unsigned long long mine = n;
+    unsigned long long before = 0, all = 0;
+    MPI_Exscan(&mine, &before, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
+    MPI_Allreduce(&mine, &all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm_);
+    at.first = writes_index(comm_) ? 0 : before; // MPI_Exscan leaves rank 0's undefined
+    at.total = all;
+    at.transfer = H5Pcreate(H5P_DATASET_XFER);
+    check(H5Pset_dxpl_mpio(at.transfer, H5FD_MPIO_COLLECTIVE), "collective transfer");
+  }
   const hid_t g =
       H5Gcreate2(file_, frame_name(frames_.size()).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (g < 0) throw std::runtime_error("HDF5: cannot create frame group");
@@ -103,16 +153,19 @@ void FrameWriter::write(const Particles<D>& p, double time,
     }
     phase[i] = static_cast<int>(p.phase[i]);
   }
-  write_dataset(g, "position", H5T_NATIVE_DOUBLE, xyz.data(), n, 3);
-  write_dataset(g, "velocity", H5T_NATIVE_DOUBLE, uvw.data(), n, 3);
-  write_dataset(g, "pressure", H5T_NATIVE_DOUBLE, p.p.data(), n, 1);
-  write_dataset(g, "density", H5T_NATIVE_DOUBLE, p.rho.data(), n, 1);
-  write_dataset(g, "phase", H5T_NATIVE_INT, phase.data(), n, 1);
-  write_dataset(g, "id", H5T_NATIVE_UINT32, p.id.data(), n, 1);
-  write_dataset(g, "body", H5T_NATIVE_UINT16, p.body.data(), n, 1);
-  write_dataset(g, "stress", H5T_NATIVE_DOUBLE, stress.data(), n, 6);
-  const bool has_c = concentration.size() == n;
-  if (has_c) write_dataset(g, "concentration", H5T_NATIVE_DOUBLE, concentration.data(), n, 1);
+  write_dataset(g, "position", H5T_NATIVE_DOUBLE, xyz.data(), at, 3);
+  write_dataset(g, "velocity", H5T_NATIVE_DOUBLE, uvw.data(), at, 3);
+  write_dataset(g, "pressure", H5T_NATIVE_DOUBLE, p.p.data(), at, 1);
+  write_dataset(g, "density", H5T_NATIVE_DOUBLE, p.rho.data(), at, 1);
+  write_dataset(g, "phase", H5T_NATIVE_INT, phase.data(), at, 1);
+  write_dataset(g, "id", H5T_NATIVE_UINT32, p.id.data(), at, 1);
+  write_dataset(g, "body", H5T_NATIVE_UINT16, p.body.data(), at, 1);
+  write_dataset(g, "stress", H5T_NATIVE_DOUBLE, stress.data(), at, 6);
+  bool has_c = !concentration.empty() && concentration.size() >= n;
+  if (comm_ != MPI_COMM_NULL) // a rank that owns no particle passes none
+    MPI_Allreduce(MPI_IN_PLACE, &has_c, 1, MPI_CXX_BOOL, MPI_LOR, comm_);
+  if (has_c) write_dataset(g, "concentration", H5T_NATIVE_DOUBLE, concentration.data(), at, 1);
+  if (at.transfer != H5P_DEFAULT) H5Pclose(at.transfer);
   const hid_t scalar = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(g, "time", H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT);
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
@@ -120,11 +173,12 @@ void FrameWriter::write(const Particles<D>& p, double time,
   H5Sclose(scalar);
   H5Gclose(g);
   check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
-  frames_.push_back({time, n, has_c});
+  frames_.push_back({time, static_cast<std::size_t>(at.total), has_c});
   write_xdmf();
 }
 
 void FrameWriter::write_xdmf() const {
+  if (!writes_index(comm_)) return;
   std::string x =
       "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -174,8 +228,10 @@ void FrameWriter::write_xdmf() const {
   fs::rename(tmp, dir_ / "particles.xmf");
 }
 
-template void FrameWriter::write<2>(const Particles<2>&, double, const std::vector<double>&);
-template void FrameWriter::write<3>(const Particles<3>&, double, const std::vector<double>&);
+template void FrameWriter::write<2>(const Particles<2>&, double, const std::vector<double>&,
+                                    std::size_t);
+template void FrameWriter::write<3>(const Particles<3>&, double, const std::vector<double>&,
+                                    std::size_t);
 
 namespace {
 

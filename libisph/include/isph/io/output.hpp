@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <mpi.h>
 #include <string>
 #include <vector>
 
@@ -28,12 +29,14 @@ std::array<double, 6> voigt(const Mat<D>& s) {
 
 class FrameWriter {
 public:
-  /// Creates (truncating) DIR/particles.h5 and DIR/particles.xmf.
-  explicit FrameWriter(const std::filesystem::path& dir);
+  /// Creates (truncating) DIR/particles.h5 and DIR/particles.xmf. With a communicator of several
+  /// MPI ranks (docs/parallel.md) every rank of it opens the one file through parallel HDF5
+  /// (MPI-IO), write() is collective and rank 0 writes the XDMF; MPI_COMM_NULL: one process.
+  explicit FrameWriter(const std::filesystem::path& dir, MPI_Comm comm = MPI_COMM_NULL);
   /// Resumes DIR/particles.h5 after its first `keep` frames (a run restarted from a checkpoint):
   /// later frames are deleted, the next write() is frame `keep`. std::runtime_error when the file
   /// cannot be opened or lacks one of those frames.
-  FrameWriter(const std::filesystem::path& dir, int keep);
+  FrameWriter(const std::filesystem::path& dir, int keep, MPI_Comm comm = MPI_COMM_NULL);
   ~FrameWriter();
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
@@ -41,9 +44,12 @@ public:
   /// Appends group /frame_NNNNN with datasets position, velocity (N x 3, z = 0 in 2D), pressure,
   /// density, phase, id, body, stress (N x 6: xx, yy, zz, xy, yz, xz; the elastic soil's Cauchy
   /// stress, zero elsewhere), concentration (when given: the soil fraction,
-  /// Simulation::soil_concentration()), and attribute `time`.
+  /// Simulation::soil_concentration()), and attribute `time`. `rows`: how many of p's particles
+  /// (the first; all when larger than p) this process writes; over several ranks each rank's
+  /// (its owned particles) follow those of the ranks before it.
   template <int D>
-  void write(const Particles<D>& p, double time, const std::vector<double>& concentration = {});
+  void write(const Particles<D>& p, double time, const std::vector<double>& concentration = {},
+             std::size_t rows = static_cast<std::size_t>(-1));
 
   int frames() const { return static_cast<int>(frames_.size()); }
   /// The time of the last frame written or kept (0 before any).
@@ -57,7 +63,8 @@ private:
     bool concentration;
   };
   std::filesystem::path dir_;
-  long long file_ = -1; // hid_t
+  MPI_Comm comm_ = MPI_COMM_NULL; ///< several ranks writing the file, else null
+  long long file_ = -1;           // hid_t
   std::vector<Frame> frames_;
 };
 
