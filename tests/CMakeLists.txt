@@ -109,6 +109,13 @@ add_test(NAME mpi.cli_run_on_two_ranks
 set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 
+# A rank killed in the middle of a run over 2 ranks.
+add_test(NAME mpi.cli_rank_killed
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_rank_killed.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:isph>
+          ${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_rank_killed)
+set_tests_properties(mpi.cli_rank_killed PROPERTIES TIMEOUT 300 LABELS mpi
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+
 # The issue's shipped scenes over short runs on 2 ranks against one: water over Bingham soil, a
 # free seawall on soil, the elastic bed.
 foreach(case louvain_2d:0.1 seawall_on_soil_2d:0.1 dam_break_elastic_bed_2d:0.05)
