@@ -25,7 +25,19 @@ endif()
 file(WRITE ${OUT}/bad.yaml "dimension: 2\ndx: 0.01\nbodies: []\ntime: {end: 1, bogus: 3}\n")
 expect_input_error(run ${OUT}/bad.yaml ${OUT}/bad "bad.yaml:4:[0-9]+: key 'time.bogus': unknown key"
   "bad scene")
-execute_process(COMMAND ${ISPH} run ${SCENE} --threads -3 RESULT_VARIABLE rc ERROR_QUIET OUTPUT_QUIET)
-if(NOT rc EQUAL 2)
-  message(FATAL_ERROR "bad flag: expected exit code 2, got ${rc}")
-endif()
+# A bad number on the command line: exit code 2 and the option, its bound in words and the value.
+foreach(bad "--threads;0;--threads: must be a whole number of at least 1, not '0'"
+            "--threads;-3;--threads: must be a whole number of at least 1, not '-3'"
+            "--threads;1.5;--threads: must be a whole number of at least 1, not '1.5'"
+            "--end-time;-1;--end-time: must be a number above zero \\[s\\], not '-1'"
+            "--end-time;abc;--end-time: must be a number above zero \\[s\\], not 'abc'")
+  list(GET bad 0 flag)
+  list(GET bad 1 value)
+  list(GET bad 2 pattern)
+  execute_process(COMMAND ${ISPH} run ${SCENE} ${flag} ${value} RESULT_VARIABLE rc
+                  ERROR_VARIABLE err OUTPUT_VARIABLE out)
+  if(NOT rc EQUAL 2 OR NOT "${err}${out}" MATCHES "${pattern}")
+    message(FATAL_ERROR "${flag} ${value}: expected exit code 2 and '${pattern}', got ${rc}: "
+                        "${err}${out}")
+  endif()
+endforeach()

@@ -2,6 +2,7 @@
 /// The `isph` command line: verbs wired to the libraries.
 #include "compare.hpp"
 #include "mesh_check_cmd.hpp"
+#include "number_checks.hpp"
 #include "render_run.hpp"
 #include "report.hpp"
 #include "run.hpp"
@@ -19,8 +20,9 @@ int main(int argc, char** argv) {
       r->add_option("scene", run.scene, "Scene file (YAML)")->check(CLI::ExistingFile);
   auto* out_opt = r->add_option("--out", run.out, "Output directory (default runs/<scene name>)");
   r->add_option("--restart", run.restart,
-                "Continue the run in this directory from its checkpoint.isph (bit for bit with "
-                "the same --threads); --end-time takes a finished run further")
+                "Continue the run in this directory from its checkpoint.isph (bit for bit on one "
+                "rank with the same --threads; over MPI ranks on any rank count, partitioned "
+                "anew); --end-time takes a finished run further")
       ->check(CLI::ExistingDirectory)
       ->excludes(scene_opt)
       ->excludes(out_opt);
@@ -29,10 +31,10 @@ int main(int argc, char** argv) {
       throw CLI::RequiredError("a scene file (or --restart DIR)");
   });
   r->add_option("--end-time", run.end_time, "Simulated end time [s], overrides time.end")
-      ->check(CLI::PositiveNumber);
+      ->check(app::number_above_zero("s"));
   r->add_option("--set", run.overrides, "Override a scene value: key.path=value (repeatable)");
   r->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(app::whole_number_at_least(1));
   r->add_flag("--quiet", run.quiet, "No progress output");
 
   app::SeedOptions sd;
@@ -77,11 +79,11 @@ int main(int argc, char** argv) {
   c->add_option("--dx", cmp.dx,
                 "Resolution to run the scenes at [m] (repeatable: two give the resolution "
                 "check; default each scene's dx)")
-      ->check(CLI::PositiveNumber);
+      ->check(app::number_above_zero("m"));
   c->add_option("--end-time", cmp.end_time, "Simulated end time [s], overrides time.end")
-      ->check(CLI::PositiveNumber);
+      ->check(app::number_above_zero("s"));
   c->add_option("--threads", cmp.threads, "OpenMP threads (default: all cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(app::whole_number_at_least(1));
 
   report::ReportOptions rep;
   auto* rp = cli.add_subcommand(
