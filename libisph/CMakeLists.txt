@@ -26,8 +26,16 @@ add_library(isph_core
   src/soil/elastic.cpp
   src/soil/suspension.cpp
   src/viscosity/implicit_viscosity.cpp
-  src/viscosity/viscosity.cpp)
+  src/viscosity/viscosity.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(isph_core PUBLIC include PRIVATE src)
+# version.cpp: the version and the git revision, written at every build (only when they change).
+add_custom_target(isph_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/version.cpp -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.cpp
+  COMMENT "isph version and git revision")
+add_dependencies(isph_core isph_version)
 target_link_libraries(isph_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt MPI::MPI_C
   PRIVATE HDF5::HDF5 SuiteSparse::SuiteSparse HYPRE::HYPRE Zoltan::Zoltan)

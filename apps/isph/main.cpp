@@ -1,6 +1,7 @@
 /// \file main.cpp
 /// The `isph` command line: verbs wired to the libraries.
 #include "compare.hpp"
+#include "isph/version.hpp"
 #include "mesh_check_cmd.hpp"
 #include "number_checks.hpp"
 #include "render_run.hpp"
@@ -8,9 +9,11 @@
 #include "run.hpp"
 #include "seed.hpp"
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 int main(int argc, char** argv) {
   CLI::App cli{"isph: incompressible SPH for water-soil-structure interaction"};
+  cli.set_version_flag("--version", fmt::format("isph {} ({})", isph::version(), isph::revision()));
   cli.require_subcommand(1);
 
   app::RunOptions run;

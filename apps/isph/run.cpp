@@ -3,6 +3,7 @@
 #include "isph/io/output.hpp"
 #include "isph/io/profiles.hpp"
 #include "isph/scheme/time_loop.hpp"
+#include "isph/version.hpp"
 #include "metrics.hpp"
 #include "render_run.hpp"
 #include "run_view.hpp"
@@ -338,8 +339,10 @@ public:
     // An earlier run's diagnosis would contradict this run's outputs (a restart's included: a
     // blow-up writes it again).
     fs::remove(out / "blowup.txt");
-    write_atomically(out / "scene.yaml", "# scene as run (overrides applied), from " +
-                                             sc.file.string() + "\n" + sc.resolved_yaml);
+    write_atomically(out / "scene.yaml",
+                     fmt::format("# scene as run by isph {} ({}), overrides applied, from {}\n{}",
+                                 isph::version(), isph::revision(), sc.file.string(),
+                                 sc.resolved_yaml));
     if (resume) {
       resume->expect("outputs");
       resume->value(clock_.next_frame);

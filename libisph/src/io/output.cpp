@@ -1,4 +1,5 @@
 #include "isph/io/output.hpp"
+#include "isph/version.hpp"
 #include <algorithm>
 #include <fmt/format.h>
 #include <fmt/os.h>
@@ -39,6 +40,18 @@ void write_dataset(hid_t group, const char* name, hid_t type, const void* data, 
   H5Sclose(space);
 }
 
+/// A text attribute of `object` (collective over several ranks: every rank writes the same).
+void write_text_attribute(hid_t object, const char* name, const std::string& text) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  check(H5Tset_size(type, text.size() + 1), name); // with its terminating null
+  const hid_t scalar = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(object, name, type, scalar, H5P_DEFAULT, H5P_DEFAULT);
+  check(H5Awrite(attr, type, text.c_str()), name);
+  H5Aclose(attr);
+  H5Sclose(scalar);
+  H5Tclose(type);
+}
+
 /// File access over the ranks of `comm` (MPI-IO), or the default for one process.
 hid_t file_access(MPI_Comm comm) {
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
@@ -74,6 +87,8 @@ FrameWriter::FrameWriter(const fs::path& dir, MPI_Comm comm) : dir_(dir), comm_(
   H5Pclose(fapl);
   if (file_ < 0)
     throw std::runtime_error(fmt::format("cannot create {}", (dir_ / "particles.h5").string()));
+  write_text_attribute(file_, "isph_version", version());
+  write_text_attribute(file_, "isph_revision", revision());
   write_xdmf();
 }
 

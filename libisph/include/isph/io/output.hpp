@@ -29,7 +29,8 @@ std::array<double, 6> voigt(const Mat<D>& s) {
 
 class FrameWriter {
 public:
-  /// Creates (truncating) DIR/particles.h5 and DIR/particles.xmf. With a communicator of several
+  /// Creates (truncating) DIR/particles.h5, with the text attributes isph_version and
+  /// isph_revision of the library that wrote it (version.hpp), and DIR/particles.xmf. With a communicator of several
   /// MPI ranks (docs/parallel.md) every rank of it opens the one file through parallel HDF5
   /// (MPI-IO), write() is collective and rank 0 writes the XDMF; MPI_COMM_NULL: one process.
   explicit FrameWriter(const std::filesystem::path& dir, MPI_Comm comm = MPI_COMM_NULL);
