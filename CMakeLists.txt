@@ -15,10 +15,12 @@ option(ISPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(ISPH_FUZZ "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow)
+set(ISPH_ARCH_FLAGS)
 if(ISPH_NATIVE)
   # AVX-512 is left out: GCC 12 raises false -Wmaybe-uninitialized warnings in its intrinsics
   # under Eigen, and 256-bit vectors are as fast for these memory-bound loops.
-  add_compile_options(-march=native -mno-avx512f)
+  set(ISPH_ARCH_FLAGS -march=native -mno-avx512f)
+  add_compile_options(${ISPH_ARCH_FLAGS})
 endif()
 if(ISPH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -33,51 +35,22 @@ if(ISPH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(OpenMP REQUIRED)
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-# Parallel HDF5 (Debian's OpenMPI build): over several MPI ranks every rank writes its particles
-# into the one particles.h5 (docs/parallel.md); one process writes through it as through the
-# serial library.
-set(HDF5_PREFER_PARALLEL TRUE)
-find_package(HDF5 REQUIRED COMPONENTS C)
-if(NOT HDF5_IS_PARALLEL)
-  message(FATAL_ERROR "isph needs the parallel (MPI) HDF5 library: install libhdf5-openmpi-dev "
-                      "(scripts/install-deps.sh), then configure again in a new build directory")
-endif()
+include(cmake/isph_dependencies.cmake)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
-find_package(CGAL 5.5 REQUIRED)
-find_package(assimp 5.2 REQUIRED)
-
-# SuiteSparse 5.12 ships neither a CMake config nor a .pc file (see shared toolchain notes).
-find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-set(_ss_libs)
-foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
-  find_library(SUITESPARSE_${lib}_LIBRARY ${lib} REQUIRED)
-  list(APPEND _ss_libs ${SUITESPARSE_${lib}_LIBRARY})
-endforeach()
-add_library(SuiteSparse::SuiteSparse INTERFACE IMPORTED)
-target_include_directories(SuiteSparse::SuiteSparse INTERFACE ${SUITESPARSE_INCLUDE_DIR})
-target_link_libraries(SuiteSparse::SuiteSparse INTERFACE ${_ss_libs})
-
-# hypre (BoomerAMG) for the PPE; Debian's build runs on MPI, used here as one process.
-find_package(MPI REQUIRED COMPONENTS C CXX)
-find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
-find_library(HYPRE_LIBRARY HYPRE REQUIRED)
-add_library(HYPRE::HYPRE INTERFACE IMPORTED)
-target_include_directories(HYPRE::HYPRE INTERFACE ${HYPRE_INCLUDE_DIR})
-target_link_libraries(HYPRE::HYPRE INTERFACE ${HYPRE_LIBRARY} MPI::MPI_CXX MPI::MPI_C)
-
-# Zoltan (Debian's Trilinos build) partitions the particles over MPI ranks (libisph/parallel).
-find_package(Zoltan CONFIG REQUIRED)
-add_library(Zoltan::Zoltan INTERFACE IMPORTED)
-target_include_directories(Zoltan::Zoltan INTERFACE ${Zoltan_INCLUDE_DIRS})
-target_link_libraries(Zoltan::Zoltan INTERFACE trilinos_zoltan MPI::MPI_C)
 
 add_subdirectory(libgeom)
 add_subdirectory(libisph)
 add_subdirectory(apps)
+
+# cmake --install: the libraries and their headers as the CMake package isph (isph::geom,
+# isph::solver), and the programs.
+include(CMakePackageConfigHelpers)
+install(EXPORT isphTargets NAMESPACE isph:: DESTINATION lib/cmake/isph)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/isphConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES cmake/isphConfig.cmake cmake/isph_dependencies.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/isphConfigVersion.cmake DESTINATION lib/cmake/isph)
 
 if(ISPH_BUILD_TESTS)
   enable_testing()

@@ -26,3 +26,4 @@ add_library(isph_render render/csv_table.cpp render/font.cpp render/line_plot.cp
 target_include_directories(isph_render PUBLIC render)
 target_link_libraries(isph_render PUBLIC isph_core isph_geom PRIVATE isph_scene PkgConfig::OSMESA PNG::PNG fmt::fmt)
 target_link_libraries(isph PRIVATE isph_render)
+install(TARGETS isph isph-bench RUNTIME DESTINATION bin)

@@ -28,7 +28,9 @@ add_library(isph_core
   src/viscosity/implicit_viscosity.cpp
   src/viscosity/viscosity.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
-target_include_directories(isph_core PUBLIC include PRIVATE src)
+target_include_directories(isph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:include>
+                                     PRIVATE src)
 # version.cpp: the version and the git revision, written at every build (only when they change).
 add_custom_target(isph_version
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
@@ -39,3 +41,10 @@ add_dependencies(isph_core isph_version)
 target_link_libraries(isph_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt MPI::MPI_C
   PRIVATE HDF5::HDF5 SuiteSparse::SuiteSparse HYPRE::HYPRE Zoltan::Zoltan)
+# Installed as isph::solver (the top-level CMakeLists.txt, "cmake --install").
+# A program built on the installed library compiles its headers (Eigen's types) for the same
+# instructions, or their alignment would not agree.
+target_compile_options(isph_core INTERFACE "$<INSTALL_INTERFACE:${ISPH_ARCH_FLAGS}>")
+set_target_properties(isph_core PROPERTIES EXPORT_NAME solver)
+install(TARGETS isph_core EXPORT isphTargets ARCHIVE DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)

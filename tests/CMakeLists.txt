@@ -109,6 +109,12 @@ add_test(NAME mpi.cli_run_on_two_ranks
 set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 
+# The installed CMake package and a consumer of it (a build of its own, about a minute).
+add_test(NAME package.consumer_builds_and_runs
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/package_test -P ${CMAKE_CURRENT_SOURCE_DIR}/package_test.cmake)
+set_tests_properties(package.consumer_builds_and_runs PROPERTIES TIMEOUT 600 LABELS package)
+
 # A rank killed in the middle of a run over 2 ranks.
 add_test(NAME mpi.cli_rank_killed
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_rank_killed.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:isph>

@@ -1,6 +1,7 @@
 // Still water in a tank: after settling, the pressure is hydrostatic p = rho g (H - y) (bottom
 // pressure within 2 % of rho g H), no particle moves faster than 1 % of sqrt(g H), and no
 // particle is inside or through a wall. 2D here; the coarse 3D case carries the label validation.
+#include "package_consumer/still_water_tank.hpp"
 #include "support.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -103,25 +104,11 @@ TEST(Hydrostatic, Tank2DBuiltFromParticlesAlone) {
   // The same tank built with libisph alone (no scene reader, no seeding from meshes): a lattice of
   // water 0.5 m x 0.5 m in a container of three wall layers (the quintic kernel's support), so
   // that the solver is tested without the app layer.
-  const double dx = 0.0125, H = 0.5, width = 0.5, rho = 1000.0, mass = rho * dx * dx;
+  const double dx = 0.0125, H = 0.5, width = 0.5;
   isph::SimulationConfig cfg;
-  cfg.dx = dx;
   cfg.time.end = 1.0;
   cfg.pressure.preconditioner = isph::Preconditioner::Jacobi;
-  const int layers = 3, nx = static_cast<int>(width / dx + 0.5),
-            ny = static_cast<int>(H / dx + 0.5);
-  cfg.domain_lo = {-layers * dx - 3 * dx, -layers * dx - 3 * dx, 0.0};
-  cfg.domain_hi = {width + layers * dx + 3 * dx, 3 * H, 0.0};
-  isph::Particles<2> P;
-  for (int i = -layers; i < nx + layers; ++i)
-    for (int j = -layers; j < 2 * ny; ++j) {
-      const isph::Vec<2> x((i + 0.5) * dx, (j + 0.5) * dx);
-      const bool inside = i >= 0 && i < nx && j >= 0;
-      if (!inside)
-        P.add(x, isph::Vec<2>::Zero(), mass, rho, isph::Phase::Wall, 1);
-      else if (j < ny)
-        P.add(x, isph::Vec<2>::Zero(), mass, rho, isph::Phase::Water, 0);
-    }
+  isph::Particles<2> P = tank::still_water(dx, H, width, cfg);
   isph::validate(cfg);
   isph::Simulation<2> sim(cfg, std::move(P));
   testing_support::run_until(sim, cfg.time.end);
