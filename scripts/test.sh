@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The test command (README "Two commands", .ci/run): installs what is missing, builds the Release
 # tree and runs the default suite (everything but the labels validation, soak and fuzz, which are
-# run by hand), then builds the unit and checkpoint tests with AddressSanitizer and
-# UndefinedBehaviorSanitizer in build-asan and runs them (any report fails).
+# run by hand or below), then builds the unit and checkpoint tests with AddressSanitizer and
+# UndefinedBehaviorSanitizer in build-asan and runs them (any report fails), then the libFuzzer
+# targets (scene parser, mesh loader; clang, ASan, UBSan in build-fuzz) for 30 s each from the
+# checked-in seeds (a crash or a sanitizer report fails).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -23,4 +25,5 @@ build-asan/tests/unit_tests --gtest_filter='-*Validation*:Elastic.OscillatingPla
 build-asan/tests/geom_tests --gtest_brief=1
 build-asan/tests/seeding_tests --gtest_brief=1
 build-asan/tests/physics_tests --gtest_filter='Checkpoint.*:BlowUpWatch.*' --gtest_brief=1
-echo "test.sh: the default suite and the sanitizer build's tests pass"
+./scripts/fuzz.sh 30
+echo "test.sh: the default suite, the sanitizer build's tests and the fuzz targets pass"
