@@ -109,6 +109,14 @@ add_test(NAME mpi.cli_run_on_two_ranks
 set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 
+# The same bytes on 1, 2 and 3 threads, and stopped on 1 and restarted on 2 (about 50 steps each).
+add_test(NAME cli.threads_dam_break
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.sh $<TARGET_FILE:isph>
+          ${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml 0.03 ${CMAKE_CURRENT_BINARY_DIR}/cli_threads_dam_break)
+add_test(NAME cli.threads_seawall_on_soil
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.sh $<TARGET_FILE:isph>
+          ${PROJECT_SOURCE_DIR}/assets/scenes/seawall_on_soil_2d.yaml 0.075 ${CMAKE_CURRENT_BINARY_DIR}/cli_threads_seawall_on_soil)
+
 # The installed CMake package and a consumer of it (a build of its own, about a minute).
 add_test(NAME package.consumer_builds_and_runs
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer

@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
   auto* out_opt = r->add_option("--out", run.out, "Output directory (default runs/<scene name>)");
   r->add_option("--restart", run.restart,
                 "Continue the run in this directory from its checkpoint.isph (bit for bit on one "
-                "rank with the same --threads; over MPI ranks on any rank count, partitioned "
-                "anew); --end-time takes a finished run further")
+                "rank, on any --threads; over MPI ranks on any rank count, partitioned anew); "
+                "--end-time takes a finished run further")
       ->check(CLI::ExistingDirectory)
       ->excludes(scene_opt)
       ->excludes(out_opt);

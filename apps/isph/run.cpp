@@ -645,13 +645,12 @@ int run(const RunOptions& opt) {
       saved_outputs = resume->text();
       if (rank == 0)
         resume_outputs = std::make_unique<isph::StateReader>(saved_outputs, file.string());
-      if ((threads != omp_get_max_threads() || saved_ranks != ranks || ranks > 1) && !opt.quiet)
+      // One rank gives the same bits on any thread count (docs/usage.md); a partition does not.
+      if ((saved_ranks > 1 || ranks > 1) && !opt.quiet)
         say(fmt::format("warning: the checkpoint was written on {} rank(s) x {} threads, this run "
-                        "has {} x {}: it goes on, but not bit for bit as the run would have ({})",
-                        saved_ranks, threads, ranks, omp_get_max_threads(),
-                        saved_ranks > 1 || ranks > 1
-                            ? "over several ranks a restart partitions the particles anew"
-                            : fmt::format("--threads {}", threads)));
+                        "has {} x {}: it goes on, but not bit for bit as the run would have (over "
+                        "several ranks a restart partitions the particles anew)",
+                        saved_ranks, threads, ranks, omp_get_max_threads()));
       sc = scene::parse_scene(yaml, scene_file, overrides);
       sc.file = scene_file;
     } else {

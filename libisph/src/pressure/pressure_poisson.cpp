@@ -1,5 +1,6 @@
 #include "isph/pressure/pressure_poisson.hpp"
 #include "isph/core/operators.hpp"
+#include "isph/core/ordered_sum.hpp"
 #include "isph/parallel/distributed_particles.hpp"
 #include "isph/pressure/wall_condition.hpp"
 #include "linear/distributed_amg_cg.hpp"
@@ -383,13 +384,13 @@ void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
   // Over several ranks the sums are over the owned rows, then over the ranks.
   const int owned = ranks_ ? static_cast<int>(ranks_->owned()) : rows;
   long unknowns = 0, fixed = 0;
-  double diagonal_sum = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : diagonal_sum, unknowns, fixed)
+#pragma omp parallel for schedule(static) reduction(+ : unknowns, fixed)
   for (int r = 0; r < owned; ++r) {
     unknowns += I.index[r] >= 0;
     fixed += P.surface[r] && (is_fluid(P.phase[r]) || faces_fluid[r]);
-    diagonal_sum += I.diagonal[r];
   }
+  double diagonal_sum = ordered_sum(static_cast<std::size_t>(owned), 0.0,
+                                    [&](std::size_t r) { return I.diagonal[r]; });
   if (ranks_) {
     unknowns = ranks_->sum(unknowns), fixed = ranks_->sum(fixed);
     diagonal_sum = ranks_->sum(diagonal_sum);

@@ -1,6 +1,7 @@
 #include "isph/scheme/simulation.hpp"
 #include "isph/bodies/contact.hpp"
 #include "isph/core/operators.hpp"
+#include "isph/core/ordered_sum.hpp"
 #include "isph/pressure/water_load.hpp"
 #include "isph/scheme/particle_shifting.hpp"
 #include "isph/soil/bingham.hpp"
@@ -399,20 +400,18 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.time = time_;
   s.dt = dt;
   const std::size_t own = owned();
-  double vmax = 0.0, ke = 0.0, mass = 0.0, soil_mass = 0.0, soil_count = 0.0;
-#pragma omp parallel for reduction(max : vmax) reduction(+ : ke, mass, soil_mass, soil_count)      \
-    schedule(static)
-  for (std::size_t i = 0; i < own; ++i) {
-    if (P.phase[i] == Phase::Soil || P.phase[i] == Phase::ElasticSoil) { // flowing or elastic
-      soil_mass += P.m[i];
-      soil_count += 1.0;
-    }
-    if (!is_fluid(P.phase[i])) continue;
-    const double v2 = P.v[i].squaredNorm();
-    vmax = std::max(vmax, std::sqrt(v2));
-    ke += 0.5 * P.m[i] * v2;
-    mass += P.m[i];
-  }
+  // Kinetic energy, fluid mass, soil mass, soil particles, in an order of any thread count's.
+  const Eigen::Vector4d sums = ordered_sum(own, Eigen::Vector4d::Zero().eval(), [&](std::size_t i) {
+    const bool soil = P.phase[i] == Phase::Soil || P.phase[i] == Phase::ElasticSoil;
+    const bool fluid = is_fluid(P.phase[i]);
+    return Eigen::Vector4d(fluid ? 0.5 * P.m[i] * P.v[i].squaredNorm() : 0.0, fluid ? P.m[i] : 0.0,
+                           soil ? P.m[i] : 0.0, soil ? 1.0 : 0.0);
+  });
+  const double ke = sums[0], mass = sums[1], soil_mass = sums[2], soil_count = sums[3];
+  double vmax = 0.0;
+#pragma omp parallel for reduction(max : vmax) schedule(static)
+  for (std::size_t i = 0; i < own; ++i)
+    if (is_fluid(P.phase[i])) vmax = std::max(vmax, P.v[i].norm());
   s.particles = static_cast<std::size_t>(sum_over_ranks(static_cast<double>(own)));
   s.max_speed = max_over_ranks(vmax);
   s.kinetic_energy = sum_over_ranks(ke);

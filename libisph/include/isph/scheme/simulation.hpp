@@ -61,8 +61,8 @@ public:
   /// Everything that changes as the run goes (the particles in their current order, time, step
   /// and rebuild counters, where the neighbour lists were built, the elastic soil, the free
   /// bodies), for a checkpoint. restore() into a Simulation built from the same scene puts it
-  /// where save() was: the steps that follow are bit for bit those of the run saved (with the
-  /// same thread count). StateError when the state does not fit this scene.
+  /// where save() was: the steps that follow are bit for bit those of the run saved (on any
+  /// thread count). StateError when the state does not fit this scene.
   /// Over several ranks both are collective: save() writes on rank 0 (the others' `w` stays
   /// unused) every rank's owned particles in id order, and restore() on any number of ranks
   /// partitions the saved particles anew, so that the steps that follow agree with the saved
