@@ -109,6 +109,13 @@ add_test(NAME mpi.cli_run_on_two_ranks
 set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
 
+# A run killed inside its HDF5 writes (a preloaded shim).
+add_library(kill_in_write MODULE kill_in_write.c)
+target_link_libraries(kill_in_write PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME cli.kill_in_write
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_in_write.sh $<TARGET_FILE:isph> $<TARGET_FILE:kill_in_write>
+          ${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_kill_in_write)
+
 # The same bytes on 1, 2 and 3 threads, and stopped on 1 and restarted on 2 (about 50 steps each).
 add_test(NAME cli.threads_dam_break
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.sh $<TARGET_FILE:isph>

@@ -42,8 +42,8 @@ TEST(Output, FrameReadBackFieldByField) {
   std::ifstream in(dir / "particles.xmf");
   const std::string xmf((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(xmf.find("AttributeType=\"Tensor6\""), std::string::npos);
-  EXPECT_NE(xmf.find("frame_00000/concentration"), std::string::npos);
-  EXPECT_EQ(xmf.find("frame_00001/concentration"), std::string::npos);
+  EXPECT_NE(xmf.find("frames/frame_00000.h5:/concentration"), std::string::npos);
+  EXPECT_EQ(xmf.find("frames/frame_00001.h5:/concentration"), std::string::npos);
 }
 
 TEST(Output, ProfileOfAFrameIsTheStores) {

@@ -78,62 +78,73 @@ std::string frame_name(std::size_t k) {
 
 } // namespace
 
+namespace {
+
+/// Where frame k lives: DIR/frames/frame_NNNNN.h5, relative to the run directory.
+fs::path frame_file(std::size_t k) {
+  return fs::path("frames") / (frame_name(k) + ".h5");
+}
+
+/// `path` renamed into place from `path` + ".tmp" (rank 0's part over several ranks).
+void put_in_place(const fs::path& path) {
+  fs::path tmp = path;
+  tmp += ".tmp";
+  fs::rename(tmp, path);
+}
+
+} // namespace
+
 FrameWriter::FrameWriter(const fs::path& dir, MPI_Comm comm) : dir_(dir), comm_(writers(comm)) {
-  if (writes_index(comm_)) fs::create_directories(dir_);
-  if (comm_ != MPI_COMM_NULL) MPI_Barrier(comm_);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t fapl = file_access(comm_);
-  file_ = H5Fcreate((dir_ / "particles.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file_ < 0)
-    throw std::runtime_error(fmt::format("cannot create {}", (dir_ / "particles.h5").string()));
-  write_text_attribute(file_, "isph_version", version());
-  write_text_attribute(file_, "isph_revision", revision());
-  write_xdmf();
+  if (writes_index(comm_)) {
+    fs::create_directories(dir_);
+    fs::remove_all(dir_ / "frames"); // an earlier run's
+    fs::create_directories(dir_ / "frames");
+    write_index();
+    write_xdmf();
+  }
+  if (comm_ != MPI_COMM_NULL) MPI_Barrier(comm_);
 }
 
 FrameWriter::FrameWriter(const fs::path& dir, int keep, MPI_Comm comm)
     : dir_(dir), comm_(writers(comm)) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const fs::path path = dir_ / "particles.h5";
-  const hid_t fapl = file_access(comm_);
-  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl);
-  H5Pclose(fapl);
-  if (file_ < 0)
-    throw std::runtime_error(fmt::format("cannot open {} to resume it", path.string()));
   for (int k = 0; k < keep; ++k) {
-    const auto name = frame_name(k);
-    const hid_t g = H5Gopen2(file_, name.c_str(), H5P_DEFAULT);
+    const fs::path path = dir_ / frame_file(k);
+    const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_file_locking(access, false, true);
+    const hid_t f = fs::is_regular_file(path) ? H5Fopen(path.c_str(), H5F_ACC_RDONLY, access) : -1;
+    H5Pclose(access);
     hsize_t dims[2] = {0, 0};
     double time = 0.0;
     bool ok = false, has_c = false;
-    if (g >= 0) {
-      const hid_t set = H5Dopen2(g, "position", H5P_DEFAULT);
+    if (f >= 0) {
+      const hid_t set = H5Dopen2(f, "position", H5P_DEFAULT);
       const hid_t space = set < 0 ? -1 : H5Dget_space(set);
-      const hid_t attr = H5Aopen(g, "time", H5P_DEFAULT);
+      const hid_t attr = H5Aopen(f, "time", H5P_DEFAULT);
       ok = space >= 0 && H5Sget_simple_extent_dims(space, dims, nullptr) == 2 && attr >= 0 &&
            H5Aread(attr, H5T_NATIVE_DOUBLE, &time) >= 0;
-      has_c = H5Lexists(g, "concentration", H5P_DEFAULT) > 0;
+      has_c = H5Lexists(f, "concentration", H5P_DEFAULT) > 0;
       if (attr >= 0) H5Aclose(attr);
       if (space >= 0) H5Sclose(space);
       if (set >= 0) H5Dclose(set);
-      H5Gclose(g);
+      H5Fclose(f);
     }
     if (!ok)
       throw std::runtime_error(
-          fmt::format("{} lacks frame {} (or it is unreadable), which the checkpoint follows",
-                      path.string(), k));
+          fmt::format("{} lacks frame {} ({}, or it is unreadable), which the checkpoint follows",
+                      dir_.string(), k, frame_file(k).string()));
     frames_.push_back({time, static_cast<std::size_t>(dims[0]), has_c});
   }
-  for (std::size_t k = keep; H5Lexists(file_, frame_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
-    check(H5Ldelete(file_, frame_name(k).c_str(), H5P_DEFAULT), "a frame after the checkpoint");
-  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+  if (comm_ != MPI_COMM_NULL) MPI_Barrier(comm_); // every rank has read them
+  if (!writes_index(comm_)) return;
+  for (std::size_t k = keep; fs::exists(dir_ / frame_file(k)); ++k)
+    fs::remove(dir_ / frame_file(k)); // after the checkpoint
+  write_index();
   write_xdmf();
 }
 
-FrameWriter::~FrameWriter() {
-  if (file_ >= 0) H5Fclose(file_);
-}
+FrameWriter::~FrameWriter() = default;
 
 template <int D>
 void FrameWriter::write(const Particles<D>& p, double time,
@@ -151,9 +162,15 @@ void FrameWriter::write(const Particles<D>& p, double time,
     at.transfer = H5Pcreate(H5P_DATASET_XFER);
     check(H5Pset_dxpl_mpio(at.transfer, H5FD_MPIO_COLLECTIVE), "collective transfer");
   }
-  const hid_t g =
-      H5Gcreate2(file_, frame_name(frames_.size()).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (g < 0) throw std::runtime_error("HDF5: cannot create frame group");
+  // The frame is written aside, closed and renamed into place, then the index names it: a kill
+  // at any moment leaves every frame the index (and the XDMF) lists whole.
+  const fs::path path = dir_ / frame_file(frames_.size());
+  fs::path tmp = path;
+  tmp += ".tmp";
+  const hid_t fapl = file_access(comm_);
+  const hid_t g = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (g < 0) throw std::runtime_error(fmt::format("cannot create {}", tmp.string()));
   std::vector<double> xyz(3 * n, 0.0), uvw(3 * n, 0.0);
   std::vector<double> stress(6 * n, 0.0);
   std::vector<int> phase(n);
@@ -186,10 +203,30 @@ void FrameWriter::write(const Particles<D>& p, double time,
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &time), "time attribute");
   H5Aclose(attr);
   H5Sclose(scalar);
-  H5Gclose(g);
-  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush");
+  check(H5Fclose(g), "the frame's file");
+  if (comm_ != MPI_COMM_NULL) MPI_Barrier(comm_); // every rank's rows are in it
   frames_.push_back({time, static_cast<std::size_t>(at.total), has_c});
+  if (!writes_index(comm_)) return;
+  put_in_place(path);
+  write_index();
   write_xdmf();
+}
+
+void FrameWriter::write_index() const {
+  // Written aside and renamed into place: a kill leaves the last index whole.
+  const fs::path path = dir_ / "particles.h5";
+  fs::path tmp = path;
+  tmp += ".tmp";
+  const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error(fmt::format("cannot create {}", tmp.string()));
+  write_text_attribute(f, "isph_version", version());
+  write_text_attribute(f, "isph_revision", revision());
+  for (std::size_t k = 0; k < frames_.size(); ++k)
+    check(H5Lcreate_external(frame_file(k).c_str(), "/", f, frame_name(k).c_str(), H5P_DEFAULT,
+                             H5P_DEFAULT),
+          "a frame's link");
+  check(H5Fclose(f), "particles.h5");
+  put_in_place(path);
 }
 
 void FrameWriter::write_xdmf() const {
@@ -203,8 +240,8 @@ void FrameWriter::write_xdmf() const {
     auto item = [&](const char* set, const char* type, int precision, int cols) {
       const auto dims = cols == 1 ? fmt::format("{}", n) : fmt::format("{} {}", n, cols);
       return fmt::format("<DataItem Dimensions=\"{}\" NumberType=\"{}\" Precision=\"{}\" "
-                         "Format=\"HDF\">particles.h5:/{}/{}</DataItem>",
-                         dims, type, precision, name, set);
+                         "Format=\"HDF\">{}:/{}</DataItem>",
+                         dims, type, precision, frame_file(k).string(), set);
     };
     x += fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.9g}\"/>\n",
                      name, frames_[k].time);

@@ -1,9 +1,10 @@
 #pragma once
 /// \file output.hpp
-/// Run output: particles.h5 (one group per frame), particles.xmf (XDMF time series for
-/// ParaView) and diagnostics.csv (one row per step). Every file stays readable if the process is
-/// killed: HDF5 is flushed after each frame, the XDMF index is written aside and renamed into
-/// place.
+/// Run output: the frames (DIR/frames/frame_NNNNN.h5, one HDF5 file each), particles.h5 (their
+/// index: a link /frame_NNNNN to each), particles.xmf (XDMF time series for ParaView) and
+/// diagnostics.csv (one row per step). Every file stays readable whatever moment the process is
+/// killed: a frame, the index and the XDMF are each written aside and renamed into place, the
+/// frame first, so that what the index and the XDMF list is whole.
 #include "isph/core/particles.hpp"
 #include "isph/scheme/step_stats.hpp"
 #include <array>
@@ -29,20 +30,22 @@ std::array<double, 6> voigt(const Mat<D>& s) {
 
 class FrameWriter {
 public:
-  /// Creates (truncating) DIR/particles.h5, with the text attributes isph_version and
-  /// isph_revision of the library that wrote it (version.hpp), and DIR/particles.xmf. With a communicator of several
-  /// MPI ranks (docs/parallel.md) every rank of it opens the one file through parallel HDF5
-  /// (MPI-IO), write() is collective and rank 0 writes the XDMF; MPI_COMM_NULL: one process.
+  /// Creates (truncating; an earlier run's frames go) DIR/particles.h5, with the text attributes
+  /// isph_version and isph_revision of the library that wrote it (version.hpp), and
+  /// DIR/particles.xmf. With a communicator of several MPI ranks (docs/parallel.md) every rank of
+  /// it opens each frame's file through parallel HDF5 (MPI-IO), write() is collective and rank 0
+  /// writes the index and the XDMF; MPI_COMM_NULL: one process.
   explicit FrameWriter(const std::filesystem::path& dir, MPI_Comm comm = MPI_COMM_NULL);
-  /// Resumes DIR/particles.h5 after its first `keep` frames (a run restarted from a checkpoint):
-  /// later frames are deleted, the next write() is frame `keep`. std::runtime_error when the file
-  /// cannot be opened or lacks one of those frames.
+  /// Resumes DIR's frames after the first `keep` (a run restarted from a checkpoint): later frames
+  /// are deleted, the next write() is frame `keep`. std::runtime_error when one of those frames is
+  /// missing or unreadable.
   FrameWriter(const std::filesystem::path& dir, int keep, MPI_Comm comm = MPI_COMM_NULL);
   ~FrameWriter();
   FrameWriter(const FrameWriter&) = delete;
   FrameWriter& operator=(const FrameWriter&) = delete;
 
-  /// Appends group /frame_NNNNN with datasets position, velocity (N x 3, z = 0 in 2D), pressure,
+  /// Appends frame NNNNN (DIR/frames/frame_NNNNN.h5, linked from particles.h5 as /frame_NNNNN,
+  /// so read as that group) with datasets position, velocity (N x 3, z = 0 in 2D), pressure,
   /// density, phase, id, body, stress (N x 6: xx, yy, zz, xy, yz, xz; the elastic soil's Cauchy
   /// stress, zero elsewhere), concentration (when given: the soil fraction,
   /// Simulation::soil_concentration()), and attribute `time`. `rows`: how many of p's particles
@@ -57,6 +60,7 @@ public:
   double last_time() const { return frames_.empty() ? 0.0 : frames_.back().time; }
 
 private:
+  void write_index() const;
   void write_xdmf() const;
   struct Frame {
     double time;
@@ -64,8 +68,7 @@ private:
     bool concentration;
   };
   std::filesystem::path dir_;
-  MPI_Comm comm_ = MPI_COMM_NULL; ///< several ranks writing the file, else null
-  long long file_ = -1;           // hid_t
+  MPI_Comm comm_ = MPI_COMM_NULL; ///< several ranks writing the frames, else null
   std::vector<Frame> frames_;
 };
 
