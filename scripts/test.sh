@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The test command (README "Two commands", .ci/run): installs what is missing, builds the Release
-# tree and runs the default suite (everything but the labels validation, soak and fuzz, which are
-# run by hand or below), then builds the unit and checkpoint tests with AddressSanitizer and
+# tree and runs the default suite (everything but the labels validation, soak, fuzz and paraview,
+# which are run by hand or below), then builds the unit and checkpoint tests with AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-asan and runs them (any report fails), then the libFuzzer
 # targets (scene parser, mesh loader; clang, ASan, UBSan in build-fuzz) for 30 s each from the
 # checked-in seeds (a crash or a sanitizer report fails).
@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build
 cmake --build build -j2
-ctest --test-dir build -LE "validation|soak|fuzz" --output-on-failure --no-tests=error
+ctest --test-dir build -LE "validation|soak|fuzz|paraview" --output-on-failure --no-tests=error
 
 cmake -S . -B build-asan -DISPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
 cmake --build build-asan -j2 --target unit_tests geom_tests seeding_tests physics_tests

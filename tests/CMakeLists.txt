@@ -116,6 +116,26 @@ add_test(NAME cli.kill_in_write
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_kill_in_write.sh $<TARGET_FILE:isph> $<TARGET_FILE:kill_in_write>
           ${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_kill_in_write)
 
+# ParaView opens the frames (label paraview, apart from the default suite; where pvpython is
+# installed: Debian's paraview and python3-paraview).
+find_program(PVPYTHON pvpython)
+if(PVPYTHON)
+  foreach(case dam_break_2d: dam_break_elastic_bed_2d: louvain_2d: seawall_on_soil_3d:0.04)
+    string(REPLACE ":" ";" parts "${case}")
+    list(GET parts 0 scene)
+    list(LENGTH parts n)
+    set(dx)
+    if(n GREATER 1)
+      list(GET parts 1 dx)
+    endif()
+    add_test(NAME paraview.reads_${scene}
+      COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DPVPYTHON=${PVPYTHON} -DDX=${dx}
+              -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/${scene}.yaml
+              -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paraview/${scene} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_paraview.cmake)
+    set_tests_properties(paraview.reads_${scene} PROPERTIES LABELS paraview TIMEOUT 300)
+  endforeach()
+endif()
+
 # The same bytes on 1, 2 and 3 threads, and stopped on 1 and restarted on 2 (about 50 steps each).
 add_test(NAME cli.threads_dam_break
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.sh $<TARGET_FILE:isph>
