@@ -21,3 +21,16 @@ function(expect_same_end a b what)
   endif()
   message(STATUS "${what}: steps and kinetic energies ${both}")
 endfunction()
+
+# `isph ARGS` on 2 ranks (into OUT/np2) and on one (OUT/np1); both must exit with code 0.
+function(run_on_two_ranks_and_one what)
+  execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe ${ISPH} ${ARGN} --out ${OUT}/np2
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} on 2 ranks failed with exit code ${rc}")
+  endif()
+  execute_process(COMMAND ${ISPH} ${ARGN} --out ${OUT}/np1 RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} on 1 rank failed with exit code ${rc}")
+  endif()
+endfunction()

@@ -6,16 +6,8 @@
 # that fails alone takes the run down.
 include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 file(REMOVE_RECURSE ${OUT})
-set(args run ${SCENE} --end-time 0.02 --set time.output_interval=0.01 --quiet)
-execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe ${ISPH} ${args} --out ${OUT}/np2
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "isph run on 2 ranks failed with exit code ${rc}")
-endif()
-execute_process(COMMAND ${ISPH} ${args} --out ${OUT}/np1 RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "isph run on 1 rank failed with exit code ${rc}")
-endif()
+run_on_two_ranks_and_one("isph run" run ${SCENE} --end-time 0.02 --set time.output_interval=0.01
+                         --quiet)
 foreach(f particles.h5 particles.xmf diagnostics.csv scene.yaml)
   if(NOT EXISTS ${OUT}/np2/${f})
     message(FATAL_ERROR "isph run on 2 ranks did not write ${f}")

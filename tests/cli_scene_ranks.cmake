@@ -3,17 +3,8 @@
 # sums; before the flows part as chaotic ones do: docs/parallel.md), and a structure's metrics.
 include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 file(REMOVE_RECURSE ${OUT})
-set(args run ${SCENE} --end-time ${END} --set time.output_interval=${END}
-         --set "profiles.times=[${END}]" --quiet)
-execute_process(COMMAND ${MPIEXEC} -n 2 --oversubscribe ${ISPH} ${args} --out ${OUT}/np2
-                RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "${SCENE} on 2 ranks failed with exit code ${rc}")
-endif()
-execute_process(COMMAND ${ISPH} ${args} --out ${OUT}/np1 RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "${SCENE} on 1 rank failed with exit code ${rc}")
-endif()
+run_on_two_ranks_and_one(${SCENE} run ${SCENE} --end-time ${END} --set time.output_interval=${END}
+                         --set "profiles.times=[${END}]" --quiet)
 expect_same_end(${OUT}/np1 ${OUT}/np2 "${SCENE} to ${END} s on 2 ranks against 1")
 # A structure's metrics at the end (scour, displacement, rotation, loads, overtopping): within 0.1 %
 # or 1e-6 in their SI units.

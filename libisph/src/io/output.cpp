@@ -85,11 +85,16 @@ fs::path frame_file(std::size_t k) {
   return fs::path("frames") / (frame_name(k) + ".h5");
 }
 
-/// `path` renamed into place from `path` + ".tmp" (rank 0's part over several ranks).
-void put_in_place(const fs::path& path) {
+/// Where a file is written before put_in_place() renames it: `path` + ".tmp".
+fs::path aside(const fs::path& path) {
   fs::path tmp = path;
   tmp += ".tmp";
-  fs::rename(tmp, path);
+  return tmp;
+}
+
+/// `path` renamed into place from aside(path) (rank 0's part over several ranks).
+void put_in_place(const fs::path& path) {
+  fs::rename(aside(path), path);
 }
 
 } // namespace
@@ -164,9 +169,7 @@ void FrameWriter::write(const Particles<D>& p, double time,
   }
   // The frame is written aside, closed and renamed into place, then the index names it: a kill
   // at any moment leaves every frame the index (and the XDMF) lists whole.
-  const fs::path path = dir_ / frame_file(frames_.size());
-  fs::path tmp = path;
-  tmp += ".tmp";
+  const fs::path path = dir_ / frame_file(frames_.size()), tmp = aside(path);
   const hid_t fapl = file_access(comm_);
   const hid_t g = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
@@ -214,9 +217,7 @@ void FrameWriter::write(const Particles<D>& p, double time,
 
 void FrameWriter::write_index() const {
   // Written aside and renamed into place: a kill leaves the last index whole.
-  const fs::path path = dir_ / "particles.h5";
-  fs::path tmp = path;
-  tmp += ".tmp";
+  const fs::path path = dir_ / "particles.h5", tmp = aside(path);
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error(fmt::format("cannot create {}", tmp.string()));
   write_text_attribute(f, "isph_version", version());
@@ -271,13 +272,13 @@ void FrameWriter::write_xdmf() const {
     x += "   </Grid>\n";
   }
   x += "  </Grid>\n </Domain>\n</Xdmf>\n";
-  const auto tmp = dir_ / "particles.xmf.tmp";
+  const fs::path path = dir_ / "particles.xmf", tmp = aside(path);
   {
     std::ofstream out(tmp, std::ios::trunc);
     out << x;
     if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
   }
-  fs::rename(tmp, dir_ / "particles.xmf");
+  put_in_place(path);
 }
 
 template void FrameWriter::write<2>(const Particles<2>&, double, const std::vector<double>&,
