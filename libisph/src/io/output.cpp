@@ -310,7 +310,7 @@ CsvLog::CsvLog(const fs::path& file, std::uint64_t keep_bytes) : file_(file), by
 CsvLog::CsvLog(const fs::path& file, const std::string& header) : file_(file) {
   f_ = std::fopen(file.c_str(), "w");
   if (!f_) throw std::runtime_error(fmt::format("cannot create {}", file.string()));
-  pending_ = header;
+  pending_ = fmt::format("# isph {} ({})\n{}", version(), revision(), header);
   flush();
 }
 

@@ -76,7 +76,8 @@ private:
 /// flush(), so that a killed run leaves no partial row, and a checkpoint records its length.
 class CsvLog {
 public:
-  /// Creates `file` with `header` (its first lines, each ending in a newline).
+  /// Creates `file` with a comment line naming the version and revision that wrote it
+  /// ("# isph 0.1.0 (REVISION)"), then `header` (its lines, each ending in a newline).
   CsvLog(const std::filesystem::path& file, const std::string& header);
   /// Resumes `file` after its first `keep_bytes` bytes (what bytes() said at a checkpoint; the rows
   /// written after it are cut off); std::runtime_error when it is missing or shorter.
