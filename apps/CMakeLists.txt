@@ -21,9 +21,25 @@ target_link_libraries(isph-bench PRIVATE isph_render)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-add_library(isph_render render/csv_table.cpp render/font.cpp render/line_plot.cpp render/renderer.cpp
+# Plots (time series, validation curves) drawn by gnuplot, run as a program (gnuplot-nox).
+add_library(isph_plot plot/plot.cpp plot/readable_unit.cpp)
+target_include_directories(isph_plot PUBLIC plot)
+target_link_libraries(isph_plot PRIVATE fmt::fmt)
+
+# Text in the frames: FreeType with DejaVu Sans (fonts-dejavu-core), its file found here.
+find_package(Freetype REQUIRED)
+find_file(ISPH_FONT_FILE DejaVuSans.ttf
+          PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/TTF /usr/share/fonts/dejavu
+          NO_DEFAULT_PATH)
+if(NOT ISPH_FONT_FILE)
+  message(FATAL_ERROR "DejaVuSans.ttf not found: install fonts-dejavu-core "
+                      "(scripts/install-deps.sh) or give -DISPH_FONT_FILE=/path/to/a/font.ttf")
+endif()
+add_library(isph_render render/csv_table.cpp render/text.cpp render/renderer.cpp
                         render/render_run.cpp render/structures.cpp)
 target_include_directories(isph_render PUBLIC render)
-target_link_libraries(isph_render PUBLIC isph_core isph_geom PRIVATE isph_scene PkgConfig::OSMESA PNG::PNG fmt::fmt)
+target_compile_definitions(isph_render PRIVATE ISPH_FONT_FILE="${ISPH_FONT_FILE}")
+target_link_libraries(isph_render PRIVATE Freetype::Freetype)
+target_link_libraries(isph_render PUBLIC isph_core isph_geom isph_plot PRIVATE isph_scene PkgConfig::OSMESA PNG::PNG fmt::fmt)
 target_link_libraries(isph PRIVATE isph_render)
 install(TARGETS isph isph-bench RUNTIME DESTINATION bin)

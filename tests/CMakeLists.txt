@@ -26,7 +26,7 @@ target_compile_definitions(seeding_tests PRIVATE ISPH_SOURCE_DIR="${PROJECT_SOUR
 gtest_discover_tests(seeding_tests DISCOVERY_TIMEOUT 60)
 
 # The renderer (headless OSMesa).
-add_executable(render_tests render_test.cpp)
+add_executable(render_tests render_test.cpp plot_test.cpp)
 target_link_libraries(render_tests PRIVATE isph_render GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,5 +1,6 @@
 // The off-screen renderer: headless OSMesa context, colours at known pixels, byte-identical
 // output, clear errors on bad run directories.
+#include "csv_table.hpp"
 #include "render_run.hpp"
 #include "renderer.hpp"
 #include "structures.hpp"
@@ -330,3 +331,14 @@ TEST(Renderer, StackedImagesKeepEachImage) {
 }
 
 } // namespace
+
+TEST(CsvTable, VersionLineIsKeptApartFromTheComment) {
+  const auto file = std::filesystem::temp_directory_path() / "isph_csv_table_test.csv";
+  std::ofstream(file) << "# isph 0.1.0 (abc123)\n# front: right edge\ntime,front_x\n0,1.5\n0.1,2\n";
+  render::Table t;
+  ASSERT_TRUE(render::read_table(file, t));
+  EXPECT_EQ(t.written_by, "isph 0.1.0 (abc123)");
+  EXPECT_EQ(t.comment, "front: right edge");
+  EXPECT_EQ(t.numbers("front_x"), (std::vector<double>{1.5, 2.0}));
+  std::filesystem::remove(file);
+}

@@ -1,7 +1,7 @@
 #include "compare.hpp"
 #include "isph/core/types.hpp"
-#include "line_plot.hpp"
 #include "metrics.hpp"
+#include "plot.hpp"
 #include "render_run.hpp"
 #include "renderer.hpp"
 #include "run.hpp"
@@ -195,25 +195,42 @@ void write_tables(const std::vector<Run>& runs, const std::vector<double>& resol
   std::ofstream(out / "comparison.md") << md;
 }
 
+/// What each metric is, for the plots' axes (metric_names() order).
+const std::vector<std::string>& quantities() {
+  static const std::vector<std::string> q{"scour depth behind the structure",
+                                          "scour area behind the structure",
+                                          "structure displacement",
+                                          "structure rotation",
+                                          "largest water force on the structure",
+                                          "largest water pressure beside the structure",
+                                          "overtopping volume"};
+  return q;
+}
+
 void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
-  fs::create_directories(out / "plots");
   const auto& names = app::metric_names();
   const auto unit = units(runs.front().dim);
+  std::size_t designs = 0;
+  for (const auto& r : runs)
+    designs += r.dx == dx;
   for (std::size_t k = 0; k < names.size(); ++k) {
-    std::vector<render::Series> series;
+    plot::Figure f;
+    f.title = fmt::format("{}: {} design{}, {}D, dx = {:g} m", quantities()[k], designs,
+                          designs == 1 ? "" : "s", runs.front().dim, dx);
+    f.x = {"time", "s"};
+    f.y = {quantities()[k], unit[k]};
+    f.y_from_zero = names[k] != "rotation";
     for (const auto& r : runs) {
       if (r.dx != dx) continue;
-      render::Series s{r.design, {}, {}};
+      plot::Series s{r.design, {}, {}};
       for (const auto& row : r.over_time)
         if (row.size() > k + 1) {
           s.x.push_back(row[0]);
           s.y.push_back(row[k + 1]);
         }
-      series.push_back(std::move(s));
+      f.series.push_back(std::move(s));
     }
-    render::write_png(out / "plots" / (names[k] + ".png"),
-                      render::line_plot(fmt::format("{} (dx = {:g} m)", names[k], dx), "time [s]",
-                                        unit[k], series));
+    plot::write_figure(f, out / "plots" / names[k]);
   }
 }
 
@@ -256,13 +273,19 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
   style.height = h;
   style.dx = dx;
   style.walls = !view.three_d; // a 3D flume's side walls would hide the flow, the bed and the body
+  style.legend = false;        // one legend beside the designs
   std::vector<render::Image> images;
   std::vector<std::string> labels;
+  std::vector<int> phases;
   for (std::size_t k = 0; k < at.size(); ++k) {
     images.push_back(drawings[k].draw(renderer, last[k], view, style));
     labels.push_back(at[k]->design);
+    for (const int ph : render::phases_shown(last[k], style))
+      if (std::find(phases.begin(), phases.end(), ph) == phases.end()) phases.push_back(ph);
   }
-  const render::Image all = render::stack_images(images, labels);
+  std::sort(phases.begin(), phases.end());
+  const render::Image legend = render::legend_image(style, phases, h);
+  const render::Image all = render::stack_images(images, labels, &legend);
   render::write_png(out / "final_states.png", all);
 }
 

@@ -20,7 +20,7 @@ struct CompareOptions {
 /// Runs the scenes that have no finished run under OUT/dx_<dx>/<scene name> (a run is finished
 /// when its metrics_summary.csv exists), then writes OUT/comparison.csv and comparison.md (the
 /// metrics of every design at every resolution, the ranking by scour area at each, and whether it
-/// holds), OUT/plots/<metric>.png (each metric over time, finest resolution) and
+/// holds), OUT/plots/<metric>.png, .svg and .gp (each metric over time, finest resolution) and
 /// OUT/final_states.png (the designs' last frames, one above the other). Returns a process exit
 /// code after printing any error to stderr.
 int compare_designs(const CompareOptions& opt);

@@ -1,7 +1,6 @@
 #include "report.hpp"
 #include "csv_table.hpp"
-#include "line_plot.hpp"
-#include "renderer.hpp"
+#include "plot.hpp"
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -19,6 +18,13 @@ namespace {
 
 using render::read_table;
 using render::Table;
+
+/// Draws a validation figure into OUT/validation/NAME.png, .svg and .gp; returns the PNG's path
+/// relative to OUT, as the report links it.
+std::string figure(const fs::path& out, const std::string& name, plot::Figure f) {
+  plot::write_figure(f, out / "validation" / name);
+  return fmt::format("validation/{}.png", name);
+}
 
 /// One section of the report: its Markdown and whether its CSVs were found.
 struct Section {
@@ -46,13 +52,12 @@ Section profile_case(const fs::path& dir, const fs::path& out, const std::string
   for (std::size_t i = 0; i < order.size(); ++i)
     order[i] = i;
   std::sort(order.begin(), order.end(), [&](auto a, auto b) { return y[a] < y[b]; });
-  render::Series a{"simulation", {}, {}}, b{"exact", {}, {}};
+  plot::Series a{"simulation", {}, {}}, b{"exact", {}, {}};
   for (auto i : order) {
     a.x.push_back(y[i]), a.y.push_back(sim[i]);
     b.x.push_back(y[i]), b.y.push_back(exact[i]);
   }
-  const auto png = fmt::format("validation/{}.png", stem);
-  render::write_png(out / png, render::line_plot(title, "y [m]", "u [m/s]", {a, b}));
+  const auto png = figure(out, stem, {title, {"y", "m"}, {"velocity u", "m/s"}, {b, a}});
   s.markdown =
       fmt::format("### {}\n\n{}\n\nLargest error {:.2f} % of the peak velocity, rms {:.2f} "
                   "%.\n\n![{}]({})\n\n",
@@ -79,7 +84,7 @@ Section dam_break_case(const fs::path& dir, const fs::path& out) {
   for (const auto& [name, x, y, label, q] :
        {std::tuple{"front", "T", "Z", "front x/a against t sqrt(2g/a)", "front"},
         {"height", "tau", "H", "column height h/2a against t sqrt(g/a)", "height"}}) {
-    render::Series a{"simulation", {}, {}}, b{"experiment", {}, {}};
+    plot::Series a{"simulation", {}, {}}, b{"experiment (Martin & Moyce 1952)", {}, {}, true};
     std::string rows =
         fmt::format("| {} | experiment | simulation | error |\n|---|---|---|---|\n", x);
     double worst = 0.0;
@@ -96,12 +101,13 @@ Section dam_break_case(const fs::path& dir, const fs::path& out) {
     const auto cx = curve.numbers(x), cy = curve.numbers(y);
     for (std::size_t k = 0; k < cx.size(); ++k)
       if (cx[k] <= last) a.x.push_back(cx[k]), a.y.push_back(cy[k]);
-    const auto png = fmt::format("validation/dam_break_{}.png", name);
     const bool front = name == std::string("front");
-    render::write_png(out / png,
-                      render::line_plot(front ? "dam-break front" : "residual column height",
-                                        front ? "t sqrt(2g/a)" : "t sqrt(g/a)",
-                                        front ? "x/a" : "h/2a", {a, b}));
+    const auto png =
+        figure(out, fmt::format("dam_break_{}", name),
+               {front ? "Dry dam break: surge front" : "Dry dam break: residual column height",
+                {front ? "t sqrt(2g/a)" : "t sqrt(g/a)", ""},
+                {front ? "front x/a" : "height h/2a", ""},
+                {b, a}});
     s.markdown += fmt::format("#### {}\n\n![{}]({})\n\nLargest relative error {:.1f} %.\n\n{}\n",
                               label, label, png, 100 * worst, rows);
   }
@@ -145,7 +151,7 @@ Section scalar_checks(const fs::path& dir) {
 /// without the suspension layers) are drawn against each other.
 Section louvain_case(const fs::path& dir, const fs::path& out) {
   Section s;
-  std::vector<render::Series> front, eroded;
+  std::vector<plot::Series> front, eroded;
   std::string about;
   for (const auto* stem : {"louvain_2d_suspension", "louvain_2d_no_suspension"}) {
     Table t;
@@ -157,10 +163,13 @@ Section louvain_case(const fs::path& dir, const fs::path& out) {
   }
   if (front.empty()) return s;
   s.found = true;
-  render::write_png(out / "validation/louvain_front.png",
-                    render::line_plot("Louvain: wave front", "time [s]", "x [m]", front));
-  render::write_png(out / "validation/louvain_eroded.png",
-                    render::line_plot("Louvain: eroded area", "time [s]", "m^2/m", eroded));
+  figure(out, "louvain_front",
+         {"Louvain erosional dam break: wave front", {"time", "s"}, {"front x", "m"}, front});
+  figure(out, "louvain_eroded",
+         {"Louvain erosional dam break: eroded area",
+          {"time", "s"},
+          {"eroded area", "m^2/m"},
+          eroded});
   s.markdown = fmt::format(
       "### Louvain erosional dam break (Fraccarollo & Capart 2002)\n\n{}. No digitized "
       "measured profiles were found in public sources (the seed paper compares with the "
@@ -185,12 +194,13 @@ Section lobovsky_case(const fs::path& dir, const fs::path& out) {
                                "simulated pressure is the sensor's, averaged over 2.5 ms.\n\n",
                                sim.comment, exp.comment);
     s.found = true;
-    const auto png = fmt::format("validation/lobovsky_{}.png", sensor);
-    render::write_png(
-        out / png,
-        render::line_plot(fmt::format("Lobovsky sensor {}", sensor), "t sqrt(g/H)", "p/(rho g H)",
-                          {{"experiment", exp.numbers("t_star"), exp.numbers("p_star")},
-                           {"ISPH", sim.numbers("t_star"), sim.numbers("p_star_smoothed")}}));
+    const auto png = figure(out, fmt::format("lobovsky_{}", sensor),
+                            {fmt::format("3D dam break (Lobovsky et al. 2014), sensor {}", sensor),
+                             {"t sqrt(g/H)", ""},
+                             {"p/(rho g H)", ""},
+                             {{"experiment", exp.numbers("t_star"), exp.numbers("p_star")},
+                              {"ISPH", sim.numbers("t_star"), sim.numbers("p_star_smoothed")}},
+                             false});
     s.markdown += fmt::format("![{}]({})\n", sensor, png);
   }
   if (s.found) s.markdown += "\n";

@@ -270,9 +270,10 @@ public:
       log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", resume_bytes);
       return;
     }
-    std::string header = fmt::format("# pressure [Pa], velocity [m/s], gauge elevation [m], load "
-                                     "force [N] and moment [N m]{}\ntime",
-                                     D == 2 ? " (per metre of width)" : "");
+    std::string header =
+        fmt::format("# pressure [Pa], velocity [m/s], gauge elevation [m], load "
+                    "force [N] and moment [N m]{}\n# units: s,{}\ntime",
+                    D == 2 ? " (per metre of width)" : "", fmt::join(probes_.units(), ","));
     for (const auto& name : probes_.columns())
       header += "," + name;
     log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", header + "\n");

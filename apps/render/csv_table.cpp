@@ -25,6 +25,14 @@ bool read_table(const std::filesystem::path& file, Table& t) {
     if (line[0] == '#') {
       const auto text = line.find_first_not_of("# ");
       if (text == std::string::npos) continue;
+      if (line.compare(text, 5, "isph ") == 0 && t.written_by.empty() && t.comment.empty()) {
+        t.written_by = line.substr(text);
+        continue;
+      }
+      if (line.compare(text, 6, "units:") == 0) {
+        t.units = split(line.substr(line.find_first_not_of(' ', text + 6)), ',');
+        continue;
+      }
       if (!t.comment.empty()) t.comment.push_back(' ');
       t.comment.append(line, text);
       continue;

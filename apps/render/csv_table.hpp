@@ -15,7 +15,9 @@ namespace render {
 /// A CSV with a header row after any '#' lines: the '#' lines and the columns by name.
 struct Table {
   std::string file;
-  std::string comment;
+  std::string written_by; ///< "isph VERSION (REVISION)" from the first line of the project's logs
+  std::string comment;    ///< the other '#' lines, joined
+  std::vector<std::string> units; ///< a "# units: A,B,..." line: each column's SI unit, in order
   std::vector<std::string> names; ///< the columns in the file's order
   std::map<std::string, std::vector<std::string>> column;
   /// The cells of column `name`; std::runtime_error naming the file when it has none.
@@ -25,6 +27,12 @@ struct Table {
       throw std::runtime_error(
           fmt::format("{}: no column '{}' (a CSV of another layout?)", file, name));
     return it->second;
+  }
+  /// The SI unit of column `name` from the units line; empty without one.
+  std::string unit(const std::string& name) const {
+    for (std::size_t k = 0; k < names.size() && k < units.size(); ++k)
+      if (names[k] == name) return units[k];
+    return {};
   }
   std::vector<double> numbers(const std::string& name) const {
     std::vector<double> out;

@@ -1,7 +1,8 @@
 #include "render_run.hpp"
 #include "csv_table.hpp"
-#include "line_plot.hpp"
+#include "plot.hpp"
 #include "scene.hpp"
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -154,12 +155,15 @@ int plot_probes(const std::vector<fs::path>& run_dirs, const fs::path& out) {
   int plots = 0;
   for (const auto& column : tables[0].names) {
     if (column == "time") continue;
-    std::vector<Series> series;
+    plot::Figure f;
+    f.title = fmt::format("probe {}", column);
+    f.x = {"time", "s"};
+    f.y = {column, tables[0].unit(column)};
+    f.y_from_zero = false;
     for (std::size_t k = 0; k < tables.size(); ++k)
       if (tables[k].column.count(column))
-        series.push_back({runs[k], tables[k].numbers("time"), tables[k].numbers(column)});
-    write_png(out / fmt::format("probe_{}.png", column),
-              line_plot(column, "time [s]", column, series));
+        f.series.push_back({runs[k], tables[k].numbers("time"), tables[k].numbers(column)});
+    plot::write_figure(f, out / fmt::format("probe_{}", column));
     ++plots;
   }
   return plots;
@@ -212,20 +216,29 @@ int render_run(const RenderOptions& opt) {
                                    : fs::path("renders") / fs::absolute(opt.run_dirs[0]).filename();
     fs::create_directories(out);
     style.walls = opt.walls;
+    style.legend = !montage; // a montage has one legend beside its panels
     Renderer r(style.width, style.height);
     for (std::size_t s = 0; s < selected[0].size(); ++s) {
       std::vector<Image> images;
       std::vector<std::string> labels;
+      std::vector<int> phases;
       for (std::size_t k = 0; k < runs.size(); ++k) {
         style.dx = runs[k].dx;
-        images.push_back(runs[k].draw(r, isph::read_frame(h5s[k], selected[k][s]), view, style));
+        const isph::FrameData f = isph::read_frame(h5s[k], selected[k][s]);
+        images.push_back(runs[k].draw(r, f, view, style));
         labels.push_back(fs::absolute(opt.run_dirs[k]).filename().string());
+        for (const int ph : phases_shown(f, style))
+          if (std::find(phases.begin(), phases.end(), ph) == phases.end()) phases.push_back(ph);
       }
+      std::sort(phases.begin(), phases.end());
       const int frame = selected[0][s];
-      if (montage)
-        write_png(out / fmt::format("montage_{:05d}.png", frame), stack_images(images, labels));
-      else
+      if (montage) {
+        const Image legend = legend_image(style, phases, style.height);
+        write_png(out / fmt::format("montage_{:05d}.png", frame),
+                  stack_images(images, labels, &legend));
+      } else {
         write_png(out / fmt::format("frame_{:05d}.png", frame), images[0]);
+      }
     }
     fmt::print(stderr, "isph render: {} {} -> {}\n", selected[0].size(),
                montage ? "montages" : "frames", out.string());

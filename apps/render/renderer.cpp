@@ -1,5 +1,6 @@
 #define GL_GLEXT_PROTOTYPES
 #include "renderer.hpp"
+#include "text.hpp"
 #include <Eigen/Geometry>
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -276,6 +277,49 @@ void draw_profile_line(const isph::HeightProfile& h, const std::vector<double>& 
   if (open) glEnd();
 }
 
+/// The legend's text size for an image `height` pixels high (the time stamp's is 4/3 of it).
+int label_pixels(int height) {
+  return std::clamp(height / 40, 13, 20);
+}
+
+/// The legend in the band [left, left + legend_width) of `img`: a swatch and a name for each of
+/// `phases`, or the colour bar of the style's field with its title and five values.
+void draw_legend(Image& img, int left, const Style& style, const std::vector<int>& phases) {
+  const int label = label_pixels(img.height), row = line_height(label);
+  const int lx = left + 16;
+  if (style.color == ColorBy::Phase) {
+    for (std::size_t k = 0; k < phases.size(); ++k) {
+      const int y = 16 + static_cast<int>(k) * (row + 10);
+      img.fill_rect(lx, y + (row - label) / 2, label, label, phase_colours[phases[k]].data());
+      draw_text(img, lx + label + 10, y, phase_names[phases[k]], label, ink.data());
+    }
+    return;
+  }
+  // The title on two rows where one does not fit the band.
+  const std::string title = field_title(style.color);
+  const auto cut = title.rfind(' ');
+  int top = 12;
+  if (text_width(title, label) > legend_width - 24 && cut != std::string::npos) {
+    draw_text(img, lx, top, title.substr(0, cut), label, ink.data());
+    draw_text(img, lx, top + row, title.substr(cut + 1), label, ink.data());
+    top += 2 * row;
+  } else {
+    draw_text(img, lx, top, title, label, ink.data());
+    top += row;
+  }
+  top += row / 2;
+  const int bar_h = img.height - top - row, bar_w = 24;
+  for (int r = 0; r < bar_h; ++r)
+    img.fill_rect(lx, top + r, bar_w, 1, colormap(1.0 - double(r) / (bar_h - 1)).data());
+  const double range = style.value_max - style.value_min;
+  for (int k = 0; k <= 4; ++k) {
+    const int y = top + (bar_h - 1) * (4 - k) / 4;
+    img.fill_rect(lx + bar_w, y, 6, 1, ink.data());
+    draw_text(img, lx + bar_w + 10, y - row / 2, format_value(style.value_min + range * k / 4),
+              label, ink.data());
+  }
+}
+
 } // namespace
 
 Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& style,
@@ -285,7 +329,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
     throw std::runtime_error("renderer: style size differs from the context's");
   OSMesaMakeCurrent(I.ctx, I.buffer.data(), GL_UNSIGNED_BYTE, I.width, I.height);
   // The particle area leaves a band on the right for the legend.
-  const int plot_w = I.width - legend_width, plot_h = I.height;
+  const int plot_w = I.width - (style.legend ? legend_width : 0), plot_h = I.height;
   glViewport(0, 0, plot_w, plot_h);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -433,34 +477,29 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
         img.rgb[3 * (std::size_t(r) * I.width + q) + a] =
             I.buffer[4 * (std::size_t(I.height - 1 - r) * I.width + q) + a];
 
-  // Time, top left; legend, right.
-  draw_text(img, 12, 12, fmt::format("t = {:.3f} s", f.time), 3, ink.data());
-  const int lx = plot_w + 16;
-  if (style.color == ColorBy::Phase) {
-    for (int k = 0; k < phase_count; ++k) {
-      img.fill_rect(lx, 40 + 30 * k, 18, 18, phase_colours[k].data());
-      draw_text(img, lx + 26, 42 + 30 * k, phase_names[k], 2, ink.data());
-    }
-  } else {
-    // The title on two rows where one does not fit the legend's band.
-    const std::string title = field_title(style.color);
-    const auto cut = title.rfind(' ');
-    if (text_width(title, 2) > legend_width - 20 && cut != std::string::npos) {
-      draw_text(img, lx, 4, title.substr(0, cut), 2, ink.data());
-      draw_text(img, lx, 24, title.substr(cut + 1), 2, ink.data());
-    } else {
-      draw_text(img, lx, 20, title, 2, ink.data());
-    }
-    const int top = 50, bar_h = I.height - 100, bar_w = 24;
-    for (int r = 0; r < bar_h; ++r)
-      img.fill_rect(lx, top + r, bar_w, 1, colormap(1.0 - double(r) / (bar_h - 1)).data());
-    for (int k = 0; k <= 4; ++k) {
-      const int y = top + (bar_h - 1) * (4 - k) / 4;
-      img.fill_rect(lx + bar_w, y, 6, 1, ink.data());
-      draw_text(img, lx + bar_w + 10, y - 7, format_value(style.value_min + range * k / 4), 2,
-                ink.data());
-    }
-  }
+  const int label = label_pixels(I.height);
+  draw_text(img, 12, 8, fmt::format("t = {:.3f} s", f.time), label * 4 / 3, ink.data());
+  if (style.legend) draw_legend(img, plot_w, style, phases_shown(f, style));
+  return img;
+}
+
+std::vector<int> phases_shown(const isph::FrameData& f, const Style& style) {
+  std::array<bool, phase_count> seen{};
+  for (const int ph : f.phase)
+    seen[std::clamp(ph, 0, phase_count - 1)] = true;
+  seen[static_cast<int>(isph::Phase::Wall)] &= style.walls;
+  std::vector<int> out;
+  for (int k = 0; k < phase_count; ++k)
+    if (seen[k]) out.push_back(k);
+  return out;
+}
+
+Image legend_image(const Style& style, const std::vector<int>& phases, int height) {
+  Image img;
+  img.width = legend_width;
+  img.height = height;
+  img.rgb.assign(std::size_t(img.width) * height * 3, 255);
+  draw_legend(img, 0, style, phases);
   return img;
 }
 
@@ -491,22 +530,34 @@ void write_png(const std::filesystem::path& file, const Image& img) {
   std::filesystem::rename(tmp, file);
 }
 
-Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels) {
+Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels,
+                   const Image* legend) {
   Image all;
   for (const auto& im : images) {
     all.width = std::max(all.width, im.width);
     all.height += im.height;
   }
+  const int stack_w = all.width;
+  if (legend) {
+    all.width += legend->width;
+    all.height = std::max(all.height, legend->height);
+  }
   all.rgb.assign(std::size_t(all.width) * all.height * 3, 255);
+  const auto paste = [&](const Image& im, int left, int top) {
+    for (int r = 0; r < im.height; ++r)
+      std::copy_n(im.rgb.begin() + 3 * std::size_t(r) * im.width, 3 * im.width,
+                  all.rgb.begin() + 3 * (std::size_t(top + r) * all.width + left));
+  };
   int top = 0;
   for (std::size_t k = 0; k < images.size(); ++k) {
     const Image& im = images[k];
-    for (int r = 0; r < im.height; ++r)
-      std::copy_n(im.rgb.begin() + 3 * std::size_t(r) * im.width, 3 * im.width,
-                  all.rgb.begin() + 3 * (std::size_t(top + r) * all.width));
-    if (k < labels.size()) draw_text(all, 12, top + im.height - 28, labels[k], 2, ink.data());
+    paste(im, 0, top);
+    const int label = label_pixels(im.height);
+    if (k < labels.size())
+      draw_text(all, 12, top + im.height - line_height(label) - 8, labels[k], label, ink.data());
     top += im.height;
   }
+  if (legend) paste(*legend, stack_w, 0);
   return all;
 }
 

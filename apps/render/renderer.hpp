@@ -1,10 +1,10 @@
 #pragma once
 /// \file renderer.hpp
 /// Off-screen OSMesa renderer of particle frames: no X server, no DISPLAY.
-#include "font.hpp"
 #include "isph/io/frame_reader.hpp"
 #include "isph/io/profiles.hpp"
 #include "structures.hpp"
+#include "text.hpp"
 #include <array>
 #include <filesystem>
 #include <memory>
@@ -61,6 +61,7 @@ struct Style {
   double dx = 0.01;                    ///< particle spacing [m]: the sprite diameter
   double value_min = 0, value_max = 1; ///< colour-bar range of velocity / pressure
   bool walls = true;                   ///< draw wall particles (grey)
+  bool legend = true; ///< the legend band at the right; false: none (a montage draws one for all)
 };
 
 /// The units of the colour bar of `c`, e.g. "speed [m/s]".
@@ -71,8 +72,16 @@ const char* field_title(ColorBy c);
 double field_value(const isph::FrameData& f, std::size_t i, ColorBy c);
 
 /// Width [px] of the band at the right of each image that holds the legend: the phase legend's
-/// swatch, gap and longest name ("elastic soil", 144 px at scale 2) with a margin.
+/// swatch, gap and longest name ("elastic soil", 106 px at 20 px) with a margin.
 inline constexpr int legend_width = 200;
+
+/// The phases (isph::Phase numbers, ascending) a frame shows in `style`: those with particles,
+/// walls only when drawn. What the legend lists.
+std::vector<int> phases_shown(const isph::FrameData& f, const Style& style);
+
+/// The legend band alone, legend_width x `height`: the swatches of `phases` or the style's
+/// colour bar; what a montage puts beside its images (drawn with style.legend = false).
+Image legend_image(const Style& style, const std::vector<int>& phases, int height);
 
 class Renderer {
 public:
@@ -102,7 +111,9 @@ private:
 /// Throws std::runtime_error naming the file when it cannot be written.
 void write_png(const std::filesystem::path& file, const Image& img);
 
-/// The images one above the other, each labelled at its bottom left, on the widest one's width.
-Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels);
+/// The images one above the other, each labelled at its bottom left, on the widest one's width;
+/// with a `legend`, it stands at the right of them, at the top.
+Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels,
+                   const Image* legend = nullptr);
 
 } // namespace render

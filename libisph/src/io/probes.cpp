@@ -186,6 +186,19 @@ std::vector<std::string> Probes<D>::columns() const {
 }
 
 template <int D>
+std::vector<std::string> Probes<D>::units() const {
+  std::vector<std::string> out(s_.pressure.size(), "Pa");
+  out.insert(out.end(), D * s_.velocity.size(), "m/s");
+  out.insert(out.end(), s_.gauges.size(), "m");
+  const std::string per_width = D == 2 ? "/m" : "";
+  for (std::size_t l = 0; l < s_.loads.size(); ++l) {
+    out.insert(out.end(), D, "N" + per_width);
+    out.insert(out.end(), D == 2 ? 1 : D, "N m" + per_width);
+  }
+  return out;
+}
+
+template <int D>
 std::vector<double> Probes<D>::measure(const SphContext<D>& c) const {
   const auto& P = c.particles;
   const double support = c.kernel.support();

@@ -85,6 +85,9 @@ public:
   /// velocity [m/s]; name_fx ... and name_m (2D) or name_mx ... (3D) for a load [N, N m; per m in
   /// 2D].
   std::vector<std::string> columns() const;
+  /// The SI unit of each column, in the order of columns() ("Pa", "m/s", "m", "N", "N m"; in 2D
+  /// per metre of width: "N/m", "N m/m").
+  std::vector<std::string> units() const;
   std::vector<double> measure(const SphContext<D>& c) const;
 
 private:
