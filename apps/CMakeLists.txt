@@ -35,11 +35,16 @@ if(NOT ISPH_FONT_FILE)
   message(FATAL_ERROR "DejaVuSans.ttf not found: install fonts-dejavu-core "
                       "(scripts/install-deps.sh) or give -DISPH_FONT_FILE=/path/to/a/font.ttf")
 endif()
+# 3D surfaces of the water and the soil: OpenVDB's level sets (Debian's find module; it needs
+# Boost.Iostreams, and it turns BUILD_SHARED_LIBS on, which our static libraries undo).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+unset(BUILD_SHARED_LIBS)
 add_library(isph_render render/csv_table.cpp render/text.cpp render/renderer.cpp
-                        render/render_run.cpp render/structures.cpp)
+                        render/render_run.cpp render/structures.cpp render/surface.cpp)
 target_include_directories(isph_render PUBLIC render)
 target_compile_definitions(isph_render PRIVATE ISPH_FONT_FILE="${ISPH_FONT_FILE}")
-target_link_libraries(isph_render PRIVATE Freetype::Freetype)
+target_link_libraries(isph_render PRIVATE Freetype::Freetype OpenVDB::openvdb)
 target_link_libraries(isph_render PUBLIC isph_core isph_geom isph_plot PRIVATE isph_scene PkgConfig::OSMESA PNG::PNG fmt::fmt)
 target_link_libraries(isph PRIVATE isph_render)
 install(TARGETS isph isph-bench RUNTIME DESTINATION bin)

@@ -3,14 +3,15 @@
 # package is present it returns in well under a second without touching the network.
 set -euo pipefail
 # Zoltan's CMake package names the .so links of PT-Scotch, Scotch and zlib: their -dev packages.
-# gnuplot draws the plots (run as a program); FreeType and DejaVu the text in the frames.
+# gnuplot draws the plots (run as a program); FreeType and DejaVu the text in the frames;
+# OpenVDB the 3D surfaces of water and soil (its CMake module needs Boost.Iostreams).
 packages=(
   build-essential cmake pkg-config
   libcgal-dev libeigen3-dev libsuitesparse-dev libassimp-dev libosmesa6-dev
   libhdf5-openmpi-dev hdf5-tools libgtest-dev libyaml-cpp-dev libcli11-dev
   libspdlog-dev libfmt-dev libpng-dev ffmpeg libhypre-dev mpi-default-dev mpi-default-bin
   libtrilinos-zoltan-dev libptscotch-dev libscotch-dev zlib1g-dev
-  gnuplot-nox fonts-dejavu-core libfreetype-dev
+  gnuplot-nox fonts-dejavu-core libfreetype-dev libopenvdb-dev libboost-iostreams-dev
 )
 missing=()
 for p in "${packages[@]}"; do

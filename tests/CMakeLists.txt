@@ -26,7 +26,7 @@ target_compile_definitions(seeding_tests PRIVATE ISPH_SOURCE_DIR="${PROJECT_SOUR
 gtest_discover_tests(seeding_tests DISCOVERY_TIMEOUT 60)
 
 # The renderer (headless OSMesa).
-add_executable(render_tests render_test.cpp plot_test.cpp)
+add_executable(render_tests render_test.cpp plot_test.cpp surface_test.cpp)
 target_link_libraries(render_tests PRIVATE isph_render GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
@@ -53,6 +53,8 @@ add_test(NAME cli.compare_designs
 add_test(NAME cli.validation_report
   COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_report
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.cmake)
+add_test(NAME docs.readme_images
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_images.cmake)
 # Checkpoint and restart: runs stopped by SIGTERM and SIGKILL, continued, equal the whole run.
 add_test(NAME cli.restart_water
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_restart.sh $<TARGET_FILE:isph>

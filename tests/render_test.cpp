@@ -31,6 +31,21 @@ isph::FrameData two_phase_frame() {
   return f;
 }
 
+/// A 3D lattice block of n[0] x n[1] x n[2] particles of spacing dx from the origin, at rest;
+/// phase(i, k) gives the phase of column i, layer k.
+isph::FrameData lattice_block(std::array<int, 3> n, double dx, int (*phase)(int, int)) {
+  isph::FrameData f;
+  for (int i = 0; i < n[0]; ++i)
+    for (int j = 0; j < n[1]; ++j)
+      for (int k = 0; k < n[2]; ++k) {
+        f.x.push_back({(i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx});
+        f.phase.push_back(phase(i, k));
+      }
+  f.v.assign(f.x.size(), {0, 0, 0});
+  f.p.assign(f.x.size(), 0);
+  return f;
+}
+
 std::array<int, 3> pixel(const render::Image& img, int x, int y) {
   const auto* p = &img.rgb[3 * (std::size_t(y) * img.width + x)];
   return {p[0], p[1], p[2]};
@@ -275,16 +290,8 @@ TEST(Renderer, ProfileLinesOverTheFrame) {
 TEST(Renderer, LongBoxFillsAWideImageIn3D) {
   // A flume 4 m long and 0.2 m wide and high, seen from the side: its corners fitted to the plot
   // area, it spans most of the width (a bounding sphere fitted to the height: 221 of 440 px).
-  isph::FrameData f;
   const double dx = 0.05;
-  for (int i = 0; i < 80; ++i)
-    for (int j = 0; j < 4; ++j)
-      for (int k = 0; k < 4; ++k) {
-        f.x.push_back({(i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx});
-        f.phase.push_back(0);
-      }
-  f.v.assign(f.x.size(), {0, 0, 0});
-  f.p.assign(f.x.size(), 0);
+  const auto f = lattice_block({80, 4, 4}, dx, [](int, int) { return 0; });
   auto s = style(640, 240, dx);
   render::Renderer r(s.width, s.height);
   render::View view = render::frame_view(f);
@@ -341,4 +348,32 @@ TEST(CsvTable, VersionLineIsKeptApartFromTheComment) {
   EXPECT_EQ(t.comment, "front: right edge");
   EXPECT_EQ(t.numbers("front_x"), (std::vector<double>{1.5, 2.0}));
   std::filesystem::remove(file);
+}
+
+TEST(Renderer, WaterSurfaceIn3DIsDrawnAndDeterministic) {
+  // A 3D block of water (spacing 0.05) on a soil layer: drawn as surfaces, the centre of the
+  // image is lit water blue, and drawing it again gives the same pixels; as spheres too.
+  const double dx = 0.05;
+  auto f = lattice_block({20, 10, 8}, dx, [](int, int k) {
+    return static_cast<int>(k < 2 ? isph::Phase::Soil : isph::Phase::Water);
+  });
+  for (std::size_t n = 0; n < f.x.size(); ++n)
+    f.v[n][0] = 2.0 * f.x[n][0];
+  auto s = style(480, 320, dx);
+  render::Renderer r(s.width, s.height);
+  const auto view = render::frame_view(f);
+  const auto surface = r.draw(f, view, s);
+  EXPECT_EQ(surface.rgb, r.draw(f, view, s).rgb);
+  const auto centre = pixel(surface, (s.width - render::legend_width) / 2, s.height / 2);
+  EXPECT_GT(centre[2], centre[0] + 60) << "not water blue";
+  EXPECT_GT(centre[2], centre[1] + 20) << "not water blue";
+  s.surfaces = false;
+  const auto spheres = r.draw(f, view, s);
+  EXPECT_NE(spheres.rgb, surface.rgb);
+  s.color = render::ColorBy::Velocity;
+  s.value_max = 2.0;
+  s.surfaces = true;
+  const auto by_speed = r.draw(f, view, s);
+  EXPECT_EQ(by_speed.rgb, r.draw(f, view, s).rgb);
+  EXPECT_NE(by_speed.rgb, surface.rgb);
 }

@@ -173,7 +173,8 @@ bodies:
 }
 
 /// Rendering throughput at 1280 x 720: a block of n particles (half water, half soil, a wall
-/// floor), 3D (shaded spheres, perspective) or 2D (discs), drawn `frames` times.
+/// floor), 3D (the water and soil as surfaces, then as shaded spheres; perspective) or 2D
+/// (discs), drawn `frames` times.
 void bench_render(const std::string& name, std::size_t n, bool three_d, int frames) {
   isph::FrameData f;
   const double side = three_d ? std::cbrt(double(n)) : std::sqrt(double(n));
@@ -193,14 +194,19 @@ void bench_render(const std::string& name, std::size_t n, bool three_d, int fram
   style.color = render::ColorBy::Velocity;
   render::Renderer r(style.width, style.height);
   const auto view = render::frame_view(f);
-  r.draw(f, view, style); // the first frame compiles the shaders
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k)
-    r.draw(f, view, style);
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  fmt::print("| {} | {} | {} | {} | {}x{} | {:.1f} | {:.2f} |\n", name, omp_get_max_threads(),
-             three_d ? "3D spheres" : "2D discs", f.x.size(), style.width, style.height,
-             1e3 * s / frames, frames / s);
+  for (const bool surfaces : three_d ? std::vector<bool>{true, false} : std::vector<bool>{false}) {
+    style.surfaces = surfaces;
+    r.draw(f, view, style); // the first frame compiles the shaders
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < frames; ++k)
+      r.draw(f, view, style);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    fmt::print("| {} | {} | {} | {} | {}x{} | {:.1f} | {:.2f} |\n", name, omp_get_max_threads(),
+               !three_d   ? "2D discs"
+               : surfaces ? "3D surfaces"
+                          : "3D spheres",
+               f.x.size(), style.width, style.height, 1e3 * s / frames, frames / s);
+  }
 }
 
 /// The water particle count of a dam-break case ("2d-20k" -> 20000), 0 for any other name.

@@ -249,31 +249,24 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
     drawings.push_back(render::run_drawing(r->dir, 1)); // the bed lines show the scour
     last.push_back(isph::read_frame(h5, static_cast<int>(isph::frame_times(h5).size()) - 1));
   }
-  // One frame for all: what is not wall in the designs' first and last frames, with a margin
-  // (the walls' own extent would frame the raised end walls, not the flow).
-  render::View view;
-  view.lo = {1e300, 1e300, 1e300};
-  view.hi = {-1e300, -1e300, -1e300};
-  for (std::size_t k = 0; k < at.size(); ++k)
-    for (const isph::FrameData* f : {&drawings[k].first, &last[k]}) {
-      view.three_d = view.three_d || render::frame_view(*f).three_d;
-      for (std::size_t i = 0; i < f->x.size(); ++i)
-        if (f->phase[i] != static_cast<int>(isph::Phase::Wall))
-          for (int a = 0; a < 3; ++a) {
-            view.lo[a] = std::min(view.lo[a], f->x[i][a]);
-            view.hi[a] = std::max(view.hi[a], f->x[i][a]);
-          }
-    }
-  for (int a = 0; a < 3; ++a) {
-    const double margin = 0.05 * (view.hi[a] - view.lo[a]) + 4 * dx;
-    view.lo[a] -= margin, view.hi[a] += margin;
-  }
+  // One frame for all: the flumes of the designs up to the top of their flows at the end.
+  const bool three_d = render::frame_view(drawings.front().first).three_d;
+  double top = -INFINITY;
+  for (const auto& f : last)
+    top = std::max(top, render::flow_top(f, three_d));
+  const bool walls = !three_d; // a 3D flume's side walls would hide the flow, the bed and the body
+  render::View view = render::flow_view(drawings.front().first, top, walls);
+  for (std::size_t k = 1; k < at.size(); ++k)
+    view = render::united(view, render::flow_view(drawings[k].first, top, walls));
+  // The panels are four times as wide as high: a lower, more side-on 3D camera fills them.
+  view.azimuth_deg = -15.0;
+  view.elevation_deg = 18.0;
   render::Style style;
   style.width = w;
   style.height = h;
   style.dx = dx;
-  style.walls = !view.three_d; // a 3D flume's side walls would hide the flow, the bed and the body
-  style.legend = false;        // one legend beside the designs
+  style.walls = walls;
+  style.legend = false; // one legend beside the designs
   std::vector<render::Image> images;
   std::vector<std::string> labels;
   std::vector<int> phases;

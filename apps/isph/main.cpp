@@ -68,7 +68,11 @@ int main(int argc, char** argv) {
   v->add_option("--camera", ren.camera,
                 "Region lo_x,lo_y:hi_x,hi_y (3D: with z), or 3D azimuth,elevation[,zoom] [deg]");
   v->add_flag("--movie", ren.movie, "Also make movie.mp4 with ffmpeg");
-  v->add_flag("!--walls", ren.walls, "Hide wall particles (--no-walls)");
+  bool walls_on = false, walls_off = false;
+  v->add_flag("--walls", walls_on, "Draw the wall particles (default in 2D)");
+  v->add_flag("--no-walls", walls_off, "Hide them (default in 3D, where they hide the flow)");
+  v->add_flag("--spheres", ren.spheres,
+              "3D: draw the water and the soil as spheres, not as their surfaces");
   v->add_flag("--profiles", profiles_on, "Draw the free surface and bed lines (2D)");
   v->add_flag("--no-profiles", profiles_off,
               "Do not draw them (default: drawn when the run wrote profiles/)");
@@ -108,6 +112,7 @@ int main(int argc, char** argv) {
   if (*mc) return app::mesh_check(mesh_files);
   if (*v) {
     if (profiles_on || profiles_off) ren.profiles = profiles_on ? 1 : 0;
+    if (walls_on || walls_off) ren.walls = walls_on ? 1 : 0;
     return render::render_run(ren);
   }
   if (*c) return comparison::compare_designs(cmp);

@@ -137,8 +137,12 @@ public:
   void begin(const RunView<D>& sim) {
     if (!renderer_) return;
     drawing_.first = to_frame(sim.particles(), sim.time(), sim.soil_concentration());
-    view_ = render::frame_view(drawing_.first);
+    const bool three_d = render::frame_view(drawing_.first).three_d;
+    style_.walls = block_.walls < 0 ? !three_d : block_.walls == 1;
+    view_ =
+        render::flow_view(drawing_.first, render::flow_top(drawing_.first, three_d), style_.walls);
     if (block_.region_given) view_.lo = block_.lo, view_.hi = block_.hi;
+    style_.surfaces = block_.surfaces;
     view_.azimuth_deg = block_.azimuth;
     view_.elevation_deg = block_.elevation;
     view_.zoom = block_.zoom;

@@ -112,6 +112,20 @@ double field_maximum(const std::vector<fs::path>& h5s, const std::vector<std::ve
   return hi > 0 ? hi : 1.0;
 }
 
+/// The top of the flow over the selected frames of the runs (flow_top()), from up to 16 frames
+/// of each spread over the selection.
+double highest_flow(const std::vector<fs::path>& h5s, const std::vector<std::vector<int>>& frames,
+                    bool three_d) {
+  double top = -INFINITY;
+  for (std::size_t r = 0; r < h5s.size(); ++r) {
+    const std::size_t n = frames[r].size(), step = std::max<std::size_t>(1, n / 16);
+    for (std::size_t k = 0; k < n; k += step)
+      top = std::max(top, flow_top(isph::read_frame(h5s[r], frames[r][k]), three_d));
+    if (n > 0) top = std::max(top, flow_top(isph::read_frame(h5s[r], frames[r].back()), three_d));
+  }
+  return top;
+}
+
 /// The frame of `times` nearest to t.
 int nearest_frame(const std::vector<double>& times, double t) {
   int best = 0;
@@ -192,14 +206,13 @@ int render_run(const RenderOptions& opt) {
     }
     for (const auto& dir : opt.run_dirs)
       runs.push_back(run_drawing(dir, opt.profiles));
-    view = frame_view(runs[0].first);
-    for (std::size_t r = 1; r < runs.size(); ++r) {
-      const View v = frame_view(runs[r].first);
-      for (int a = 0; a < 3; ++a) {
-        view.lo[a] = std::min(view.lo[a], v.lo[a]);
-        view.hi[a] = std::max(view.hi[a], v.hi[a]);
-      }
-    }
+    const bool three_d = frame_view(runs[0].first).three_d;
+    style.walls = opt.walls < 0 ? !three_d : opt.walls == 1;
+    style.surfaces = !opt.spheres;
+    const double top = highest_flow(h5s, selected, three_d);
+    view = flow_view(runs[0].first, top, style.walls);
+    for (std::size_t r = 1; r < runs.size(); ++r)
+      view = united(view, flow_view(runs[r].first, top, style.walls));
     if (!opt.camera.empty()) apply_camera(view, opt.camera);
     if (style.color == ColorBy::Concentration)
       style.value_max = 1.0;
@@ -215,7 +228,6 @@ int render_run(const RenderOptions& opt) {
                          : montage        ? fs::path("renders") / "montage"
                                    : fs::path("renders") / fs::absolute(opt.run_dirs[0]).filename();
     fs::create_directories(out);
-    style.walls = opt.walls;
     style.legend = !montage; // a montage has one legend beside its panels
     Renderer r(style.width, style.height);
     for (std::size_t s = 0; s < selected[0].size(); ++s) {

@@ -17,8 +17,9 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string camera; ///< apply_camera(); empty: automatic
   bool movie = false;
-  bool walls = true;
-  int profiles = -1; ///< draw the profile lines: 1 yes, 0 no, -1 when the run wrote profiles
+  int walls = -1;       ///< draw the walls: 1 yes, 0 no, -1 in 2D only (in 3D they hide the flow)
+  bool spheres = false; ///< 3D: the water and the soil as spheres instead of surfaces
+  int profiles = -1;    ///< draw the profile lines: 1 yes, 0 no, -1 when the run wrote profiles
 };
 
 /// What every frame of one run is drawn with: its first frame (the reference of the structures'

@@ -1,5 +1,6 @@
 #define GL_GLEXT_PROTOTYPES
 #include "renderer.hpp"
+#include "surface.hpp"
 #include "text.hpp"
 #include <Eigen/Geometry>
 #include <GL/gl.h>
@@ -11,6 +12,7 @@
 #include <fmt/format.h>
 #include <png.h>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace render {
 
@@ -145,6 +147,46 @@ View frame_view(const isph::FrameData& f) {
   return v;
 }
 
+double flow_top(const isph::FrameData& f, bool three_d) {
+  const int up = three_d ? 2 : 1;
+  std::vector<double> heights; // of the water and the Bingham soil, which splash
+  double solid = -INFINITY;    // the top of the structures and the elastic soil
+  for (std::size_t i = 0; i < f.x.size(); ++i) {
+    const auto ph = static_cast<isph::Phase>(f.phase[i]);
+    if (ph == isph::Phase::Water || ph == isph::Phase::Soil)
+      heights.push_back(f.x[i][up]);
+    else if (ph != isph::Phase::Wall)
+      solid = std::max(solid, f.x[i][up]);
+  }
+  if (heights.empty()) return solid;
+  const auto k = heights.begin() + static_cast<std::ptrdiff_t>(0.998 * double(heights.size() - 1));
+  std::nth_element(heights.begin(), k, heights.end());
+  return std::max(solid, *k);
+}
+
+View flow_view(const isph::FrameData& first, double top, bool walls_drawn) {
+  View v = frame_view(first);
+  if (!walls_drawn) {
+    isph::FrameData flow;
+    for (std::size_t i = 0; i < first.x.size(); ++i)
+      if (first.phase[i] != static_cast<int>(isph::Phase::Wall)) flow.x.push_back(first.x[i]);
+    if (!flow.x.empty()) {
+      const View inside = frame_view(flow);
+      v.lo = inside.lo, v.hi = inside.hi;
+    }
+  }
+  if (std::isfinite(top)) v.hi[v.three_d ? 2 : 1] = top;
+  return v;
+}
+
+View united(View a, const View& b) {
+  for (int k = 0; k < 3; ++k) {
+    a.lo[k] = std::min(a.lo[k], b.lo[k]);
+    a.hi[k] = std::max(a.hi[k], b.hi[k]);
+  }
+  return a;
+}
+
 void apply_camera(View& v, const std::string& spec) {
   const auto numbers = [&](const std::string& part) {
     std::vector<double> out;
@@ -277,6 +319,97 @@ void draw_profile_line(const isph::HeightProfile& h, const std::vector<double>& 
   if (open) glEnd();
 }
 
+/// The phases drawn as surfaces in 3D (Style::surfaces): the water and the Bingham soil.
+bool drawn_as_surface(int phase) {
+  return phase == static_cast<int>(isph::Phase::Water) ||
+         phase == static_cast<int>(isph::Phase::Soil);
+}
+
+/// For each vertex of `m`, the nearest of the particles `at` (indices into f), searched in cells
+/// of dx around the vertex (the surface stands half a spacing beyond the outermost particles).
+std::vector<std::size_t> nearest_particles(const geom::TriangleMesh& m, const isph::FrameData& f,
+                                           const std::vector<std::size_t>& at, double dx) {
+  const auto cell = [&](const std::array<double, 3>& p, int a) {
+    return static_cast<std::int64_t>(std::floor(p[a] / dx));
+  };
+  const auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
+  };
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
+  for (const std::size_t i : at)
+    cells[key(cell(f.x[i], 0), cell(f.x[i], 1), cell(f.x[i], 2))].push_back(i);
+  std::vector<std::size_t> out(m.vertices.size(), at.front());
+  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+    const auto& p = m.vertices[v];
+    double best = INFINITY;
+    for (int ring = 1; ring <= 3 && !std::isfinite(best); ++ring)
+      for (std::int64_t i = cell(p, 0) - ring; i <= cell(p, 0) + ring; ++i)
+        for (std::int64_t j = cell(p, 1) - ring; j <= cell(p, 1) + ring; ++j)
+          for (std::int64_t k = cell(p, 2) - ring; k <= cell(p, 2) + ring; ++k) {
+            const auto it = cells.find(key(i, j, k));
+            if (it == cells.end()) continue;
+            for (const std::size_t q : it->second) {
+              double d = 0.0;
+              for (int a = 0; a < 3; ++a)
+                d += (f.x[q][a] - p[a]) * (f.x[q][a] - p[a]);
+              if (d < best) best = d, out[v] = q;
+            }
+          }
+  }
+  return out;
+}
+
+/// The surface of phase `ph`'s particles (particle_surface()), each vertex coloured as its
+/// nearest particle would be and lit from the viewer by its normal (the faces' normals summed).
+void draw_surface(const isph::FrameData& f, int ph, const Style& style,
+                  const Eigen::Vector3d& to_viewer) {
+  std::vector<std::size_t> at;
+  std::vector<std::array<double, 3>> x;
+  for (std::size_t i = 0; i < f.x.size(); ++i)
+    if (f.phase[i] == ph) at.push_back(i), x.push_back(f.x[i]);
+  const geom::TriangleMesh m = particle_surface(x, style.dx);
+  if (m.faces.empty()) return;
+  std::vector<Eigen::Vector3d> normal(m.vertices.size(), Eigen::Vector3d::Zero());
+  const auto vertex = [&](std::uint32_t v) {
+    return Eigen::Vector3d(m.vertices[v][0], m.vertices[v][1], m.vertices[v][2]);
+  };
+  for (const auto& t : m.faces) {
+    const Eigen::Vector3d n = (vertex(t[1]) - vertex(t[0])).cross(vertex(t[2]) - vertex(t[0]));
+    for (const auto v : t)
+      normal[v] += n;
+  }
+  const bool by_field = coloured_by_field(ph, style.color);
+  const std::vector<std::size_t> nearest =
+      by_field ? nearest_particles(m, f, at, style.dx) : std::vector<std::size_t>{};
+  const double range = style.value_max - style.value_min;
+  std::vector<float> xyz;
+  std::vector<std::uint8_t> rgb;
+  xyz.reserve(3 * m.vertices.size());
+  rgb.reserve(3 * m.vertices.size());
+  for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+    const RGB c =
+        by_field
+            ? colormap(range > 0
+                           ? (field_value(f, nearest[v], style.color) - style.value_min) / range
+                           : 0.0)
+            : phase_colours[ph];
+    const double n = normal[v].norm();
+    const double light = n > 0 ? 0.35 + 0.65 * std::abs(normal[v].dot(to_viewer) / n) : 0.35;
+    for (int a = 0; a < 3; ++a) {
+      xyz.push_back(static_cast<float>(m.vertices[v][a]));
+      rgb.push_back(static_cast<std::uint8_t>(std::lround(c[a] * light)));
+    }
+  }
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, 0, xyz.data());
+  glColorPointer(3, GL_UNSIGNED_BYTE, 0, rgb.data());
+  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(3 * m.faces.size()), GL_UNSIGNED_INT,
+                 m.faces.data());
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
 /// The legend's text size for an image `height` pixels high (the time stamp's is 4/3 of it).
 int label_pixels(int height) {
   return std::clamp(height / 40, 13, 20);
@@ -368,31 +501,42 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
          Eigen::AngleAxisd(view.azimuth_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()))
             .toRotationMatrix();
     const double fov = 35.0 * M_PI / 180.0, tan_half = std::tan(0.5 * fov);
+    const auto corner = [&](int k) {
+      return Eigen::Vector3d(turn * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * sx,
+                                                    (k & 2 ? 0.5 : -0.5) * sy,
+                                                    (k & 4 ? 0.5 : -0.5) * sz));
+    };
     double dist = 0.0, z_front = -INFINITY, z_back = INFINITY;
     for (int k = 0; k < 8; ++k) {
-      const Eigen::Vector3d e =
-          turn * Eigen::Vector3d((k & 1 ? 0.5 : -0.5) * sx, (k & 2 ? 0.5 : -0.5) * sy,
-                                 (k & 4 ? 0.5 : -0.5) * sz);
+      const Eigen::Vector3d e = corner(k);
       dist = std::max(dist, e.z() + std::max(std::abs(e.x()) / (tan_half * aspect),
                                              std::abs(e.y()) / tan_half));
       z_front = std::max(z_front, e.z());
       z_back = std::min(z_back, e.z());
     }
-    dist /= view.zoom;
-    // Near at half the nearest corner's distance (at a zoom that puts the camera inside the box,
-    // a hundredth of its depth), far beyond the farthest.
+    // The corners seen from there fill less than the field of view (an oblique box's outline is
+    // no rectangle about its centre): the frustum is narrowed onto their projection, centred on
+    // it, and the zoom narrows it further.
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d e = corner(k);
+      const double d = dist - e.z();
+      x0 = std::min(x0, e.x() / d), x1 = std::max(x1, e.x() / d);
+      y0 = std::min(y0, e.y() / d), y1 = std::max(y1, e.y() / d);
+    }
+    const double half = std::max(0.5 * (x1 - x0), 0.5 * (y1 - y0) * aspect) / view.zoom;
+    const double mx = 0.5 * (x0 + x1), my = 0.5 * (y0 + y1);
     const double depth = z_front - z_back;
-    const double near = std::max(0.01 * depth, 0.5 * (dist - z_front));
-    const double far = dist - z_back + 0.1 * depth;
-    const double t = near * tan_half;
+    const double near = 0.5 * (dist - z_front), far = dist - z_back + 0.1 * depth;
     glMatrixMode(GL_PROJECTION);
-    glFrustum(-t * aspect, t * aspect, -t, t, near, far);
+    glFrustum(near * (mx - half), near * (mx + half), near * (my - half / aspect),
+              near * (my + half / aspect), near, far);
     glMatrixMode(GL_MODELVIEW);
     glTranslated(0, 0, -dist);
     glMultMatrixd(Eigen::Affine3d(turn).matrix().data()); // column-major, as GL reads it
     glTranslated(-cx, -cy, -cz);
     to_viewer = turn.transpose() * Eigen::Vector3d::UnitZ();
-    point_scale = style.dx * plot_h / (2 * tan_half) * 1.1;
+    point_scale = style.dx * plot_h / (2 * half / aspect) * 1.1;
   }
   glUniform1f(glGetUniformLocation(I.program, "point_scale"), static_cast<float>(point_scale));
   glUniform1i(glGetUniformLocation(I.program, "perspective"), view.three_d ? 1 : 0);
@@ -405,6 +549,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
       meshed[m.body] = 1;
     }
   const int structure = static_cast<int>(isph::Phase::Structure);
+  const bool surfaces = view.three_d && style.surfaces;
   std::vector<float> xyz;
   std::vector<std::uint8_t> rgb;
   xyz.reserve(3 * f.x.size());
@@ -413,6 +558,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   for (std::size_t i = 0; i < f.x.size(); ++i) {
     const int ph = std::clamp(f.phase[i], 0, phase_count - 1);
     if (ph == 1 && !style.walls) continue;
+    if (surfaces && drawn_as_surface(ph)) continue;
     if (ph == structure && i < f.body.size() && f.body[i] < meshed.size() && meshed[f.body[i]])
       continue;
     RGB c = phase_colours[ph];
@@ -433,9 +579,13 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
 
+  glUseProgram(0);
+  if (surfaces)
+    for (const int ph : {static_cast<int>(isph::Phase::Water), static_cast<int>(isph::Phase::Soil)})
+      draw_surface(f, ph, style, to_viewer);
+
   // Structures: triangles at their pose; in 2D flat, in front of the particles, in 3D lit from
   // the viewer.
-  glUseProgram(0);
   glBegin(GL_TRIANGLES);
   for (const auto& m : meshes) {
     if (!m.mesh) continue;
@@ -478,7 +628,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
             I.buffer[4 * (std::size_t(I.height - 1 - r) * I.width + q) + a];
 
   const int label = label_pixels(I.height);
-  draw_text(img, 12, 8, fmt::format("t = {:.3f} s", f.time), label * 4 / 3, ink.data());
+  draw_label(img, 12, 8, fmt::format("t = {:.3f} s", f.time), label * 4 / 3, ink.data());
   if (style.legend) draw_legend(img, plot_w, style, phases_shown(f, style));
   return img;
 }
@@ -554,7 +704,7 @@ Image stack_images(const std::vector<Image>& images, const std::vector<std::stri
     paste(im, 0, top);
     const int label = label_pixels(im.height);
     if (k < labels.size())
-      draw_text(all, 12, top + im.height - line_height(label) - 8, labels[k], label, ink.data());
+      draw_label(all, 12, top + im.height - line_height(label) - 8, labels[k], label, ink.data());
     top += im.height;
   }
   if (legend) paste(*legend, stack_w, 0);

@@ -37,6 +37,20 @@ struct View {
 };
 View frame_view(const isph::FrameData& f);
 
+/// The top of the flow in frame `f` (heights: y in 2D, z in 3D): the 99.8th percentile of its
+/// water and soil particles' heights, so that a splash's spray does not count, or the top of its
+/// structures and elastic soil where higher; -inf when it has none of them.
+double flow_top(const isph::FrameData& f, bool three_d);
+
+/// The region a camera frames: across (x; x and y in 3D) every particle of `first`, the flume
+/// with its walls (without them where they are not drawn); up from its lowest particle to `top`
+/// (the highest flow_top() of the frames drawn), not to the top of walls that stand higher than
+/// the flow ever comes.
+View flow_view(const isph::FrameData& first, double top, bool walls_drawn);
+
+/// The smallest region holding both (the camera of `a`).
+View united(View a, const View& b);
+
 /// A camera given as text: "lo_x,lo_y:hi_x,hi_y" (2D, or with z: a 3D box) frames that region;
 /// "azimuth,elevation[,zoom]" (degrees) turns the 3D camera. Applied to `v`; throws
 /// std::invalid_argument saying what is expected otherwise.
@@ -62,6 +76,8 @@ struct Style {
   double value_min = 0, value_max = 1; ///< colour-bar range of velocity / pressure
   bool walls = true;                   ///< draw wall particles (grey)
   bool legend = true; ///< the legend band at the right; false: none (a montage draws one for all)
+  bool surfaces =
+      true; ///< 3D: the water and the soil drawn as surfaces (particle_surface()), not spheres
 };
 
 /// The units of the colour bar of `c`, e.g. "speed [m/s]".

@@ -118,6 +118,18 @@ int draw_text(Image& img, int x, int y, std::string_view text, int pixels,
   });
 }
 
+int draw_label(Image& img, int x, int y, std::string_view text, int pixels,
+               const std::uint8_t c[3]) {
+  const int pad = 4, w = text_width(text, pixels), h = line_height(pixels);
+  for (int r = std::max(0, y - pad); r < std::min(img.height, y + h + pad); ++r)
+    for (int q = std::max(0, x - pad); q < std::min(img.width, x + w + pad); ++q)
+      for (int a = 0; a < 3; ++a) {
+        std::uint8_t& d = img.rgb[3 * (std::size_t(r) * img.width + q) + a];
+        d = static_cast<std::uint8_t>(d + (255 - d) * 4 / 5);
+      }
+  return draw_text(img, x, y, text, pixels, c);
+}
+
 int text_width(std::string_view text, int pixels) {
   Font& f = font();
   std::lock_guard lock(f.mutex);

@@ -22,6 +22,11 @@ struct Image {
 /// file and the package when it cannot be loaded.
 int draw_text(Image& img, int x, int y, std::string_view text, int pixels, const std::uint8_t c[3]);
 
+/// draw_text() over a box of white at 80 % (4 pixels of padding), so that a label laid over the
+/// particles or the walls reads; returns the text's advance width.
+int draw_label(Image& img, int x, int y, std::string_view text, int pixels,
+               const std::uint8_t c[3]);
+
 /// The advance width in pixels of `text` at `pixels`.
 int text_width(std::string_view text, int pixels);
 

@@ -494,9 +494,16 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (const auto t = root["render"]) {
     const std::string p = "render";
     auto& R = s.render;
-    r.keys(t, p, {"enabled", "color", "width", "height", "range", "dir", "camera"});
+    r.keys(t, p,
+           {"enabled", "color", "width", "height", "range", "dir", "camera", "surfaces", "walls"});
     R.enabled = true;
     r.boolean(t, p, "enabled", R.enabled);
+    r.boolean(t, p, "surfaces", R.surfaces);
+    if (t["walls"]) {
+      bool walls = true;
+      r.boolean(t, p, "walls", walls);
+      R.walls = walls ? 1 : 0;
+    }
     if (t["color"])
       R.color = r.word(t["color"], "render.color",
                        {"phase", "velocity", "pressure", "concentration", "stress"});

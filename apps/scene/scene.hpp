@@ -60,6 +60,8 @@ struct RenderBlock {
   bool region_given = false;
   std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
   double azimuth = -30.0, elevation = 25.0, zoom = 1.0;
+  bool surfaces = true; ///< 3D: the water and the soil as surfaces (false: spheres)
+  int walls = -1;       ///< walls drawn: 1, 0, or -1 in 2D only (in 3D they hide the flow)
 };
 
 /// Free-surface and bed profiles along x (`profiles:` block): a time series of the front, the
