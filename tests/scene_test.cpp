@@ -193,3 +193,17 @@ TEST(Scene, SeedingTilesWithoutOverlap) {
 }
 
 } // namespace
+
+TEST(Scene, RenderBlockChoosesSurfacesAndWalls) {
+  auto s =
+      scene::parse_scene(std::string(good) + "render: {surfaces: false, walls: true}\n", "s.yaml");
+  EXPECT_TRUE(s.render.enabled);
+  EXPECT_FALSE(s.render.surfaces);
+  EXPECT_EQ(s.render.walls, 1);
+  s = scene::parse_scene(std::string(good) + "render: {}\n", "s.yaml");
+  EXPECT_TRUE(s.render.surfaces); // 3D surfaces by default
+  EXPECT_EQ(s.render.walls, -1);  // walls drawn in 2D, hidden in 3D
+  const auto e = error_of(std::string(good) + "render: {walls: sometimes}\n");
+  EXPECT_NE(e.find("s.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("render.walls"), std::string::npos) << e;
+}
