@@ -40,8 +40,9 @@ endif()
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 unset(BUILD_SHARED_LIBS)
-add_library(isph_render render/csv_table.cpp render/text.cpp render/renderer.cpp
-                        render/render_run.cpp render/structures.cpp render/surface.cpp)
+add_library(isph_render render/csv_table.cpp render/text.cpp render/renderer.cpp render/camera.cpp
+                        render/legend.cpp render/render_run.cpp render/structures.cpp
+                        render/surface.cpp)
 target_include_directories(isph_render PUBLIC render)
 target_compile_definitions(isph_render PRIVATE ISPH_FONT_FILE="${ISPH_FONT_FILE}")
 target_link_libraries(isph_render PRIVATE Freetype::Freetype OpenVDB::openvdb)

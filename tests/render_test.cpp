@@ -1,6 +1,7 @@
 // The off-screen renderer: headless OSMesa context, colours at known pixels, byte-identical
 // output, clear errors on bad run directories.
 #include "csv_table.hpp"
+#include "legend.hpp"
 #include "render_run.hpp"
 #include "renderer.hpp"
 #include "structures.hpp"

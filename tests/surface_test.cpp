@@ -1,5 +1,6 @@
 // The 3D surfaces the renderer draws instead of spheres (OpenVDB): where they stand, that they
 // are closed, that a bed one particle thick stays whole; and the region a camera frames.
+#include "legend.hpp"
 #include "renderer.hpp"
 #include "surface.hpp"
 #include <algorithm>

@@ -1,5 +1,6 @@
 #include "compare.hpp"
 #include "isph/core/types.hpp"
+#include "legend.hpp"
 #include "metrics.hpp"
 #include "plot.hpp"
 #include "render_run.hpp"

@@ -1,5 +1,6 @@
 #include "render_run.hpp"
 #include "csv_table.hpp"
+#include "legend.hpp"
 #include "plot.hpp"
 #include "scene.hpp"
 #include <algorithm>

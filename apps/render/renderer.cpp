@@ -1,5 +1,7 @@
 #define GL_GLEXT_PROTOTYPES
 #include "renderer.hpp"
+#include "legend.hpp"
+#include "palette.hpp"
 #include "surface.hpp"
 #include "text.hpp"
 #include <Eigen/Geometry>
@@ -17,32 +19,6 @@
 namespace render {
 
 namespace {
-
-using RGB = std::array<std::uint8_t, 3>;
-
-const RGB ink{20, 20, 20};
-/// The profile lines: orange shows on the water's blue and on the colour maps' dark end.
-const RGB surface_line{235, 120, 20}, bed_line{0, 0, 0};
-
-/// Colours of the phases, in isph::Phase order: water, wall, soil, structure, elastic soil.
-constexpr int phase_count = 5;
-const RGB phase_colours[phase_count] = {
-    {40, 110, 210}, {170, 170, 170}, {150, 105, 55}, {170, 40, 40}, {95, 120, 60}};
-const char* phase_names[phase_count] = {"water", "wall", "soil", "structure", "elastic soil"};
-
-/// Viridis, sampled at 9 points and interpolated linearly.
-RGB colormap(double s) {
-  static const double stops[9][3] = {{68, 1, 84},    {71, 44, 122},  {59, 81, 139},
-                                     {44, 113, 142}, {33, 144, 141}, {39, 173, 129},
-                                     {92, 200, 99},  {170, 220, 50}, {253, 231, 37}};
-  s = std::clamp(s, 0.0, 1.0) * 8.0;
-  const int k = std::min(7, static_cast<int>(s));
-  const double w = s - k;
-  RGB c;
-  for (int a = 0; a < 3; ++a)
-    c[a] = static_cast<std::uint8_t>(std::lround((1 - w) * stops[k][a] + w * stops[k + 1][a]));
-  return c;
-}
 
 const char* vertex_shader = R"(#version 120
 uniform float point_scale;
@@ -79,13 +55,6 @@ GLuint compile(GLenum type, const char* source) {
     throw std::runtime_error(fmt::format("renderer: shader does not compile: {}", log));
   }
   return s;
-}
-
-std::string format_value(double v) {
-  if (v == 0.0) return "0";
-  const double a = std::abs(v);
-  if (a >= 1e4 || a < 1e-2) return fmt::format("{:.2e}", v);
-  return fmt::format("{:.3g}", v);
 }
 
 } // namespace
@@ -131,108 +100,6 @@ const char* field_title(ColorBy c) {
     break;
   }
   return "";
-}
-
-View frame_view(const isph::FrameData& f) {
-  View v;
-  v.lo = {INFINITY, INFINITY, INFINITY};
-  v.hi = {-INFINITY, -INFINITY, -INFINITY};
-  for (const auto& x : f.x)
-    for (int a = 0; a < 3; ++a) {
-      v.lo[a] = std::min(v.lo[a], x[a]);
-      v.hi[a] = std::max(v.hi[a], x[a]);
-    }
-  if (f.x.empty()) v.lo = v.hi = {0, 0, 0};
-  v.three_d = v.hi[2] > v.lo[2];
-  return v;
-}
-
-double flow_top(const isph::FrameData& f, bool three_d) {
-  const int up = three_d ? 2 : 1;
-  std::vector<double> heights; // of the water and the Bingham soil, which splash
-  double solid = -INFINITY;    // the top of the structures and the elastic soil
-  for (std::size_t i = 0; i < f.x.size(); ++i) {
-    const auto ph = static_cast<isph::Phase>(f.phase[i]);
-    if (ph == isph::Phase::Water || ph == isph::Phase::Soil)
-      heights.push_back(f.x[i][up]);
-    else if (ph != isph::Phase::Wall)
-      solid = std::max(solid, f.x[i][up]);
-  }
-  if (heights.empty()) return solid;
-  const auto k = heights.begin() + static_cast<std::ptrdiff_t>(0.998 * double(heights.size() - 1));
-  std::nth_element(heights.begin(), k, heights.end());
-  return std::max(solid, *k);
-}
-
-View flow_view(const isph::FrameData& first, double top, bool walls_drawn) {
-  View v = frame_view(first);
-  if (!walls_drawn) {
-    isph::FrameData flow;
-    for (std::size_t i = 0; i < first.x.size(); ++i)
-      if (first.phase[i] != static_cast<int>(isph::Phase::Wall)) flow.x.push_back(first.x[i]);
-    if (!flow.x.empty()) {
-      const View inside = frame_view(flow);
-      v.lo = inside.lo, v.hi = inside.hi;
-    }
-  }
-  if (std::isfinite(top)) v.hi[v.three_d ? 2 : 1] = top;
-  return v;
-}
-
-View united(View a, const View& b) {
-  for (int k = 0; k < 3; ++k) {
-    a.lo[k] = std::min(a.lo[k], b.lo[k]);
-    a.hi[k] = std::max(a.hi[k], b.hi[k]);
-  }
-  return a;
-}
-
-void apply_camera(View& v, const std::string& spec) {
-  const auto numbers = [&](const std::string& part) {
-    std::vector<double> out;
-    std::size_t at = 0;
-    while (at <= part.size()) {
-      const auto comma = std::min(part.find(',', at), part.size());
-      const std::string word = part.substr(at, comma - at);
-      std::size_t used = 0;
-      double x = 0.0;
-      try {
-        x = std::stod(word, &used);
-      } catch (const std::logic_error&) {
-        used = std::string::npos;
-      }
-      if (used != word.size() || !std::isfinite(x))
-        throw std::invalid_argument(fmt::format("camera '{}': '{}' is not a number", spec, word));
-      out.push_back(x);
-      at = comma + 1;
-    }
-    return out;
-  };
-  const auto colon = spec.find(':');
-  if (colon != std::string::npos) {
-    const auto lo = numbers(spec.substr(0, colon)), hi = numbers(spec.substr(colon + 1));
-    const std::size_t dims = v.three_d ? 3 : 2;
-    if (lo.size() != hi.size() || (lo.size() != 2 && lo.size() != 3) || lo.size() < dims)
-      throw std::invalid_argument(
-          fmt::format("camera '{}': a region is lo:hi with {} numbers each (x,y{}:x,y{})", spec,
-                      dims, dims == 3 ? ",z" : "", dims == 3 ? ",z" : ""));
-    for (std::size_t a = 0; a < lo.size(); ++a) {
-      if (!(hi[a] > lo[a]))
-        throw std::invalid_argument(fmt::format("camera '{}': hi must exceed lo", spec));
-      v.lo[a] = lo[a];
-      v.hi[a] = hi[a];
-    }
-    return;
-  }
-  const auto turn = numbers(spec);
-  if (turn.size() < 2 || turn.size() > 3 || (turn.size() == 3 && !(turn[2] > 0)))
-    throw std::invalid_argument(
-        fmt::format("camera '{}': give azimuth,elevation[,zoom] in degrees (zoom > 0), or a region "
-                    "lo_x,lo_y:hi_x,hi_y",
-                    spec));
-  v.azimuth_deg = turn[0];
-  v.elevation_deg = turn[1];
-  if (turn.size() == 3) v.zoom = turn[2];
 }
 
 double field_value(const isph::FrameData& f, std::size_t i, ColorBy c) {
@@ -408,49 +275,6 @@ void draw_surface(const isph::FrameData& f, int ph, const Style& style,
                  m.faces.data());
   glDisableClientState(GL_COLOR_ARRAY);
   glDisableClientState(GL_VERTEX_ARRAY);
-}
-
-/// The legend's text size for an image `height` pixels high (the time stamp's is 4/3 of it).
-int label_pixels(int height) {
-  return std::clamp(height / 40, 13, 20);
-}
-
-/// The legend in the band [left, left + legend_width) of `img`: a swatch and a name for each of
-/// `phases`, or the colour bar of the style's field with its title and five values.
-void draw_legend(Image& img, int left, const Style& style, const std::vector<int>& phases) {
-  const int label = label_pixels(img.height), row = line_height(label);
-  const int lx = left + 16;
-  if (style.color == ColorBy::Phase) {
-    for (std::size_t k = 0; k < phases.size(); ++k) {
-      const int y = 16 + static_cast<int>(k) * (row + 10);
-      img.fill_rect(lx, y + (row - label) / 2, label, label, phase_colours[phases[k]].data());
-      draw_text(img, lx + label + 10, y, phase_names[phases[k]], label, ink.data());
-    }
-    return;
-  }
-  // The title on two rows where one does not fit the band.
-  const std::string title = field_title(style.color);
-  const auto cut = title.rfind(' ');
-  int top = 12;
-  if (text_width(title, label) > legend_width - 24 && cut != std::string::npos) {
-    draw_text(img, lx, top, title.substr(0, cut), label, ink.data());
-    draw_text(img, lx, top + row, title.substr(cut + 1), label, ink.data());
-    top += 2 * row;
-  } else {
-    draw_text(img, lx, top, title, label, ink.data());
-    top += row;
-  }
-  top += row / 2;
-  const int bar_h = img.height - top - row, bar_w = 24;
-  for (int r = 0; r < bar_h; ++r)
-    img.fill_rect(lx, top + r, bar_w, 1, colormap(1.0 - double(r) / (bar_h - 1)).data());
-  const double range = style.value_max - style.value_min;
-  for (int k = 0; k <= 4; ++k) {
-    const int y = top + (bar_h - 1) * (4 - k) / 4;
-    img.fill_rect(lx + bar_w, y, 6, 1, ink.data());
-    draw_text(img, lx + bar_w + 10, y - row / 2, format_value(style.value_min + range * k / 4),
-              label, ink.data());
-  }
 }
 
 } // namespace
@@ -633,26 +457,6 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   return img;
 }
 
-std::vector<int> phases_shown(const isph::FrameData& f, const Style& style) {
-  std::array<bool, phase_count> seen{};
-  for (const int ph : f.phase)
-    seen[std::clamp(ph, 0, phase_count - 1)] = true;
-  seen[static_cast<int>(isph::Phase::Wall)] &= style.walls;
-  std::vector<int> out;
-  for (int k = 0; k < phase_count; ++k)
-    if (seen[k]) out.push_back(k);
-  return out;
-}
-
-Image legend_image(const Style& style, const std::vector<int>& phases, int height) {
-  Image img;
-  img.width = legend_width;
-  img.height = height;
-  img.rgb.assign(std::size_t(img.width) * height * 3, 255);
-  draw_legend(img, 0, style, phases);
-  return img;
-}
-
 void write_png(const std::filesystem::path& file, const Image& img) {
   const auto tmp = file.string() + ".tmp";
   std::FILE* fp = std::fopen(tmp.c_str(), "wb");
@@ -678,37 +482,6 @@ void write_png(const std::filesystem::path& file, const Image& img) {
     throw std::runtime_error(fmt::format("{}: cannot be written", file.string()));
   }
   std::filesystem::rename(tmp, file);
-}
-
-Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels,
-                   const Image* legend) {
-  Image all;
-  for (const auto& im : images) {
-    all.width = std::max(all.width, im.width);
-    all.height += im.height;
-  }
-  const int stack_w = all.width;
-  if (legend) {
-    all.width += legend->width;
-    all.height = std::max(all.height, legend->height);
-  }
-  all.rgb.assign(std::size_t(all.width) * all.height * 3, 255);
-  const auto paste = [&](const Image& im, int left, int top) {
-    for (int r = 0; r < im.height; ++r)
-      std::copy_n(im.rgb.begin() + 3 * std::size_t(r) * im.width, 3 * im.width,
-                  all.rgb.begin() + 3 * (std::size_t(top + r) * all.width + left));
-  };
-  int top = 0;
-  for (std::size_t k = 0; k < images.size(); ++k) {
-    const Image& im = images[k];
-    paste(im, 0, top);
-    const int label = label_pixels(im.height);
-    if (k < labels.size())
-      draw_label(all, 12, top + im.height - line_height(label) - 8, labels[k], label, ink.data());
-    top += im.height;
-  }
-  if (legend) paste(*legend, stack_w, 0);
-  return all;
 }
 
 } // namespace render

@@ -91,14 +91,6 @@ double field_value(const isph::FrameData& f, std::size_t i, ColorBy c);
 /// swatch, gap and longest name ("elastic soil", 106 px at 20 px) with a margin.
 inline constexpr int legend_width = 200;
 
-/// The phases (isph::Phase numbers, ascending) a frame shows in `style`: those with particles,
-/// walls only when drawn. What the legend lists.
-std::vector<int> phases_shown(const isph::FrameData& f, const Style& style);
-
-/// The legend band alone, legend_width x `height`: the swatches of `phases` or the style's
-/// colour bar; what a montage puts beside its images (drawn with style.legend = false).
-Image legend_image(const Style& style, const std::vector<int>& phases, int height);
-
 class Renderer {
 public:
   /// Creates an OSMesa context of width x height; throws std::runtime_error when it cannot, or
@@ -126,10 +118,5 @@ private:
 /// Writes `img` as an 8-bit RGB PNG (libpng, no time chunk: the same image gives the same bytes).
 /// Throws std::runtime_error naming the file when it cannot be written.
 void write_png(const std::filesystem::path& file, const Image& img);
-
-/// The images one above the other, each labelled at its bottom left, on the widest one's width;
-/// with a `legend`, it stands at the right of them, at the top.
-Image stack_images(const std::vector<Image>& images, const std::vector<std::string>& labels,
-                   const Image* legend = nullptr);
 
 } // namespace render
