@@ -109,7 +109,7 @@ TEST(Legend, ListsThePhasesShown) {
   f.phase = {static_cast<int>(isph::Phase::Water), static_cast<int>(isph::Phase::Wall),
              static_cast<int>(isph::Phase::Structure)};
   render::Style s;
-  EXPECT_EQ(render::phases_shown(f, s), (std::vector<int>{0, 1, 3}));
+  EXPECT_EQ(render::phases_shown({&f}, s), (std::vector<int>{0, 1, 3}));
   s.walls = false;
-  EXPECT_EQ(render::phases_shown(f, s), (std::vector<int>{0, 3}));
+  EXPECT_EQ(render::phases_shown({&f}, s), (std::vector<int>{0, 3}));
 }

@@ -255,7 +255,7 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
   double top = -INFINITY;
   for (const auto& f : last)
     top = std::max(top, render::flow_top(f, three_d));
-  const bool walls = !three_d; // a 3D flume's side walls would hide the flow, the bed and the body
+  const bool walls = render::walls_drawn(-1, three_d);
   render::View view = render::flow_view(drawings.front().first, top, walls);
   for (std::size_t k = 1; k < at.size(); ++k)
     view = render::united(view, render::flow_view(drawings[k].first, top, walls));
@@ -270,15 +270,13 @@ void write_final_states(const std::vector<Run>& runs, double dx, const fs::path&
   style.legend = false; // one legend beside the designs
   std::vector<render::Image> images;
   std::vector<std::string> labels;
-  std::vector<int> phases;
+  std::vector<const isph::FrameData*> shown;
   for (std::size_t k = 0; k < at.size(); ++k) {
     images.push_back(drawings[k].draw(renderer, last[k], view, style));
     labels.push_back(at[k]->design);
-    for (const int ph : render::phases_shown(last[k], style))
-      if (std::find(phases.begin(), phases.end(), ph) == phases.end()) phases.push_back(ph);
+    shown.push_back(&last[k]);
   }
-  std::sort(phases.begin(), phases.end());
-  const render::Image legend = render::legend_image(style, phases, h);
+  const render::Image legend = render::legend_image(style, render::phases_shown(shown, style), h);
   const render::Image all = render::stack_images(images, labels, &legend);
   render::write_png(out / "final_states.png", all);
 }

@@ -138,7 +138,7 @@ public:
     if (!renderer_) return;
     drawing_.first = to_frame(sim.particles(), sim.time(), sim.soil_concentration());
     const bool three_d = render::frame_view(drawing_.first).three_d;
-    style_.walls = block_.walls < 0 ? !three_d : block_.walls == 1;
+    style_.walls = render::walls_drawn(block_.walls, three_d);
     view_ =
         render::flow_view(drawing_.first, render::flow_top(drawing_.first, three_d), style_.walls);
     if (block_.region_given) view_.lo = block_.lo, view_.hi = block_.hi;

@@ -59,10 +59,12 @@ void draw_legend(Image& img, int left, const Style& style, const std::vector<int
   }
 }
 
-std::vector<int> phases_shown(const isph::FrameData& f, const Style& style) {
+std::vector<int> phases_shown(const std::vector<const isph::FrameData*>& frames,
+                              const Style& style) {
   std::array<bool, phase_count> seen{};
-  for (const int ph : f.phase)
-    seen[std::clamp(ph, 0, phase_count - 1)] = true;
+  for (const isph::FrameData* f : frames)
+    for (const int ph : f->phase)
+      seen[std::clamp(ph, 0, phase_count - 1)] = true;
   seen[static_cast<int>(isph::Phase::Wall)] &= style.walls;
   std::vector<int> out;
   for (int k = 0; k < phase_count; ++k)

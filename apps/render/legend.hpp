@@ -15,9 +15,10 @@ int label_pixels(int height);
 /// `phases`, or the colour bar of the style's field with its title and five values.
 void draw_legend(Image& img, int left, const Style& style, const std::vector<int>& phases);
 
-/// The phases (isph::Phase numbers, ascending) a frame shows in `style`: those with particles,
-/// walls only when drawn. What the legend lists.
-std::vector<int> phases_shown(const isph::FrameData& f, const Style& style);
+/// The phases (isph::Phase numbers, ascending) any of `frames` shows in `style`: those with
+/// particles, walls only when drawn. What the legend lists (a montage's: of all its panels).
+std::vector<int> phases_shown(const std::vector<const isph::FrameData*>& frames,
+                              const Style& style);
 
 /// The legend band alone, legend_width x `height`: the swatches of `phases` or the style's
 /// colour bar; what a montage puts beside its images (drawn with style.legend = false).

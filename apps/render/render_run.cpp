@@ -100,31 +100,33 @@ Image RunDrawing::draw(Renderer& r, const isph::FrameData& f, const View& view,
 
 namespace {
 
-/// The largest field value over the selected frames of the runs (the top of the colour bar).
-double field_maximum(const std::vector<fs::path>& h5s, const std::vector<std::vector<int>>& frames,
-                     ColorBy color) {
-  double hi = 0.0;
-  for (std::size_t r = 0; r < h5s.size(); ++r)
-    for (int k : frames[r]) {
-      const auto f = isph::read_frame(h5s[r], k);
-      for (std::size_t i = 0; i < f.x.size(); ++i)
-        if (coloured_by_field(f.phase[i], color)) hi = std::max(hi, field_value(f, i, color));
-    }
-  return hi > 0 ? hi : 1.0;
-}
-
-/// The top of the flow over the selected frames of the runs (flow_top()), from up to 16 frames
-/// of each spread over the selection.
-double highest_flow(const std::vector<fs::path>& h5s, const std::vector<std::vector<int>>& frames,
-                    bool three_d) {
+/// What the camera and the colour bar take from the selected frames of the runs, each frame read
+/// once: the top of the flow (flow_top() of up to 16 of each run's frames, spread over the
+/// selection, and its last) and the largest value of the field `color` colours by over every
+/// selected frame (1 when none is above 0; frames are read for it only with a colour bar).
+struct FramesScan {
   double top = -INFINITY;
+  double field_max = 0.0;
+};
+FramesScan scan_frames(const std::vector<fs::path>& h5s,
+                       const std::vector<std::vector<int>>& frames, ColorBy color, bool three_d) {
+  const bool colour_bar = color != ColorBy::Phase && color != ColorBy::Concentration;
+  FramesScan scan;
   for (std::size_t r = 0; r < h5s.size(); ++r) {
     const std::size_t n = frames[r].size(), step = std::max<std::size_t>(1, n / 16);
-    for (std::size_t k = 0; k < n; k += step)
-      top = std::max(top, flow_top(isph::read_frame(h5s[r], frames[r][k]), three_d));
-    if (n > 0) top = std::max(top, flow_top(isph::read_frame(h5s[r], frames[r].back()), three_d));
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool for_top = k % step == 0 || k == n - 1;
+      if (!for_top && !colour_bar) continue;
+      const auto f = isph::read_frame(h5s[r], frames[r][k]);
+      if (for_top) scan.top = std::max(scan.top, flow_top(f, three_d));
+      if (colour_bar)
+        for (std::size_t i = 0; i < f.x.size(); ++i)
+          if (coloured_by_field(f.phase[i], color))
+            scan.field_max = std::max(scan.field_max, field_value(f, i, color));
+    }
   }
-  return top;
+  if (!(scan.field_max > 0)) scan.field_max = 1.0;
+  return scan;
 }
 
 /// The frame of `times` nearest to t.
@@ -208,17 +210,17 @@ int render_run(const RenderOptions& opt) {
     for (const auto& dir : opt.run_dirs)
       runs.push_back(run_drawing(dir, opt.profiles));
     const bool three_d = frame_view(runs[0].first).three_d;
-    style.walls = opt.walls < 0 ? !three_d : opt.walls == 1;
+    style.walls = walls_drawn(opt.walls, three_d);
     style.surfaces = !opt.spheres;
-    const double top = highest_flow(h5s, selected, three_d);
-    view = flow_view(runs[0].first, top, style.walls);
+    const FramesScan scan = scan_frames(h5s, selected, style.color, three_d);
+    view = flow_view(runs[0].first, scan.top, style.walls);
     for (std::size_t r = 1; r < runs.size(); ++r)
-      view = united(view, flow_view(runs[r].first, top, style.walls));
+      view = united(view, flow_view(runs[r].first, scan.top, style.walls));
     if (!opt.camera.empty()) apply_camera(view, opt.camera);
     if (style.color == ColorBy::Concentration)
       style.value_max = 1.0;
     else if (style.color != ColorBy::Phase)
-      style.value_max = field_maximum(h5s, selected, style.color);
+      style.value_max = scan.field_max;
   } catch (const std::exception& e) { // bad options, or not a run directory
     fmt::print(stderr, "isph render: {}\n", e.what());
     return 2;
@@ -234,19 +236,19 @@ int render_run(const RenderOptions& opt) {
     for (std::size_t s = 0; s < selected[0].size(); ++s) {
       std::vector<Image> images;
       std::vector<std::string> labels;
-      std::vector<int> phases;
+      std::vector<isph::FrameData> frames;
       for (std::size_t k = 0; k < runs.size(); ++k) {
         style.dx = runs[k].dx;
-        const isph::FrameData f = isph::read_frame(h5s[k], selected[k][s]);
-        images.push_back(runs[k].draw(r, f, view, style));
+        frames.push_back(isph::read_frame(h5s[k], selected[k][s]));
+        images.push_back(runs[k].draw(r, frames.back(), view, style));
         labels.push_back(fs::absolute(opt.run_dirs[k]).filename().string());
-        for (const int ph : phases_shown(f, style))
-          if (std::find(phases.begin(), phases.end(), ph) == phases.end()) phases.push_back(ph);
       }
-      std::sort(phases.begin(), phases.end());
       const int frame = selected[0][s];
       if (montage) {
-        const Image legend = legend_image(style, phases, style.height);
+        std::vector<const isph::FrameData*> shown;
+        for (const auto& f : frames)
+          shown.push_back(&f);
+        const Image legend = legend_image(style, phases_shown(shown, style), style.height);
         write_png(out / fmt::format("montage_{:05d}.png", frame),
                   stack_images(images, labels, &legend));
       } else {

@@ -193,7 +193,8 @@ bool drawn_as_surface(int phase) {
 }
 
 /// For each vertex of `m`, the nearest of the particles `at` (indices into f), searched in cells
-/// of dx around the vertex (the surface stands half a spacing beyond the outermost particles).
+/// of dx around the vertex, ring after ring until one holds a particle (the surface stands 0.85 dx
+/// beyond the outermost particles, within the first ring or two).
 std::vector<std::size_t> nearest_particles(const geom::TriangleMesh& m, const isph::FrameData& f,
                                            const std::vector<std::size_t>& at, double dx) {
   const auto cell = [&](const std::array<double, 3>& p, int a) {
@@ -453,7 +454,7 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
 
   const int label = label_pixels(I.height);
   draw_label(img, 12, 8, fmt::format("t = {:.3f} s", f.time), label * 4 / 3, ink.data());
-  if (style.legend) draw_legend(img, plot_w, style, phases_shown(f, style));
+  if (style.legend) draw_legend(img, plot_w, style, phases_shown({&f}, style));
   return img;
 }
 

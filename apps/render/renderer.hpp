@@ -80,6 +80,12 @@ struct Style {
       true; ///< 3D: the water and the soil drawn as surfaces (particle_surface()), not spheres
 };
 
+/// Whether walls are drawn for the choice `walls` (1 yes, 0 no, -1 as the dimension has it: drawn
+/// in 2D, hidden in 3D, where they would hide the flow).
+inline bool walls_drawn(int walls, bool three_d) {
+  return walls < 0 ? !three_d : walls == 1;
+}
+
 /// The units of the colour bar of `c`, e.g. "speed [m/s]".
 const char* field_title(ColorBy c);
 

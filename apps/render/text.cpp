@@ -67,11 +67,16 @@ char32_t next_code_point(std::string_view text, std::size_t& at) {
   return cp;
 }
 
-/// Lays out `text` at `pixels`, calling draw(glyph slot, pen x) for each glyph; returns the
-/// advance width. The caller holds the font's mutex.
-template <class Draw>
-int lay_out(Font& f, std::string_view text, int pixels, bool render, Draw draw) {
+/// The font's face set to `pixels`; the caller holds the font's mutex.
+FT_Face sized(Font& f, int pixels) {
   FT_Set_Pixel_Sizes(f.face, 0, static_cast<FT_UInt>(pixels));
+  return f.face;
+}
+
+/// Lays out `text` in the face as sized(), calling draw(glyph slot, pen x) for each glyph;
+/// returns the advance width. The caller holds the font's mutex.
+template <class Draw>
+int lay_out(Font& f, std::string_view text, bool render, Draw draw) {
   int pen = 0;
   FT_UInt previous = 0;
   for (std::size_t at = 0; at < text.size();) {
@@ -101,9 +106,8 @@ int draw_text(Image& img, int x, int y, std::string_view text, int pixels,
               const std::uint8_t c[3]) {
   Font& f = font();
   std::lock_guard lock(f.mutex);
-  FT_Set_Pixel_Sizes(f.face, 0, static_cast<FT_UInt>(pixels));
-  const int baseline = y + static_cast<int>(f.face->size->metrics.ascender >> 6);
-  return lay_out(f, text, pixels, true, [&](FT_GlyphSlot g, int pen) {
+  const int baseline = y + static_cast<int>(sized(f, pixels)->size->metrics.ascender >> 6);
+  return lay_out(f, text, true, [&](FT_GlyphSlot g, int pen) {
     const FT_Bitmap& b = g->bitmap;
     const int left = x + pen + g->bitmap_left, top = baseline - g->bitmap_top;
     for (int r = 0; r < static_cast<int>(b.rows); ++r)
@@ -133,14 +137,15 @@ int draw_label(Image& img, int x, int y, std::string_view text, int pixels,
 int text_width(std::string_view text, int pixels) {
   Font& f = font();
   std::lock_guard lock(f.mutex);
-  return lay_out(f, text, pixels, false, [](FT_GlyphSlot, int) {});
+  sized(f, pixels);
+  return lay_out(f, text, false, [](FT_GlyphSlot, int) {});
 }
 
 int line_height(int pixels) {
   Font& f = font();
   std::lock_guard lock(f.mutex);
-  FT_Set_Pixel_Sizes(f.face, 0, static_cast<FT_UInt>(pixels));
-  return static_cast<int>((f.face->size->metrics.ascender - f.face->size->metrics.descender) >> 6);
+  const FT_Size_Metrics& m = sized(f, pixels)->size->metrics;
+  return static_cast<int>((m.ascender - m.descender) >> 6);
 }
 
 } // namespace render
