@@ -3,14 +3,15 @@
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # Parallel HDF5 (Debian's OpenMPI build): over several MPI ranks every rank writes its particles
-# into the one particles.h5 (docs/parallel.md); one process writes through it as through the
-# serial library.
-set(HDF5_PREFER_PARALLEL TRUE)
-find_package(HDF5 REQUIRED COMPONENTS C)
-if(NOT HDF5_IS_PARALLEL)
-  message(FATAL_ERROR "isph needs the parallel (MPI) HDF5 library: install libhdf5-openmpi-dev "
-                      "(isph's scripts/install-deps.sh), then configure again in a new build "
-                      "directory")
+# into the one frame file (docs/parallel.md); one process writes through it as through the serial
+# library. Found by its pkg-config module, not FindHDF5: FindHDF5 compiles a C test, which stops
+# a consumer project that enables only C++ (and C++ is all a user of the package should need).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ISPH_HDF5 QUIET IMPORTED_TARGET hdf5-openmpi)
+if(NOT ISPH_HDF5_FOUND)
+  message(FATAL_ERROR "isph needs the parallel (MPI) HDF5 library, pkg-config module hdf5-openmpi: "
+                      "install libhdf5-openmpi-dev (isph's scripts/install-deps.sh), then "
+                      "configure again in a new build directory")
 endif()
 find_package(fmt REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
@@ -30,13 +31,14 @@ if(NOT TARGET SuiteSparse::SuiteSparse)
 endif()
 
 # hypre (CG and BoomerAMG) for the PPE and the implicit viscous solve; Debian's build runs on MPI.
-find_package(MPI REQUIRED COMPONENTS C CXX)
+# MPI's C++ component alone: it links libmpi too, and needs no C compiler in a consumer project.
+find_package(MPI REQUIRED COMPONENTS CXX)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 if(NOT TARGET HYPRE::HYPRE)
   add_library(HYPRE::HYPRE INTERFACE IMPORTED)
   target_include_directories(HYPRE::HYPRE INTERFACE ${HYPRE_INCLUDE_DIR})
-  target_link_libraries(HYPRE::HYPRE INTERFACE ${HYPRE_LIBRARY} MPI::MPI_CXX MPI::MPI_C)
+  target_link_libraries(HYPRE::HYPRE INTERFACE ${HYPRE_LIBRARY} MPI::MPI_CXX)
 endif()
 
 # Zoltan (Debian's Trilinos build) partitions the particles over MPI ranks (libisph/parallel).
@@ -44,6 +46,6 @@ find_package(Zoltan CONFIG REQUIRED)
 if(NOT TARGET Zoltan::Zoltan)
   add_library(Zoltan::Zoltan INTERFACE IMPORTED)
   target_include_directories(Zoltan::Zoltan INTERFACE ${Zoltan_INCLUDE_DIRS})
-  target_link_libraries(Zoltan::Zoltan INTERFACE trilinos_zoltan MPI::MPI_C)
+  target_link_libraries(Zoltan::Zoltan INTERFACE trilinos_zoltan MPI::MPI_CXX)
 endif()
 

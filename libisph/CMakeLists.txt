@@ -39,8 +39,8 @@ add_custom_target(isph_version
   COMMENT "isph version and git revision")
 add_dependencies(isph_core isph_version)
 target_link_libraries(isph_core
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt MPI::MPI_C
-  PRIVATE HDF5::HDF5 SuiteSparse::SuiteSparse HYPRE::HYPRE Zoltan::Zoltan)
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt MPI::MPI_CXX
+  PRIVATE PkgConfig::ISPH_HDF5 SuiteSparse::SuiteSparse HYPRE::HYPRE Zoltan::Zoltan)
 # Installed as isph::solver (the top-level CMakeLists.txt, "cmake --install").
 # A program built on the installed library compiles its headers (Eigen's types) for the same
 # instructions, or their alignment would not agree.
