@@ -3,7 +3,7 @@ target_include_directories(isph_scene PUBLIC scene)
 target_link_libraries(isph_scene PUBLIC isph_core isph_geom PRIVATE yaml-cpp fmt::fmt)
 
 # What a structure run is judged by (DIR/metrics.csv): a library, so that the tests check it.
-add_library(isph_metrics isph/metrics.cpp)
+add_library(isph_metrics isph/metrics.cpp isph/run_json.cpp)
 target_include_directories(isph_metrics PUBLIC isph)
 target_link_libraries(isph_metrics PUBLIC isph_scene isph_core PRIVATE fmt::fmt)
 
@@ -41,11 +41,11 @@ list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 unset(BUILD_SHARED_LIBS)
 add_library(isph_render render/csv_table.cpp render/text.cpp render/renderer.cpp render/camera.cpp
-                        render/legend.cpp render/render_run.cpp render/structures.cpp
+                        render/legend.cpp render/profile_line.cpp render/render_run.cpp render/structures.cpp
                         render/surface.cpp)
 target_include_directories(isph_render PUBLIC render)
 target_compile_definitions(isph_render PRIVATE ISPH_FONT_FILE="${ISPH_FONT_FILE}")
-target_link_libraries(isph_render PRIVATE Freetype::Freetype OpenVDB::openvdb)
+target_link_libraries(isph_render PRIVATE Freetype::Freetype OpenVDB::openvdb yaml-cpp)
 target_link_libraries(isph_render PUBLIC isph_core isph_geom isph_plot PRIVATE isph_scene PkgConfig::OSMESA PNG::PNG fmt::fmt)
 target_link_libraries(isph PRIVATE isph_render)
 install(TARGETS isph isph-bench RUNTIME DESTINATION bin)

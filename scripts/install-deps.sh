@@ -5,6 +5,7 @@ set -euo pipefail
 # Zoltan's CMake package names the .so links of PT-Scotch, Scotch and zlib: their -dev packages.
 # gnuplot draws the plots (run as a program); FreeType and DejaVu the text in the frames;
 # OpenVDB the 3D surfaces of water and soil (its CMake module needs Boost.Iostreams).
+# Debian's Python with pandas, numpy and h5py: the tests read every CSV and frame as users do.
 packages=(
   build-essential cmake pkg-config
   libcgal-dev libeigen3-dev libsuitesparse-dev libassimp-dev libosmesa6-dev
@@ -12,6 +13,7 @@ packages=(
   libspdlog-dev libfmt-dev libpng-dev ffmpeg libhypre-dev mpi-default-dev mpi-default-bin
   libtrilinos-zoltan-dev libptscotch-dev libscotch-dev zlib1g-dev
   gnuplot-nox fonts-dejavu-core libfreetype-dev libopenvdb-dev libboost-iostreams-dev
+  python3-pandas python3-numpy python3-h5py
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -87,6 +87,12 @@ endif()
 add_test(NAME soak.long_runs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:isph> ${CMAKE_CURRENT_BINARY_DIR}/soak)
 set_tests_properties(soak.long_runs PROPERTIES LABELS soak TIMEOUT 7200)
 
+# Every test that starts ranks starts them through tests/mpiexec_confined.sh (the ranks on one CPU
+# of their own, yielding it to one another: beside any other work, ranks that poll crawl), with
+# this environment: Open MPI refuses root unless told (CI runs as root); one thread a rank.
+set(ISPH_MPIEXEC ${CMAKE_CURRENT_SOURCE_DIR}/mpiexec_confined.sh)
+set(ISPH_MPI_ENV "ISPH_MPIEXEC=${MPIEXEC_EXECUTABLE};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+
 # What runs on several ranks (the domain decomposition, CG with AMG over the ranks), on 1, 2 and 3
 # ranks (3 on the 2 cores of CI: oversubscribed).
 add_executable(mpi_tests mpi_main.cpp decomposition_test.cpp distributed_amg_cg_test.cpp
@@ -96,20 +102,19 @@ target_link_libraries(mpi_tests PRIVATE isph_core GTest::gtest)
 target_include_directories(mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
 foreach(ranks 1 2 3)
   add_test(NAME mpi.np${ranks}
-           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+           COMMAND ${ISPH_MPIEXEC} -n ${ranks} --oversubscribe
                    $<TARGET_FILE:mpi_tests>)
-  # Open MPI refuses root unless told (CI runs as root); one thread a rank.
   set_tests_properties(mpi.np${ranks} PROPERTIES TIMEOUT 120 LABELS mpi
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+    ENVIRONMENT "${ISPH_MPI_ENV}")
 endforeach()
 
 # `isph run` under mpiexec on 2 ranks against one rank, and a setting refused on several ranks.
 add_test(NAME mpi.cli_run_on_two_ranks
-  COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+  COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DMPIEXEC=${ISPH_MPIEXEC}
           -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_ranks -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks.cmake)
 set_tests_properties(mpi.cli_run_on_two_ranks PROPERTIES TIMEOUT 300 LABELS mpi
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+  ENVIRONMENT "${ISPH_MPI_ENV}")
 
 # A run killed inside its HDF5 writes (a preloaded shim).
 add_library(kill_in_write MODULE kill_in_write.c)
@@ -146,6 +151,42 @@ add_test(NAME cli.threads_seawall_on_soil
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.sh $<TARGET_FILE:isph>
           ${PROJECT_SOURCE_DIR}/assets/scenes/seawall_on_soil_2d.yaml 0.075 ${CMAKE_CURRENT_BINARY_DIR}/cli_threads_seawall_on_soil)
 
+# Every CSV read by pandas and numpy with their default options, and the frames by h5py
+# (scripts/read_frames.py), with Debian's Python (python3-pandas, python3-numpy, python3-h5py):
+# the first python3 that has them, /usr/bin's before one of a pyenv or a virtual environment.
+foreach(candidate /usr/bin/python3 python3)
+  find_program(ISPH_PYTHON_${candidate} NAMES ${candidate} NO_CACHE)
+  set(python ${ISPH_PYTHON_${candidate}})
+  if(python)
+    execute_process(COMMAND ${python} -c "import pandas, numpy, h5py" RESULT_VARIABLE rc
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(ISPH_PYTHON ${python})
+      break()
+    endif()
+  endif()
+endforeach()
+if(ISPH_PYTHON)
+  add_test(NAME cli.csv_and_frames_read_by_python
+    COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DPYTHON=${ISPH_PYTHON}
+            -DCSV_READERS=${CMAKE_CURRENT_SOURCE_DIR}/csv_readers.py
+            -DREAD_FRAMES=${PROJECT_SOURCE_DIR}/scripts/read_frames.py
+            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_csv_readers -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_csv_readers.cmake)
+  set_tests_properties(cli.csv_and_frames_read_by_python PROPERTIES TIMEOUT 300
+                       FIXTURES_SETUP csv_runs)
+  if(PVPYTHON) # and ParaView's CSV reader on the same CSVs (label paraview, as the frames')
+    add_test(NAME paraview.reads_every_csv
+      COMMAND ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview_csv_check.py 15
+              ${CMAKE_CURRENT_BINARY_DIR}/cli_csv_readers/cmp)
+    set_tests_properties(paraview.reads_every_csv PROPERTIES LABELS paraview TIMEOUT 300
+                         FIXTURES_REQUIRED csv_runs)
+  endif()
+else()
+  add_test(NAME cli.csv_and_frames_read_by_python
+    COMMAND ${CMAKE_COMMAND} -E echo "no python3 with pandas, numpy and h5py: install python3-pandas python3-numpy python3-h5py (scripts/install-deps.sh)")
+  set_tests_properties(cli.csv_and_frames_read_by_python PROPERTIES WILL_FAIL ON)
+endif()
+
 # The installed CMake package and a consumer of it (a build of its own, about a minute).
 add_test(NAME package.consumer_builds_and_runs
   COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
@@ -154,10 +195,10 @@ set_tests_properties(package.consumer_builds_and_runs PROPERTIES TIMEOUT 600 LAB
 
 # A rank killed in the middle of a run over 2 ranks.
 add_test(NAME mpi.cli_rank_killed
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_rank_killed.sh ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:isph>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_rank_killed.sh ${ISPH_MPIEXEC} $<TARGET_FILE:isph>
           ${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_rank_killed)
 set_tests_properties(mpi.cli_rank_killed PROPERTIES TIMEOUT 300 LABELS mpi
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+  ENVIRONMENT "${ISPH_MPI_ENV}")
 
 # The issue's shipped scenes over short runs on 2 ranks against one: water over Bingham soil, a
 # free seawall on soil, the elastic bed.
@@ -166,10 +207,10 @@ foreach(case louvain_2d:0.1 seawall_on_soil_2d:0.1 dam_break_elastic_bed_2d:0.05
   list(GET parts 0 scene)
   list(GET parts 1 end)
   add_test(NAME mpi.scene_on_two_ranks.${scene}
-    COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+    COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DMPIEXEC=${ISPH_MPIEXEC}
             -DSCENE=${PROJECT_SOURCE_DIR}/assets/scenes/${scene}.yaml -DEND=${end}
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/scene_ranks/${scene}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_scene_ranks.cmake)
   set_tests_properties(mpi.scene_on_two_ranks.${scene} PROPERTIES TIMEOUT 600 LABELS mpi
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+    ENVIRONMENT "${ISPH_MPI_ENV}")
 endforeach()

@@ -3,25 +3,7 @@
 include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT})
-# A column of water on a soil bed released against a block standing on it; the two designs differ
-# in the block's width.
-foreach(design narrow wide)
-  if(design STREQUAL narrow)
-    set(hi 0.84)
-  else()
-    set(hi 0.96)
-  endif()
-  file(WRITE ${OUT}/${design}.yaml "dimension: 2
-dx: 0.04
-domain: {lo: [-0.2, -0.2], hi: [1.8, 0.8]}
-bodies:
-  - {name: block, kind: structure, motion: free, box: {lo: [0.72, 0.12], hi: [${hi}, 0.36]}}
-  - {name: flume, kind: container, inner: {lo: [0, 0], hi: [1.6, 0.6]}, open_top: true}
-  - {name: bed, kind: soil, box: {lo: [0, 0], hi: [1.6, 0.12]}}
-  - {name: water, kind: water, box: {lo: [0, 0.12], hi: [0.4, 0.52]}}
-time: {end: 0.1, output_interval: 0.05}
-")
-endforeach()
+write_block_designs("")
 execute_process(COMMAND ${ISPH} compare ${OUT}/narrow.yaml ${OUT}/wide.yaml --dx 0.04 --dx 0.05
                         --out ${OUT}/cmp RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

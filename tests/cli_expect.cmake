@@ -34,3 +34,26 @@ function(run_on_two_ranks_and_one what)
     message(FATAL_ERROR "${what} on 1 rank failed with exit code ${rc}")
   endif()
 endfunction()
+
+# Two small designs, OUT/narrow.yaml and OUT/wide.yaml: a column of water on a soil bed released
+# against a block standing on it, the two differing in the block's width; `extra` (YAML) is
+# appended to both.
+function(write_block_designs extra)
+  foreach(design narrow wide)
+    if(design STREQUAL narrow)
+      set(hi 0.84)
+    else()
+      set(hi 0.96)
+    endif()
+    file(WRITE ${OUT}/${design}.yaml "dimension: 2
+dx: 0.04
+domain: {lo: [-0.2, -0.2], hi: [1.8, 0.8]}
+bodies:
+  - {name: block, kind: structure, motion: free, box: {lo: [0.72, 0.12], hi: [${hi}, 0.36]}}
+  - {name: flume, kind: container, inner: {lo: [0, 0], hi: [1.6, 0.6]}, open_top: true}
+  - {name: bed, kind: soil, box: {lo: [0, 0], hi: [1.6, 0.12]}}
+  - {name: water, kind: water, box: {lo: [0, 0.12], hi: [0.4, 0.52]}}
+time: {end: 0.1, output_interval: 0.05}
+${extra}")
+  endforeach()
+endfunction()

@@ -24,8 +24,8 @@ for ((k = 1; k <= kills; k++)); do
     h5dump -d "/$(printf 'frame_%05d' $f)/position" -H "$out/run/particles.h5" >/dev/null ||
       { echo "kill $k: frame $f of $n unreadable" >&2; exit 1; }
   done
-  cols=$(grep -v -m1 '^#' "$out/run/diagnostics.csv" | tr ',' '\n' | wc -l)
-  awk -F, -v c="$cols" '!/^#/ && NF != c { bad = 1 } END { exit bad }' "$out/run/diagnostics.csv" ||
+  cols=$(head -1 "$out/run/diagnostics.csv" | tr ',' '\n' | wc -l)
+  awk -F, -v c="$cols" 'NF != c { bad = 1 } END { exit bad }' "$out/run/diagnostics.csv" ||
     { echo "kill $k: partial diagnostics row" >&2; exit 1; }
   if [ -f "$out/run/checkpoint.isph" ]; then
     "$isph" run --restart "$out/run" --threads 2 --quiet --end-time 0.06 ||

@@ -31,8 +31,8 @@ check_readable() {
       fail "$dir: frame $k is listed in particles.xmf but unreadable in particles.h5"
   done
   local cols
-  cols=$(grep -v -m1 '^#' "$dir/diagnostics.csv" | tr ',' '\n' | wc -l)
-  awk -F, -v c="$cols" '!/^#/ && NF != c { bad = 1 } END { exit bad }' "$dir/diagnostics.csv" ||
+  cols=$(head -1 "$dir/diagnostics.csv" | tr ',' '\n' | wc -l)
+  awk -F, -v c="$cols" 'NF != c { bad = 1 } END { exit bad }' "$dir/diagnostics.csv" ||
     fail "$dir: diagnostics.csv has a partial row"
   [ -z "$(tail -c1 "$dir/diagnostics.csv")" ] || fail "$dir: diagnostics.csv ends mid-row"
 }

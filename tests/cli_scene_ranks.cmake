@@ -9,7 +9,7 @@ expect_same_end(${OUT}/np1 ${OUT}/np2 "${SCENE} to ${END} s on 2 ranks against 1
 # A structure's metrics at the end (scour, displacement, rotation, loads, overtopping): within 0.1 %
 # or 1e-6 in their SI units.
 if(EXISTS ${OUT}/np1/metrics.csv)
-  execute_process(COMMAND awk -F, "FNR > 2 { last[FILENAME] = $0 } END {
+  execute_process(COMMAND awk -F, "FNR > 1 { last[FILENAME] = $0 } END {
       split(last[ARGV[1]], a); n = split(last[ARGV[2]], b); bad = 0;
       for (k = 1; k <= n; ++k) { d = a[k] - b[k]; if (d < 0) d = -d; m = a[k] < 0 ? -a[k] : a[k];
         if (d > 1e-3 * m && d > 1e-6) bad = 1; }

@@ -3,9 +3,7 @@
 #include "isph/io/frame_reader.hpp"
 #include "isph/io/output.hpp"
 #include "isph/io/profiles.hpp"
-#include "isph/version.hpp"
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iterator>
@@ -119,9 +117,8 @@ TEST(Output, ResumedAfterACheckpointKeepsItsFramesAndRows) {
   std::vector<std::string> steps;
   for (std::string line; std::getline(csv, line);)
     steps.push_back(line.substr(0, line.find(',')));
-  const std::string wrote_it = fmt::format("# isph {} ({})", isph::version(), isph::revision());
-  EXPECT_EQ(steps, (std::vector<std::string>{wrote_it, "step", "1", "2", "7"}));
-  EXPECT_THROW(isph::FrameWriter(dir, 9), std::runtime_error); // frames it does not have
+  EXPECT_EQ(steps, (std::vector<std::string>{"step", "1", "2", "7"})); // the header first
+  EXPECT_THROW(isph::FrameWriter(dir, 9), std::runtime_error);         // frames it does not have
   EXPECT_THROW(isph::DiagnosticsLog(dir / "diagnostics.csv", 1u << 20), std::runtime_error);
   fs::remove_all(dir);
 }

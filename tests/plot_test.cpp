@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <iterator>
 #include <regex>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -134,4 +135,49 @@ TEST(Plot, MissingGnuplotIsAClearError) {
   }
   setenv("PATH", path.c_str(), 1);
   fs::remove_all(fs::temp_directory_path() / "isph_plot_no_gnuplot");
+}
+
+TEST(Plot, NoTwoCurvesLookAlikeWhateverTheirNumber) {
+  // 50 designs' curves and 30 published series of points in one figure: every line differs from
+  // every other in colour or dash, every markers-only series in colour or marker (as gnuplot is
+  // told in the script, which it must accept), and the first eight by colour alone.
+  const fs::path dir = fs::temp_directory_path() / "isph_plot_styles_test";
+  fs::remove_all(dir);
+  plot::Figure f;
+  f.title = "50 designs";
+  f.x = {"time", "s"};
+  f.y = {"scour area", "m^2"};
+  for (int k = 0; k < 80; ++k) {
+    plot::Series s{"design " + std::to_string(k), {0.0, 1.0}, {1e-4 * k, 2e-4 * k}, k >= 50};
+    f.series.push_back(s);
+  }
+  plot::write_figure(f, dir / "many");
+  ASSERT_TRUE(fs::exists(dir / "many.png"));
+  std::ifstream in(dir / "many.gp");
+  const std::string gp{std::istreambuf_iterator<char>(in), {}};
+  const std::regex line(
+      R"re(with linespoints lw 2 dt (\S+|\([^)]*\)) pt (\d+) .*lc rgb '(#[0-9A-F]{6})')re");
+  const std::regex points(R"re(with points pt (\d+) ps [0-9.]+ lc rgb '(#[0-9A-F]{6})')re");
+  std::set<std::string> lines, markers, colours;
+  for (auto it = std::sregex_iterator(gp.begin(), gp.end(), line); it != std::sregex_iterator();
+       ++it) {
+    lines.insert((*it)[3].str() + " " + (*it)[1].str());
+    if (lines.size() <= 8) colours.insert((*it)[3]);
+  }
+  for (auto it = std::sregex_iterator(gp.begin(), gp.end(), points); it != std::sregex_iterator();
+       ++it)
+    markers.insert((*it)[2].str() + " " + (*it)[1].str());
+  EXPECT_EQ(lines.size(), 50u);
+  EXPECT_EQ(markers.size(), 30u);
+  EXPECT_EQ(colours.size(), 8u);
+  // The style rule itself, far beyond a figure's worth of curves.
+  std::set<std::string> looks, point_looks;
+  for (std::size_t k = 0; k < 112; ++k) {
+    const auto s = plot::curve_style(k);
+    looks.insert(std::string(s.colour) + " " + s.dash);
+    point_looks.insert(std::string(s.colour) + " " + std::to_string(s.marker));
+  }
+  EXPECT_EQ(looks.size(), 112u);
+  EXPECT_EQ(point_looks.size(), 112u);
+  fs::remove_all(dir);
 }

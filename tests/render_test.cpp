@@ -2,6 +2,7 @@
 // output, clear errors on bad run directories.
 #include "csv_table.hpp"
 #include "legend.hpp"
+#include "profile_line.hpp"
 #include "render_run.hpp"
 #include "renderer.hpp"
 #include "structures.hpp"
@@ -340,15 +341,35 @@ TEST(Renderer, StackedImagesKeepEachImage) {
 
 } // namespace
 
-TEST(CsvTable, VersionLineIsKeptApartFromTheComment) {
+TEST(CsvTable, CommentLinesBeforeTheHeaderAreKeptApart) {
+  // A validation result of the tests: what it holds in '#' lines, then the header.
   const auto file = std::filesystem::temp_directory_path() / "isph_csv_table_test.csv";
-  std::ofstream(file) << "# isph 0.1.0 (abc123)\n# front: right edge\ntime,front_x\n0,1.5\n0.1,2\n";
+  std::ofstream(file) << "# front: right edge\n# of the last bin\ntime,front_x\n0,1.5\n0.1,2\n";
   render::Table t;
   ASSERT_TRUE(render::read_table(file, t));
-  EXPECT_EQ(t.written_by, "isph 0.1.0 (abc123)");
-  EXPECT_EQ(t.comment, "front: right edge");
+  EXPECT_EQ(t.comment, "front: right edge of the last bin");
+  EXPECT_EQ(t.names, (std::vector<std::string>{"time", "front_x"}));
   EXPECT_EQ(t.numbers("front_x"), (std::vector<double>{1.5, 2.0}));
   std::filesystem::remove(file);
+}
+
+TEST(CsvTable, UnitsComeFromTheRunsRunJson) {
+  const auto dir = std::filesystem::temp_directory_path() / "isph_csv_units_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "run.json")
+      << "{\n  \"isph_version\": \"0.1.0\",\n  \"csv\": {\n    \"probes.csv\": {\"about\": \"a\", "
+         "\"units\": {\"time\": \"s\", \"p1\": \"Pa\", \"n\": \"\"}}\n  }\n}\n";
+  render::Table t;
+  EXPECT_TRUE(render::read_units(dir, "probes.csv", t));
+  EXPECT_EQ(t.unit("p1"), "Pa");
+  EXPECT_EQ(t.unit("time"), "s");
+  EXPECT_EQ(t.unit("n"), "");
+  EXPECT_EQ(t.unit("missing"), "");
+  EXPECT_FALSE(render::read_units(dir, "metrics.csv", t)); // not described
+  EXPECT_TRUE(t.units.empty());
+  std::filesystem::remove(dir / "run.json");
+  EXPECT_FALSE(render::read_units(dir, "probes.csv", t)); // no run.json
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Renderer, WaterSurfaceIn3DIsDrawnAndDeterministic) {
@@ -377,4 +398,33 @@ TEST(Renderer, WaterSurfaceIn3DIsDrawnAndDeterministic) {
   const auto by_speed = r.draw(f, view, s);
   EXPECT_EQ(by_speed.rgb, r.draw(f, view, s).rgb);
   EXPECT_NE(by_speed.rgb, surface.rgb);
+}
+
+TEST(ProfileLine, NeverBridgesAGapOfMoreThanAFewSpacings) {
+  // Bins of 2 dx: a surface sloping by dx a bin, a spray drop 10 dx above it, the surface again,
+  // an empty bin, a crest 6 dx above the water behind it (the air under a plunging jet), then a
+  // film on a dry floor 8 dx below the crest's neighbour.
+  const double dx = 0.01;
+  isph::HeightProfile h;
+  h.x_lo = 0.0;
+  h.bin = 2 * dx;
+  const double nan = NAN;
+  h.surface = {0.10, 0.11, 0.12, 0.22, 0.12, 0.11, nan, 0.10, 0.10, 0.16, 0.16, 0.08, 0.08};
+  const auto pieces = render::profile_line(h, h.surface, 3 * dx);
+  ASSERT_EQ(pieces.size(), 5u); // the drop, a piece of one point, draws nothing
+  const std::vector<std::size_t> sizes{3, 2, 2, 2, 2};
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    EXPECT_EQ(pieces[k].size(), sizes[k]) << "piece " << k;
+    for (std::size_t i = 1; i < pieces[k].size(); ++i)
+      EXPECT_LE(
+          std::hypot(pieces[k][i][0] - pieces[k][i - 1][0], pieces[k][i][1] - pieces[k][i - 1][1]),
+          3 * dx);
+  }
+  EXPECT_DOUBLE_EQ(pieces[0][0][0], h.x(0));
+  EXPECT_DOUBLE_EQ(pieces[1][0][1], 0.12); // after the drop
+  EXPECT_DOUBLE_EQ(pieces[3][0][1], 0.16); // the crest, apart from the water behind it
+  // Without a bound on the gap: one line through every bin but the empty one.
+  const auto joined = render::profile_line(h, h.surface, INFINITY);
+  ASSERT_EQ(joined.size(), 2u);
+  EXPECT_EQ(joined[0].size() + joined[1].size(), 12u);
 }

@@ -29,7 +29,7 @@ for case in $cases; do
   rc=0 && wait "$pid" || rc=$?
   [ "$rc" -eq 0 ] || { echo "soak: $case: exit code $rc" >&2; status=1; continue; }
   # columns: 4 particles, 9 kinetic energy, 10 total (fluid) mass, 18 soil mass
-  awk -F, -v name="$case" -v secs=$(($(date +%s) - start)) '/^#/ || $1 == "step" { next }
+  awk -F, -v name="$case" -v secs=$(($(date +%s) - start)) '$1 == "step" { next }
     !steps { n = $4; m = $10; s = $18 }
     { if ($4 != n || $10 != m || $18 != s) bad++; if ($9 > ke) { ke = $9; tke = $2 }; t = $2; steps++ }
     END { printf "soak: %s: t = %s s, %d steps, %.0f s wall; %d particles, fluid mass %s, soil mass %s: %s; largest kinetic energy %.4g J/m at t = %.3g s\n",

@@ -113,12 +113,6 @@ std::vector<Run> gather(const CompareOptions& opt) {
   return runs;
 }
 
-/// The metrics' units (metric_names() order): per unit width in 2D (the scour area is the
-/// cross-section's in both), the overtopping a volume in 3D.
-std::vector<std::string> units(int dim) {
-  return {"m", "m^2", "m", "rad", dim == 3 ? "N" : "N/m", "Pa", dim == 3 ? "m^3" : "m^2/m"};
-}
-
 /// The designs at resolution dx ordered by scour area (then depth), least first.
 std::vector<const Run*> ranking(const std::vector<Run>& runs, double dx) {
   std::vector<const Run*> at;
@@ -142,7 +136,7 @@ void write_tables(const std::vector<Run>& runs, const std::vector<double>& resol
                    "depth and area behind the structure, its displacement and rotation, the "
                    "largest water force and pressure on it, the water that went over it (per "
                    "unit width in 2D).\n";
-  const auto unit = units(runs.front().dim);
+  const auto unit = app::metric_units(runs.front().dim);
   std::vector<std::string> head{"design"};
   for (std::size_t k = 0; k < names.size(); ++k)
     head.push_back(fmt::format("{} [{}]", names[k], unit[k]));
@@ -210,7 +204,7 @@ const std::vector<std::string>& quantities() {
 
 void write_plots(const std::vector<Run>& runs, double dx, const fs::path& out) {
   const auto& names = app::metric_names();
-  const auto unit = units(runs.front().dim);
+  const auto unit = app::metric_units(runs.front().dim);
   std::size_t designs = 0;
   for (const auto& r : runs)
     designs += r.dx == dx;

@@ -72,6 +72,7 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D
         (mb.structure.empty() || sc.bodies[k].name == mb.structure))
       body_ = static_cast<int>(k);
   if (body_ < 0) return;
+  structure_ = sc.bodies[body_].name;
   const auto& free = sim.config().free_bodies;
   const auto it = std::find(free.begin(), free.end(), body_);
   if (it != free.end()) rigid_ = static_cast<int>(it - free.begin());
@@ -99,13 +100,24 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D
     return;
   }
   landward0_ = measure()[6];
-  csv_ = std::make_unique<isph::CsvLog>(
-      out / "metrics.csv",
-      fmt::format("# structure '{}'; scour and overtopping over x in [{:.4g}, {:.4g}] m "
-                  "(behind it); SI units: m, m^2 (per unit width in 2D) or m^3, rad, N (N/m "
-                  "in 2D), Pa; force and pressure the water's, their largest so far\ntime,{}\n",
-                  sc.bodies[body_].name, x_lo_, x_hi_, fmt::join(metric_names(), ",")));
+  csv_ = std::make_unique<isph::CsvLog>(out / "metrics.csv",
+                                        fmt::format("time,{}\n", fmt::join(metric_names(), ",")));
   frame(0.0);
+}
+
+template <int D>
+void MetricsLog<D>::describe(std::vector<CsvDescription>& csvs) const {
+  if (body_ < 0) return;
+  const std::string about = fmt::format(
+      "structure '{}': the scour and the overtopping over x in [{:.4g}, {:.4g}] m (behind it){}; "
+      "the water's pressure force and pressure on it, their largest so far",
+      structure_, x_lo_, x_hi_, D == 2 ? ", per metre of width" : "");
+  auto units = metric_units(D);
+  csvs.push_back({"metrics_summary.csv", "at the end of the run: " + about, metric_names(), units});
+  auto columns = metric_names();
+  columns.insert(columns.begin(), "time");
+  units.insert(units.begin(), "s");
+  csvs.push_back({"metrics.csv", "one row per output frame: " + about, columns, units});
 }
 
 template <int D>

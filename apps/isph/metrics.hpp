@@ -8,6 +8,7 @@
 #include "isph/core/state_archive.hpp"
 #include "isph/io/output.hpp"
 #include "isph/io/profiles.hpp"
+#include "run_json.hpp"
 #include "run_view.hpp"
 #include "scene.hpp"
 #include <filesystem>
@@ -25,6 +26,12 @@ inline const std::vector<std::string>& metric_names() {
   return names;
 }
 
+/// The metrics' SI units (metric_names() order): per unit width in 2D (the scour area is the
+/// cross-section's in both), the overtopping a volume in 3D.
+inline std::vector<std::string> metric_units(int dim) {
+  return {"m", "m^2", "m", "rad", dim == 3 ? "N" : "N/m", "Pa", dim == 3 ? "m^3" : "m^2/m"};
+}
+
 /// The numeric rows of metrics.csv or metrics_summary.csv (after the '#' comments and the header
 /// line). Throws std::runtime_error naming the file when it cannot be read or a row is not numbers.
 std::vector<std::vector<double>> read_metrics(const std::filesystem::path& file);
@@ -40,6 +47,8 @@ public:
   /// Writes metrics_summary.csv (the last frame's scour, displacement, rotation and overtopping;
   /// the largest force and pressure over the run).
   void finish();
+  /// What metrics.csv and metrics_summary.csv hold, for run.json (nothing without a structure).
+  void describe(std::vector<CsvDescription>& csvs) const;
   /// metrics.csv's length and the largest force and pressure so far, for a checkpoint.
   void save(isph::StateWriter& w) const;
 
@@ -48,8 +57,9 @@ private:
 
   RunView<D>* sim_ = nullptr;
   std::filesystem::path dir_;
-  int body_ = -1;  ///< the structure's scene body
-  int rigid_ = -1; ///< its index among the free bodies, -1 when fixed
+  int body_ = -1;         ///< the structure's scene body
+  std::string structure_; ///< its name
+  int rigid_ = -1;        ///< its index among the free bodies, -1 when fixed
   double x_lo_ = 0.0, x_hi_ = 0.0;
   double bins_lo_ = 0.0; ///< where the scour's bins start (bins_origin)
   isph::HeightProfile initial_;

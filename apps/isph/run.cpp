@@ -6,6 +6,7 @@
 #include "isph/version.hpp"
 #include "metrics.hpp"
 #include "render_run.hpp"
+#include "run_json.hpp"
 #include "run_view.hpp"
 #include "scene.hpp"
 #include <algorithm>
@@ -197,13 +198,8 @@ public:
       series_ = std::make_unique<isph::CsvLog>(dir_ / "series.csv", resume_bytes);
       return;
     }
-    series_ = std::make_unique<isph::CsvLog>(
-        dir_ / "series.csv",
-        fmt::format("# front: right edge of the last bin (width {:g} m) with water at least dx "
-                    "deep; areas per unit width [m^2] against the bed at t = 0; soil mass [kg, or "
-                    "kg/m in 2D]\ntime,front_x,eroded_area,deposited_area,max_erosion_depth,"
-                    "soil_mass,soil_particles\n",
-                    bin_));
+    series_ = std::make_unique<isph::CsvLog>(dir_ / "series.csv",
+                                             fmt::format("{}\n", fmt::join(series_columns, ",")));
     frame(sim.particles(), 0.0);
   }
 
@@ -225,9 +221,7 @@ public:
     series_->flush();
     for (double t : block_.times) {
       if (std::abs(t - time) > 1e-9 * std::max(1.0, t)) continue;
-      std::string csv = fmt::format("# t = {} s; heights [m], NaN where the bin is empty\n"
-                                    "x,surface,bed,initial_bed\n",
-                                    t);
+      std::string csv = fmt::format("{}\n", fmt::join(profile_columns, ","));
       for (std::size_t k = 0; k < now.surface.size(); ++k)
         csv += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", now.x(k), now.surface[k], now.bed[k],
                            initial_.bed[k]);
@@ -235,10 +229,35 @@ public:
     }
   }
 
+  /// What series.csv and t_T.csv hold, for run.json (nothing without profiles).
+  void describe(int dimensions, std::vector<CsvDescription>& csvs) const {
+    if (!block_.enabled) return;
+    csvs.push_back(
+        {"profiles/series.csv",
+         fmt::format(
+             "one row per output frame; front: the right edge of the last bin (width {:g} "
+             "m) with water at least dx deep; areas of the cross-section against the bed at t = "
+             "0{}",
+             bin_, dimensions == 2 ? "" : " (heights pooled across the flume)"),
+         series_columns,
+         {"s", "m", "m^2", "m^2", "m", dimensions == 2 ? "kg/m" : "kg", ""}});
+    csvs.push_back({"profiles/t_T.csv",
+                    fmt::format("at each of profiles.times T: the heights over bins of {:g} m "
+                                "along x, NaN where the bin is empty",
+                                bin_),
+                    profile_columns,
+                    {"m", "m", "m", "m"}});
+  }
+
   /// The series' length, for a checkpoint (the reader of the resuming constructor reads it).
   void save(isph::StateWriter& w) const { w.value<std::uint64_t>(series_ ? series_->bytes() : 0); }
 
 private:
+  inline static const std::vector<std::string> series_columns{
+      "time",      "front_x",       "eroded_area", "deposited_area", "max_erosion_depth",
+      "soil_mass", "soil_particles"};
+  inline static const std::vector<std::string> profile_columns{"x", "surface", "bed",
+                                                               "initial_bed"};
   scene::ProfilesBlock block_;
   double dx_, bin_, x_lo_, x_hi_;
   int up_;
@@ -274,16 +293,24 @@ public:
       log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", resume_bytes);
       return;
     }
-    std::string header =
-        fmt::format("# pressure [Pa], velocity [m/s], gauge elevation [m], load "
-                    "force [N] and moment [N m]{}\n# units: s,{}\ntime",
-                    D == 2 ? " (per metre of width)" : "", fmt::join(probes_.units(), ","));
-    for (const auto& name : probes_.columns())
-      header += "," + name;
-    log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", header + "\n");
+    log_ = std::make_unique<isph::CsvLog>(
+        out / "probes.csv", fmt::format("time,{}\n", fmt::join(probes_.columns(), ",")));
     step(sim);
   }
   ProbeClock& clock() { return clock_; }
+  /// What probes.csv holds, for run.json (nothing without probes).
+  void describe(std::vector<CsvDescription>& csvs) const {
+    if (!log_) return;
+    auto columns = probes_.columns(), units = probes_.units();
+    columns.insert(columns.begin(), "time");
+    units.insert(units.begin(), "s");
+    csvs.push_back({"probes.csv",
+                    fmt::format("a row at t = 0 and at the first step at or after each multiple "
+                                "of probes.interval: pressure, velocity, gauge elevation, load "
+                                "force and moment{}",
+                                D == 2 ? " (per metre of width)" : ""),
+                    columns, units});
+  }
   void step(RunView<D>& sim) {
     if (!log_ || !clock_.due(sim.time())) return;
     std::string row = fmt::format("{:.9g}", sim.time());
@@ -362,7 +389,21 @@ public:
     profiles_ = std::make_unique<ProfileLog>(sc.profiles, out, view, resume);
     probes_ = std::make_unique<ProbeLog<D>>(sc.probes, out, view, resume);
     metrics_ = std::make_unique<MetricsLog<D>>(sc, out, view, resume);
+    write_atomically(out / "run.json", run_json(fs::absolute(sc.file).string(), csvs()));
     if (!resume) live_->frame(view, 0);
+  }
+
+  /// What the run's CSVs hold (run.json).
+  std::vector<CsvDescription> csvs() const {
+    std::vector<CsvDescription> all{
+        {"diagnostics.csv",
+         "one row per step: the step's state, the PPE's and the viscous solve's work, and the "
+         "wall time of its phases",
+         isph::DiagnosticsLog::columns(), isph::DiagnosticsLog::units(D)}};
+    profiles_->describe(D, all);
+    probes_->describe(all);
+    metrics_->describe(all);
+    return all;
   }
 
   /// After the simulation's state is restored (FrameClock::resumed).

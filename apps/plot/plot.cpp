@@ -19,10 +19,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// Okabe and Ito's colours, told apart with colour-blind vision too; gnuplot's filled markers.
+/// Okabe and Ito's colours, told apart with colour-blind vision too; gnuplot's markers, the filled
+/// ones first (14 of them: every point type of the cairo terminals but the asterisk).
 const char* const colours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
                                "#E69F00", "#56B4E9", "#000000", "#999999"};
-const int markers[] = {7, 5, 9, 13, 11, 15, 1, 2};
+const int markers[] = {7, 5, 9, 13, 11, 15, 6, 4, 8, 12, 10, 14, 1, 2};
 /// At most this many markers a curve (every k-th point beyond), so that dense series stay lines.
 constexpr std::size_t kMarkersPerCurve = 60;
 
@@ -68,15 +69,14 @@ std::string plot_command(const std::vector<Series>& series) {
     const auto& s = series[k];
     const std::size_t every =
         std::max<std::size_t>(1, (s.x.size() + kMarkersPerCurve - 1) / kMarkersPerCurve);
-    const char* colour = colours[k % std::size(colours)];
-    const int marker = markers[k % std::size(markers)];
+    const CurveStyle look = curve_style(k);
     out += k ? ", \\\n     " : "";
     out += s.markers_only
                ? fmt::format("$s{} using 1:2 with points pt {} ps 0.9 lc rgb '{}' title {}", k,
-                             marker, colour, gnuplot_string(s.name))
-               : fmt::format("$s{} using 1:2 with linespoints lw 2 pt {} ps 0.7 pi {} lc rgb '{}' "
-                             "title {}",
-                             k, marker, every, colour, gnuplot_string(s.name));
+                             look.marker, look.colour, gnuplot_string(s.name))
+               : fmt::format("$s{} using 1:2 with linespoints lw 2 dt {} pt {} ps 0.7 pi {} "
+                             "lc rgb '{}' title {}",
+                             k, look.dash, look.marker, every, look.colour, gnuplot_string(s.name));
   }
   return out + "\n";
 }
@@ -152,6 +152,16 @@ void run_gnuplot(const fs::path& dir, const std::string& name) {
 }
 
 } // namespace
+
+CurveStyle curve_style(std::size_t k) {
+  const std::size_t colour = k % std::size(colours), round = k / std::size(colours);
+  // Solid, then gnuplot's dashes, dots, dash-dots and dash-dot-dots, then ever longer dashes.
+  const std::string dash =
+      round < 5 ? std::to_string(round + 1) : fmt::format("({}, 6)", 8 + 4 * (round - 5));
+  // Each round moves every colour's marker 3 places along: 3 and 14 share no factor, so a colour
+  // meets each of the 14 markers once in 14 rounds.
+  return {colours[colour], markers[(colour + 3 * round) % std::size(markers)], dash};
+}
 
 void write_figure(const Figure& figure, const fs::path& stem) {
   const fs::path dir = stem.parent_path().empty() ? fs::path(".") : stem.parent_path();

@@ -32,6 +32,17 @@ struct Figure {
   int width = 960, height = 540;
 };
 
+/// How curve k of a figure is drawn: one of 8 colours in turn, and each further round of 8 another
+/// dash and another marker for each colour, so that no two curves of a figure look alike: (colour,
+/// dash) differs for any number of curves, (colour, marker), what tells markers-only series
+/// apart, for the first 112.
+struct CurveStyle {
+  const char* colour; ///< "#RRGGBB"
+  int marker;         ///< gnuplot's point type
+  std::string dash;   ///< gnuplot's dash type: "1" solid, "2" to "5", then "(L, 6)"
+};
+CurveStyle curve_style(std::size_t k);
+
 /// Writes `stem`.png, `stem`.svg and `stem`.gp (the script, data included) and runs gnuplot on
 /// the script; std::runtime_error with gnuplot's message when it is missing or fails.
 void write_figure(const Figure& figure, const std::filesystem::path& stem);

@@ -1,5 +1,6 @@
 #include "csv_table.hpp"
 #include <fstream>
+#include <yaml-cpp/yaml.h>
 
 namespace render {
 
@@ -25,14 +26,6 @@ bool read_table(const std::filesystem::path& file, Table& t) {
     if (line[0] == '#') {
       const auto text = line.find_first_not_of("# ");
       if (text == std::string::npos) continue;
-      if (line.compare(text, 5, "isph ") == 0 && t.written_by.empty() && t.comment.empty()) {
-        t.written_by = line.substr(text);
-        continue;
-      }
-      if (line.compare(text, 6, "units:") == 0) {
-        t.units = split(line.substr(line.find_first_not_of(' ', text + 6)), ',');
-        continue;
-      }
       if (!t.comment.empty()) t.comment.push_back(' ');
       t.comment.append(line, text);
       continue;
@@ -46,6 +39,20 @@ bool read_table(const std::filesystem::path& file, Table& t) {
       t.column[names[k]].push_back(k < cells.size() ? cells[k] : "");
   }
   return !names.empty();
+}
+
+bool read_units(const std::filesystem::path& run_dir, const std::string& csv, Table& t) {
+  t.units.clear();
+  try { // run.json is JSON, which YAML reads
+    const YAML::Node units = YAML::LoadFile((run_dir / "run.json").string())["csv"][csv]["units"];
+    if (!units.IsMap()) return false;
+    for (const auto& u : units)
+      t.units[u.first.as<std::string>()] = u.second.as<std::string>();
+  } catch (const YAML::Exception&) {
+    t.units.clear();
+    return false;
+  }
+  return true;
 }
 
 } // namespace render

@@ -1,7 +1,8 @@
 #pragma once
 /// \file csv_table.hpp
-/// The CSVs that runs and tests write (a header row after any '#' lines), read by column, for
-/// `isph report` and the probes' plots of `isph render`.
+/// The CSVs that runs and tests write, read by column, for `isph report` and the probes' plots of
+/// `isph render`: a run's CSVs begin with their header, its units are in the run's run.json; the
+/// validation results of the tests begin with '#' lines saying what they hold.
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -15,10 +16,9 @@ namespace render {
 /// A CSV with a header row after any '#' lines: the '#' lines and the columns by name.
 struct Table {
   std::string file;
-  std::string written_by; ///< "isph VERSION (REVISION)" from the first line of the project's logs
-  std::string comment;    ///< the other '#' lines, joined
-  std::vector<std::string> units; ///< a "# units: A,B,..." line: each column's SI unit, in order
-  std::vector<std::string> names; ///< the columns in the file's order
+  std::string comment;                      ///< the '#' lines before the header, joined
+  std::map<std::string, std::string> units; ///< each column's SI unit (read_units())
+  std::vector<std::string> names;           ///< the columns in the file's order
   std::map<std::string, std::vector<std::string>> column;
   /// The cells of column `name`; std::runtime_error naming the file when it has none.
   const std::vector<std::string>& text(const std::string& name) const {
@@ -28,11 +28,10 @@ struct Table {
           fmt::format("{}: no column '{}' (a CSV of another layout?)", file, name));
     return it->second;
   }
-  /// The SI unit of column `name` from the units line; empty without one.
+  /// The SI unit of column `name`; empty when none is known.
   std::string unit(const std::string& name) const {
-    for (std::size_t k = 0; k < names.size() && k < units.size(); ++k)
-      if (names[k] == name) return units[k];
-    return {};
+    const auto it = units.find(name);
+    return it == units.end() ? std::string() : it->second;
   }
   std::vector<double> numbers(const std::string& name) const {
     std::vector<double> out;
@@ -53,5 +52,10 @@ std::vector<std::string> split(const std::string& line, char separator);
 
 /// Reads `file` into t; false when it cannot be opened or has no header row.
 bool read_table(const std::filesystem::path& file, Table& t);
+
+/// Reads the units of the run's CSV `csv` (its path in the run's folder, "probes.csv") from
+/// RUN_DIR/run.json into t.units; false, leaving them empty, when run.json is missing, unreadable
+/// or does not describe `csv`.
+bool read_units(const std::filesystem::path& run_dir, const std::string& csv, Table& t);
 
 } // namespace render

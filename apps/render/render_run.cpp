@@ -95,6 +95,8 @@ Image RunDrawing::draw(Renderer& r, const isph::FrameData& f, const View& view,
   for (std::size_t b = 0; b < now.surface.size(); ++b) // the surface of water, not of a dry bed
     if (now.water[b] == 0) now.surface[b] = std::numeric_limits<double>::quiet_NaN();
   lines.initial.surface.clear();
+  // A few spacings: neighbouring bins (2 dx apart) join up to a step of 2.2 dx.
+  lines.surface_gap = 3 * dx;
   return r.draw(f, view, style, posed, &lines);
 }
 
@@ -165,6 +167,7 @@ int plot_probes(const std::vector<fs::path>& run_dirs, const fs::path& out) {
   for (const auto& dir : run_dirs) {
     Table t;
     if (!read_table(dir / "probes.csv", t)) continue;
+    read_units(dir, "probes.csv", t);
     tables.push_back(std::move(t));
     runs.push_back(fs::absolute(dir).filename().string());
   }

@@ -2,6 +2,7 @@
 #include "renderer.hpp"
 #include "legend.hpp"
 #include "palette.hpp"
+#include "profile_line.hpp"
 #include "surface.hpp"
 #include "text.hpp"
 #include <Eigen/Geometry>
@@ -167,23 +168,17 @@ std::string Renderer::gl_renderer() const {
 
 namespace {
 
-/// Polylines of a height profile: the runs of bins where it is defined, as (x, height).
+/// A height profile drawn as its pieces (profile_line(), broken beyond `max_gap`), at depth z.
 void draw_profile_line(const isph::HeightProfile& h, const std::vector<double>& height,
-                       const RGB& colour, float width, double z) {
+                       double max_gap, const RGB& colour, float width, double z) {
   glLineWidth(width);
   glColor3ub(colour[0], colour[1], colour[2]);
-  bool open = false;
-  for (std::size_t b = 0; b < height.size(); ++b) {
-    if (std::isnan(height[b])) {
-      if (open) glEnd();
-      open = false;
-      continue;
-    }
-    if (!open) glBegin(GL_LINE_STRIP);
-    open = true;
-    glVertex3d(h.x(b), height[b], z);
+  for (const auto& piece : profile_line(h, height, max_gap)) {
+    glBegin(GL_LINE_STRIP);
+    for (const auto& p : piece)
+      glVertex3d(p[0], p[1], z);
+    glEnd();
   }
-  if (open) glEnd();
 }
 
 /// The phases drawn as surfaces in 3D (Style::surfaces): the water and the Bingham soil.
@@ -434,11 +429,12 @@ Image Renderer::draw(const isph::FrameData& f, const View& view, const Style& st
   glEnd();
   if (profiles && !view.three_d) {
     // The initial bed behind the current lines where they coincide.
-    draw_profile_line(profiles->initial, profiles->initial.bed, {120, 120, 120}, 1.5f, 0.7);
-    draw_profile_line(profiles->surface_and_bed, profiles->surface_and_bed.surface, surface_line,
+    const double joined = INFINITY; // the beds: soil, a continuous body
+    draw_profile_line(profiles->initial, profiles->initial.bed, joined, {120, 120, 120}, 1.5f, 0.7);
+    draw_profile_line(profiles->surface_and_bed, profiles->surface_and_bed.surface,
+                      profiles->surface_gap, surface_line, 2.0f, 0.8);
+    draw_profile_line(profiles->surface_and_bed, profiles->surface_and_bed.bed, joined, bed_line,
                       2.0f, 0.8);
-    draw_profile_line(profiles->surface_and_bed, profiles->surface_and_bed.bed, bed_line, 2.0f,
-                      0.8);
   }
   glFinish();
 

@@ -6,6 +6,7 @@
 #include "structures.hpp"
 #include "text.hpp"
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -67,6 +68,8 @@ struct PosedMesh {
 /// (isph::height_profile()); empty profiles are not drawn.
 struct ProfileOverlay {
   isph::HeightProfile surface_and_bed, initial;
+  /// The free surface's line breaks where neighbouring points lie farther apart (profile_line()).
+  double surface_gap = INFINITY;
 };
 
 struct Style {

@@ -310,7 +310,7 @@ CsvLog::CsvLog(const fs::path& file, std::uint64_t keep_bytes) : file_(file), by
 CsvLog::CsvLog(const fs::path& file, const std::string& header) : file_(file) {
   f_ = std::fopen(file.c_str(), "w");
   if (!f_) throw std::runtime_error(fmt::format("cannot create {}", file.string()));
-  pending_ = fmt::format("# isph {} ({})\n{}", version(), revision(), header);
+  pending_ = header;
   flush();
 }
 
@@ -329,11 +329,60 @@ void CsvLog::flush() {
   pending_.clear();
 }
 
+const std::vector<std::string>& DiagnosticsLog::columns() {
+  static const std::vector<std::string> names{"step",
+                                              "time",
+                                              "dt",
+                                              "particles",
+                                              "ppe_unknowns",
+                                              "ppe_iterations",
+                                              "ppe_residual",
+                                              "max_speed",
+                                              "kinetic_energy",
+                                              "total_mass",
+                                              "wall_seconds",
+                                              "neighbour_seconds",
+                                              "ppe_assemble_seconds",
+                                              "ppe_solve_seconds",
+                                              "other_seconds",
+                                              "viscous_iterations",
+                                              "viscous_seconds",
+                                              "soil_mass",
+                                              "soil_particles",
+                                              "solid_substeps",
+                                              "coupling_iterations",
+                                              "coupling_residual"};
+  return names;
+}
+
+std::vector<std::string> DiagnosticsLog::units(int dimensions) {
+  const std::string per_width = dimensions == 2 ? "/m" : "";
+  return {"",
+          "s",
+          "s",
+          "",
+          "",
+          "",
+          "",
+          "m/s",
+          "J" + per_width,
+          "kg" + per_width,
+          "s",
+          "s",
+          "s",
+          "s",
+          "s",
+          "",
+          "s",
+          "kg" + per_width,
+          "",
+          "",
+          "",
+          "m/s"};
+}
+
 DiagnosticsLog::DiagnosticsLog(const fs::path& file)
-    : log_(file, "step,time,dt,particles,ppe_unknowns,ppe_iterations,ppe_residual,max_speed,"
-                 "kinetic_energy,total_mass,wall_seconds,neighbour_seconds,ppe_assemble_seconds,"
-                 "ppe_solve_seconds,other_seconds,viscous_iterations,viscous_seconds,soil_mass,"
-                 "soil_particles,solid_substeps,coupling_iterations,coupling_residual\n") {}
+    : log_(file, fmt::format("{}\n", fmt::join(columns(), ","))) {}
 
 void DiagnosticsLog::row(const StepStats& s) {
   log_.row(fmt::format(

@@ -76,8 +76,9 @@ private:
 /// flush(), so that a killed run leaves no partial row, and a checkpoint records its length.
 class CsvLog {
 public:
-  /// Creates `file` with a comment line naming the version and revision that wrote it
-  /// ("# isph 0.1.0 (REVISION)"), then `header` (its lines, each ending in a newline).
+  /// Creates `file` with `header`, the column names ending in a newline: a CSV's first line is its
+  /// header, so that pandas, numpy and spreadsheets read it with their default options (what the
+  /// columns mean, their units and the version that wrote them go into the run's run.json).
   CsvLog(const std::filesystem::path& file, const std::string& header);
   /// Resumes `file` after its first `keep_bytes` bytes (what bytes() said at a checkpoint; the rows
   /// written after it are cut off); std::runtime_error when it is missing or shorter.
@@ -103,6 +104,11 @@ private:
 class DiagnosticsLog {
 public:
   explicit DiagnosticsLog(const std::filesystem::path& file);
+  /// The columns, in the file's order.
+  static const std::vector<std::string>& columns();
+  /// Each column's SI unit in a run of `dimensions` ("" for counts and ratios; the energy and the
+  /// masses per metre of width in 2D).
+  static std::vector<std::string> units(int dimensions);
   /// Resumes `file` after its first `keep_bytes` bytes (what bytes() said at a checkpoint).
   DiagnosticsLog(const std::filesystem::path& file, std::uint64_t keep_bytes)
       : log_(file, keep_bytes) {}

@@ -1,0 +1,28 @@
+"""What tests/csv_readers.py and tests/paraview_csv_check.py share: the CSVs under some folders and
+each one's header and rows as the file has them (Python's csv module)."""
+import csv
+import pathlib
+
+
+def csv_files(folders):
+    """Every *.csv under the folders, sorted."""
+    return sorted(p for d in folders for p in pathlib.Path(d).rglob("*.csv"))
+
+
+def header_and_rows(path):
+    """The first line's fields and the other lines' fields."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return (rows[0], rows[1:]) if rows else ([], [])
+
+
+def numeric_columns(header, rows):
+    """The names of the columns whose every cell is a number (NaN included)."""
+    def is_number(cell):
+        try:
+            float(cell)
+            return True
+        except ValueError:
+            return False
+    return [name for k, name in enumerate(header)
+            if rows and all(k < len(r) and is_number(r[k]) for r in rows)]
