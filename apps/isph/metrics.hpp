@@ -32,8 +32,9 @@ inline std::vector<std::string> metric_units(int dim) {
   return {"m", "m^2", "m", "rad", dim == 3 ? "N" : "N/m", "Pa", dim == 3 ? "m^3" : "m^2/m"};
 }
 
-/// The numeric rows of metrics.csv or metrics_summary.csv (after the '#' comments and the header
-/// line). Throws std::runtime_error naming the file when it cannot be read or a row is not numbers.
+/// The numeric rows of metrics.csv or metrics_summary.csv, after the header (and the '#' lines
+/// that runs from before run.json wrote before it). Throws std::runtime_error naming the file when
+/// it cannot be read or a row is not numbers.
 std::vector<std::vector<double>> read_metrics(const std::filesystem::path& file);
 
 template <int D>
