@@ -89,10 +89,10 @@ time: {{end: 1.5, output_interval: 1.5}}
   BinghamResult r;
   r.dx = dx;
   r.exact_width = 2 * tau_y / G;
-  std::ofstream csv(testing_support::results_dir() /
-                    fmt::format("bingham_poiseuille_Bn{}.csv", Bn));
-  csv << "# Bingham plane Poiseuille, Bn = " << Bn << ", h = " << per_half_width
-      << " dx, t = 1.5 s\ny,u_sim,u_exact,mu\n";
+  auto csv = testing_support::result_csv(
+      fmt::format("bingham_poiseuille_Bn{}.csv", Bn),
+      fmt::format("Bingham plane Poiseuille, Bn = {}, h = {} dx, t = 1.5 s", Bn, per_half_width));
+  csv << "y,u_sim,u_exact,mu\n";
   double u_top = 0.0;
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.phase[i] == isph::Phase::Soil) u_top = std::max(u_top, P.v[i][0]);

@@ -3,8 +3,9 @@
 file(REMOVE_RECURSE ${OUT})
 file(MAKE_DIRECTORY ${OUT}/results)
 # A Poiseuille profile 2 % above the exact one at its peak.
-file(WRITE ${OUT}/results/poiseuille_quintic_h1_explicit.csv "# plane Poiseuille, made up
-y,u_sim,u_exact
+# What it is, beside it (as the tests write their results: the CSV begins with its header).
+file(WRITE ${OUT}/results/poiseuille_quintic_h1_explicit.csv.about "plane Poiseuille, made up\n")
+file(WRITE ${OUT}/results/poiseuille_quintic_h1_explicit.csv "y,u_sim,u_exact
 0,0,0
 0.25,0.75,0.75
 0.5,1.02,1
@@ -17,7 +18,8 @@ if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/docs/validation/poiseuille_quintic_h1_exp
   message(FATAL_ERROR "isph report: exit code ${rc}: ${err}")
 endif()
 file(READ ${OUT}/docs/validation.md md)
-foreach(pattern "Largest error 2.00 % of the peak velocity" "## Not in this report"
+foreach(pattern "Largest error 2.00 % of the peak velocity" "plane Poiseuille, made up"
+                "## Not in this report"
                 "dry dam break \\(ctest -L validation\\): no CSV")
   if(NOT md MATCHES "${pattern}")
     message(FATAL_ERROR "validation.md lacks '${pattern}':\n${md}")

@@ -75,8 +75,10 @@ TEST(DamBreakValidation, MartinMoyceFrontAndHeight) {
   const auto s = run_dam_break(per_a);
   const auto dir = testing_support::results_dir();
   {
-    std::ofstream f(dir / "dam_break_measured.csv");
-    f << "# 2D ISPH dry dam break, a = 0.05715 m, dx = a/" << per_a << "\nT,Z,tau,H\n";
+    auto f = testing_support::result_csv(
+        "dam_break_measured.csv",
+        fmt::format("2D ISPH dry dam break, a = 0.05715 m, dx = a/{}", per_a));
+    f << "T,Z,tau,H\n";
     for (const auto& x : s)
       f << x.t * std::sqrt(2 * g / a) << "," << x.front / a << "," << x.t * std::sqrt(g / a) << ","
         << x.height / (2 * a) << "\n";

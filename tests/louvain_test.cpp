@@ -76,10 +76,10 @@ TEST(Louvain, CoarseShortRunConservesSoilAndErodes) {
 void full_run(bool suspension) {
   const auto r = run_louvain({fmt::format("suspension.enabled={}", suspension)}, 1.0);
   check_conservation(r);
-  std::ofstream csv(testing_support::results_dir() /
-                    fmt::format("louvain_2d_{}.csv", suspension ? "suspension" : "no_suspension"));
-  csv << "# Louvain 2D, dx = 0.005, suspension " << (suspension ? "on" : "off")
-      << "\ntime,front_x,eroded_area\n";
+  auto csv = testing_support::result_csv(
+      fmt::format("louvain_2d_{}.csv", suspension ? "suspension" : "no_suspension"),
+      fmt::format("Louvain 2D, dx = 0.005, suspension {}", suspension ? "on" : "off"));
+  csv << "time,front_x,eroded_area\n";
   for (std::size_t k = 0; k < r.times.size(); ++k)
     csv << r.times[k] << "," << r.front[k] << "," << r.eroded[k] << "\n";
   fmt::print("Louvain 2D, suspension {}: front at 0.25/0.5/0.75/1 s {:.3f} {:.3f} {:.3f} {:.3f} m, "

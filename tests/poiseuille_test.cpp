@@ -36,9 +36,10 @@ viscosity: {{solve: {solve}}}
   testing_support::run_until(*sim, 1.0);
   const auto& P = sim->particles();
   double worst = 0.0;
-  std::ofstream csv(testing_support::results_dir() /
-                    fmt::format("poiseuille_{}_h{}_{}.csv", kernel, h_over_dx, solve));
-  csv << "# plane Poiseuille, t = 1 s; u_exact = F y (L - y) / (2 nu)\ny,u_sim,u_exact\n";
+  auto csv =
+      testing_support::result_csv(fmt::format("poiseuille_{}_h{}_{}.csv", kernel, h_over_dx, solve),
+                                  "plane Poiseuille, t = 1 s; u_exact = F y (L - y) / (2 nu)");
+  csv << "y,u_sim,u_exact\n";
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.phase[i] != isph::Phase::Water) continue;
     const double y = P.x[i][1];

@@ -341,16 +341,21 @@ TEST(Renderer, StackedImagesKeepEachImage) {
 
 } // namespace
 
-TEST(CsvTable, CommentLinesBeforeTheHeaderAreKeptApart) {
-  // A validation result of the tests: what it holds in '#' lines, then the header.
+TEST(CsvTable, WhatATestsResultHoldsComesFromTheAboutFileBesideIt) {
+  // A validation result of the tests: the CSV begins with its header, FILE.about says what it is.
   const auto file = std::filesystem::temp_directory_path() / "isph_csv_table_test.csv";
-  std::ofstream(file) << "# front: right edge\n# of the last bin\ntime,front_x\n0,1.5\n0.1,2\n";
+  std::ofstream(file) << "time,front_x\n0,1.5\n0.1,2\n";
+  render::Table bare;
+  ASSERT_TRUE(render::read_table(file, bare));
+  EXPECT_EQ(bare.comment, "");
+  std::ofstream(file.string() + ".about") << "front: right edge of the last bin\n";
   render::Table t;
   ASSERT_TRUE(render::read_table(file, t));
   EXPECT_EQ(t.comment, "front: right edge of the last bin");
   EXPECT_EQ(t.names, (std::vector<std::string>{"time", "front_x"}));
   EXPECT_EQ(t.numbers("front_x"), (std::vector<double>{1.5, 2.0}));
   std::filesystem::remove(file);
+  std::filesystem::remove(file.string() + ".about");
 }
 
 TEST(CsvTable, UnitsComeFromTheRunsRunJson) {

@@ -52,6 +52,14 @@ inline std::filesystem::path results_dir() {
   return d;
 }
 
+/// Creates results_dir()/`file`, a CSV whose first line the caller writes (its header, so that
+/// pandas and numpy read it as it is), and `file`.about beside it holding `about`: what the case is
+/// and where its reference comes from, which `isph report` prints with it.
+inline std::ofstream result_csv(const std::string& file, const std::string& about) {
+  std::ofstream(results_dir() / (file + ".about")) << about << "\n";
+  return std::ofstream(results_dir() / file);
+}
+
 /// One measured quantity against its exact or published value, for the validation report.
 struct Check {
   std::string quantity; ///< with its unit
@@ -62,8 +70,8 @@ struct Check {
 /// then quantity, reference, measured, relative error per row (`isph report` tabulates them).
 inline void write_checks(const std::string& name, const std::string& about,
                          const std::vector<Check>& checks) {
-  std::ofstream csv(results_dir() / ("check_" + name + ".csv"));
-  csv << "# " << about << "\nquantity,reference,measured,error\n";
+  auto csv = result_csv("check_" + name + ".csv", about);
+  csv << "quantity,reference,measured,error\n";
   csv.precision(10);
   for (const auto& c : checks)
     csv << c.quantity << "," << c.reference << "," << c.measured << ","

@@ -101,15 +101,18 @@ TEST(WallPressureValidation, LobovskyDamBreak3D) {
                sensor, sim.arrival, exp.arrival, sim.peak, sim.peak_time, exp.peak, exp.peak_time,
                *std::max_element(raw.begin(), raw.end()), sim.plateau, exp.plateau,
                100 * (sim.plateau / exp.plateau - 1));
-    std::ofstream csv(testing_support::results_dir() / fmt::format("lobovsky_{}.csv", sensor));
-    csv << "# Lobovsky et al. 2014 H = 300 mm, sensor " << sensor
-        << ", 3D ISPH at dx = H/20\nt_star,p_star,p_star_smoothed\n";
+    auto csv = testing_support::result_csv(
+        fmt::format("lobovsky_{}.csv", sensor),
+        fmt::format("Lobovsky et al. 2014 H = 300 mm, sensor {}, 3D ISPH at dx = H/20", sensor));
+    csv << "t_star,p_star,p_star_smoothed\n";
     for (std::size_t i = 0; i < c.t.size(); ++i)
       csv << c.t[i] << "," << raw[i] << "," << smooth[i] << "\n";
-    std::ofstream ref(testing_support::results_dir() /
-                      fmt::format("lobovsky_{}_experiment.csv", sensor));
-    ref << "# Lobovsky et al. 2014, J. Fluids Struct. 48:407-434, sensor " << sensor
-        << " (digitised by the PySPH developers)\nt_star,p_star\n";
+    auto ref = testing_support::result_csv(
+        fmt::format("lobovsky_{}_experiment.csv", sensor),
+        fmt::format("Lobovsky et al. 2014, J. Fluids Struct. 48:407-434, sensor {} (digitised by "
+                    "the PySPH developers)",
+                    sensor));
+    ref << "t_star,p_star\n";
     for (std::size_t i = 0; i < te.size(); ++i)
       ref << te[i] << "," << pe[i] << "\n";
     checks.push_back({fmt::format("{} plateau p/(rho g H)", sensor), exp.plateau, sim.plateau});

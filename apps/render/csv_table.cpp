@@ -19,17 +19,12 @@ bool read_table(const std::filesystem::path& file, Table& t) {
   std::ifstream in(file);
   if (!in) return false;
   t.file = file.string();
+  std::ifstream about(file.string() + ".about");
+  std::getline(about, t.comment);
   std::string line;
   std::vector<std::string>& names = t.names;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
-    if (line[0] == '#') {
-      const auto text = line.find_first_not_of("# ");
-      if (text == std::string::npos) continue;
-      if (!t.comment.empty()) t.comment.push_back(' ');
-      t.comment.append(line, text);
-      continue;
-    }
     const auto cells = split(line, ',');
     if (names.empty()) {
       names = cells;

@@ -1,8 +1,8 @@
 #pragma once
 /// \file csv_table.hpp
 /// The CSVs that runs and tests write, read by column, for `isph report` and the probes' plots of
-/// `isph render`: a run's CSVs begin with their header, its units are in the run's run.json; the
-/// validation results of the tests begin with '#' lines saying what they hold.
+/// `isph render`. Each begins with its header; a run's units are in its run.json, what a test's
+/// validation result holds in FILE.about beside it.
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -13,10 +13,10 @@
 
 namespace render {
 
-/// A CSV with a header row after any '#' lines: the '#' lines and the columns by name.
+/// A CSV with a header row: the columns by name, and what it holds.
 struct Table {
   std::string file;
-  std::string comment;                      ///< the '#' lines before the header, joined
+  std::string comment;                      ///< what FILE.about beside it says (its first line)
   std::map<std::string, std::string> units; ///< each column's SI unit (read_units())
   std::vector<std::string> names;           ///< the columns in the file's order
   std::map<std::string, std::vector<std::string>> column;
@@ -50,7 +50,8 @@ struct Table {
 /// The fields of `line` between separators (one empty field for an empty line).
 std::vector<std::string> split(const std::string& line, char separator);
 
-/// Reads `file` into t; false when it cannot be opened or has no header row.
+/// Reads `file` into t, and `file`.about into t.comment where there is one; false when the CSV
+/// cannot be opened or has no header row.
 bool read_table(const std::filesystem::path& file, Table& t);
 
 /// Reads the units of the run's CSV `csv` (its path in the run's folder, "probes.csv") from
