@@ -12,7 +12,7 @@ import sys
 import numpy
 import pandas
 
-from csv_files import csv_files, header_and_rows, numeric_columns
+from csv_files import header_and_rows, numeric_columns, report
 
 
 def problems(path):
@@ -54,20 +54,7 @@ def problems(path):
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
-    least = int(sys.argv[1])
-    files = csv_files(sys.argv[2:])
-    bad = 0
-    for path in files:
-        found = problems(path)
-        print(f"{'FAIL' if found else 'ok  '} {path}")
-        for p in found:
-            print(f"     {p}")
-        bad += bool(found)
-    if len(files) < least:
-        print(f"found {len(files)} CSVs, expected at least {least}")
-        return 1
-    print(f"{len(files) - bad} of {len(files)} CSVs read alike by pandas and numpy")
-    return 1 if bad else 0
+    return report(sys.argv[2:], int(sys.argv[1]), problems, "pandas and numpy alike")
 
 
 if __name__ == "__main__":

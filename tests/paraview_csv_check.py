@@ -8,12 +8,10 @@ from paraview import servermanager
 from paraview.simple import CSVReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from csv_files import csv_files, header_and_rows, numeric_columns  # noqa: E402
+from csv_files import header_and_rows, numeric_columns, report  # noqa: E402
 
-least = int(sys.argv[1])
-files = csv_files(sys.argv[2:])
-bad = 0
-for path in files:
+
+def problems(path):
     header, body = header_and_rows(path)
     numeric = numeric_columns(header, body)
     table = servermanager.Fetch(CSVReader(FileName=[str(path)]))
@@ -27,12 +25,7 @@ for path in files:
         column = table.GetColumnByName(name)
         if column is not None and column.GetClassName() == "vtkStringArray":
             found.append(f"the numbers of column {name} read as text")
-    print(f"{'FAIL' if found else 'ok  '} {path}")
-    for f in found:
-        print(f"     {f}")
-    bad += bool(found)
-if len(files) < least:
-    print(f"found {len(files)} CSVs, expected at least {least}")
-    sys.exit(1)
-print(f"{len(files) - bad} of {len(files)} CSVs read by ParaView's CSV reader")
-sys.exit(1 if bad else 0)
+    return found
+
+
+sys.exit(report(sys.argv[2:], int(sys.argv[1]), problems, "ParaView's CSV reader"))

@@ -101,7 +101,7 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D
   }
   landward0_ = measure()[6];
   csv_ = std::make_unique<isph::CsvLog>(out / "metrics.csv",
-                                        fmt::format("time,{}\n", fmt::join(metric_names(), ",")));
+                                        fmt::format("{}\n", fmt::join(logged_columns(), ",")));
   frame(0.0);
 }
 
@@ -114,10 +114,15 @@ void MetricsLog<D>::describe(std::vector<CsvDescription>& csvs) const {
       structure_, x_lo_, x_hi_, D == 2 ? ", per metre of width" : "");
   auto units = metric_units(D);
   csvs.push_back({"metrics_summary.csv", "at the end of the run: " + about, metric_names(), units});
+  units.insert(units.begin(), "s");
+  csvs.push_back({"metrics.csv", "one row per output frame: " + about, logged_columns(), units});
+}
+
+template <int D>
+std::vector<std::string> MetricsLog<D>::logged_columns() {
   auto columns = metric_names();
   columns.insert(columns.begin(), "time");
-  units.insert(units.begin(), "s");
-  csvs.push_back({"metrics.csv", "one row per output frame: " + about, columns, units});
+  return columns;
 }
 
 template <int D>

@@ -55,6 +55,8 @@ public:
 
 private:
   std::vector<double> measure();
+  /// metrics.csv's columns: the time, then metric_names().
+  static std::vector<std::string> logged_columns();
 
   RunView<D>* sim_ = nullptr;
   std::filesystem::path dir_;

@@ -293,23 +293,22 @@ public:
       log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", resume_bytes);
       return;
     }
-    log_ = std::make_unique<isph::CsvLog>(
-        out / "probes.csv", fmt::format("time,{}\n", fmt::join(probes_.columns(), ",")));
+    log_ = std::make_unique<isph::CsvLog>(out / "probes.csv",
+                                          fmt::format("{}\n", fmt::join(logged_columns(), ",")));
     step(sim);
   }
   ProbeClock& clock() { return clock_; }
   /// What probes.csv holds, for run.json (nothing without probes).
   void describe(std::vector<CsvDescription>& csvs) const {
     if (!log_) return;
-    auto columns = probes_.columns(), units = probes_.units();
-    columns.insert(columns.begin(), "time");
+    auto units = probes_.units();
     units.insert(units.begin(), "s");
     csvs.push_back({"probes.csv",
                     fmt::format("a row at t = 0 and at the first step at or after each multiple "
                                 "of probes.interval: pressure, velocity, gauge elevation, load "
                                 "force and moment{}",
                                 D == 2 ? " (per metre of width)" : ""),
-                    columns, units});
+                    logged_columns(), units});
   }
   void step(RunView<D>& sim) {
     if (!log_ || !clock_.due(sim.time())) return;
@@ -330,6 +329,12 @@ public:
   }
 
 private:
+  /// probes.csv's columns: the time, then the probes'.
+  std::vector<std::string> logged_columns() const {
+    auto columns = probes_.columns();
+    columns.insert(columns.begin(), "time");
+    return columns;
+  }
   isph::Probes<D> probes_;
   ProbeClock clock_;
   std::unique_ptr<isph::CsvLog> log_; ///< DIR/probes.csv; null without probes

@@ -5,6 +5,9 @@
 
 namespace app {
 
+namespace {
+
+/// `text` as a JSON string (quotes, backslashes and control characters escaped).
 std::string json_string(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
@@ -17,6 +20,8 @@ std::string json_string(const std::string& text) {
   }
   return out + "\"";
 }
+
+} // namespace
 
 std::string run_json(const std::string& scene, const std::vector<CsvDescription>& csvs) {
   std::string out =

@@ -21,7 +21,4 @@ struct CsvDescription {
 /// {"isph_version", "isph_revision", "scene", "csv": {FILE: {"about", "units": {COLUMN: UNIT}}}}.
 std::string run_json(const std::string& scene, const std::vector<CsvDescription>& csvs);
 
-/// `text` as a JSON string (quotes, backslashes and control characters escaped).
-std::string json_string(const std::string& text);
-
 } // namespace app
