@@ -33,7 +33,7 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 # Physics tests: whole simulations against exact or published answers.
 add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp bingham_test.cpp dam_break_test.cpp
   louvain_test.cpp elastic_layer_test.cpp rigid_test.cpp metrics_test.cpp checkpoint_test.cpp
-  active_set_test.cpp wall_condition_test.cpp wall_pressure_test.cpp)
+  active_set_test.cpp wall_condition_test.cpp wall_pressure_test.cpp dormant_walls_test.cpp)
 target_link_libraries(physics_tests PRIVATE isph_metrics isph_scene isph_core fmt::fmt GTest::gtest_main)
 target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   ISPH_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")

@@ -110,4 +110,81 @@ TEST(Neighbours, KernelBuildHoldsThePairsWithinTheSupportAndTheirKernelValues) {
   EXPECT_FALSE(nl.current(x));
 }
 
+// With boundary marks, a pair of two fixed particles (1) is left out and every other pair kept
+// (fluid 0, free body 2); particles from `active` on are in no pair: against brute force, with a
+// periodic axis, in 2D and 3D.
+template <int D>
+void compare_marked_with_brute_force(unsigned seed) {
+  std::mt19937 rng(seed);
+  isph::Domain<D> dom;
+  dom.hi.setConstant(1.0);
+  dom.periodic[0] = true;
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = D == 2 ? 2000 : 1500;
+  std::vector<isph::Vec<D>> x(n);
+  std::vector<std::uint8_t> mark(n);
+  for (int i = 0; i < n; ++i) {
+    for (int a = 0; a < D; ++a)
+      x[i][a] = u(rng);
+    mark[i] = static_cast<std::uint8_t>(i % 5 == 0 ? 2 : (x[i][1] < 0.4 ? 1 : 0));
+  }
+  const std::size_t active = n - 300;
+  const isph::Kernel kernel(isph::KernelType::Quintic, D, D == 2 ? 0.03 : 0.05);
+  isph::NeighbourList<D> nl;
+  nl.build(x, dom, kernel, &mark, active);
+  std::size_t fixed_fluid = 0;
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::uint32_t> brute;
+    for (int j = 0; i < static_cast<int>(active) && j < static_cast<int>(active); ++j)
+      if (j != i && !(mark[i] == 1 && mark[j] == 1) &&
+          dom.separation(x[i], x[j]).norm() < kernel.support())
+        brute.push_back(j);
+    const std::vector<std::uint32_t> found(nl.begin(i), nl.end(i));
+    ASSERT_EQ(found, brute) << "particle " << i;
+    for (std::size_t k = nl.offset(i); k < nl.offset(i + 1); ++k) {
+      const double r = dom.separation(x[i], x[nl.neighbour(k)]).norm();
+      ASSERT_DOUBLE_EQ(nl.distance(k), r);
+      ASSERT_DOUBLE_EQ(nl.weight(k), kernel.W(r));
+      fixed_fluid += mark[i] == 1 && mark[nl.neighbour(k)] != 1;
+    }
+  }
+  EXPECT_GT(fixed_fluid, static_cast<std::size_t>(n)); // fixed particles did find their fluid
+}
+
+TEST(Neighbours, FixedPairsLeftOutAndDormantTailUnpaired2D) {
+  compare_marked_with_brute_force<2>(21);
+}
+TEST(Neighbours, FixedPairsLeftOutAndDormantTailUnpaired3D) {
+  compare_marked_with_brute_force<3>(22);
+}
+
+// A lattice in a narrow periodic channel (five cells across the period, as a Poiseuille test's),
+// walls marked fixed: the pairs of brute force, fixed-fixed ones left out.
+TEST(Neighbours, LatticeInANarrowPeriodicChannel) {
+  const double dx = 5e-5, L = 20 * dx;
+  isph::Domain<2> dom;
+  dom.lo = isph::Vec<2>(0.0, -4 * dx);
+  dom.hi = isph::Vec<2>(L, L + 4 * dx);
+  dom.periodic = {true, false};
+  std::vector<isph::Vec<2>> x;
+  std::vector<std::uint8_t> mark;
+  for (int a = 0; a < 20; ++a)
+    for (int b = -3; b < 23; ++b) {
+      x.emplace_back((a + 0.5) * dx, (b + 0.5) * dx);
+      mark.push_back(b < 0 || b >= 20 ? 1 : 0);
+    }
+  const isph::Kernel kernel(isph::KernelType::Quintic, 2, 1.3 * dx);
+  isph::NeighbourList<2> nl;
+  nl.build(x, dom, kernel, &mark);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<std::uint32_t> brute;
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (j != i && !(mark[i] == 1 && mark[j] == 1) &&
+          dom.separation(x[i], x[j]).norm() < kernel.support())
+        brute.push_back(static_cast<std::uint32_t>(j));
+    const std::vector<std::uint32_t> found(nl.begin(i), nl.end(i));
+    ASSERT_EQ(found, brute) << "particle " << i;
+  }
+}
+
 } // namespace

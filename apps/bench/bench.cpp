@@ -67,7 +67,7 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   MPI_Allreduce(MPI_IN_PLACE, &water, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   double nb = 0, as = 0, so = 0, rest = 0, wall = 0;
   long iters = 0, solves = 0, setups = 0, count = 0;
-  double products = 0;
+  double products = 0, dormant = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double end = sim_time > 0 ? sim_time : std::numeric_limits<double>::infinity();
   isph::run_until<D>(sim, end, [&](const isph::StepStats& s) {
@@ -80,6 +80,7 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
     solves += s.ppe.solves;
     setups += s.ppe.amg_setups;
     products += s.ppe.matrix_products;
+    dormant += static_cast<double>(s.dormant);
     ++count;
     return sim_time > 0 || count < steps ? isph::Continue::Yes : isph::Continue::Stop;
   });
@@ -91,12 +92,14 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
   if (rank != 0) return;
   const std::string threads = ranks > 1 ? fmt::format("{} ranks x {}", ranks, omp_get_max_threads())
                                         : fmt::format("{}", omp_get_max_threads());
-  fmt::print("| {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3g} | {:.1f} | "
+  fmt::print("| {} | {} | {} | {} | {:.1f} % | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.2f} | {:.3g} "
+             "| {:.1f} | "
              "{:.2f} | {:.3f} | {:.1f} | {} | {:.3g} s | {:.1f} s | {:.0f} |\n",
-             name, threads, water, static_cast<long>(n), 1e3 * wall / count, 1e3 * nb / count,
-             1e3 * as / count, 1e3 * so / count, 1e3 * rest / count, n * count / total,
-             double(iters) / count, double(solves) / count, double(setups) / count,
-             products / count, count, sim.time(), total, ru.ru_maxrss / 1024.0);
+             name, threads, water, static_cast<long>(n), 100.0 * dormant / count / n,
+             1e3 * wall / count, 1e3 * nb / count, 1e3 * as / count, 1e3 * so / count,
+             1e3 * rest / count, n * count / total, double(iters) / count, double(solves) / count,
+             double(setups) / count, products / count, count, sim.time(), total,
+             ru.ru_maxrss / 1024.0);
   if (const auto* R = sim.ranks()) {
     const isph::HaloStats h = R->halo();
     fmt::print("\nrank 0 of {}: {} owned, {} ghosts from {} rank(s), {} copies sent, {:.0f} kB a "
@@ -244,11 +247,12 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
     fmt::print(
-        "| case | threads | water | particles | ms/step | neighbours | PPE assembly | PPE "
+        "| case | threads | water | particles | dormant | ms/step | neighbours | PPE assembly | "
+        "PPE "
         "solve | rest | "
         "particle-steps/s | PPE it/step | PPE solves/step | AMG setups/step | PPE SpMV-eq/step | "
         "steps | simulated | wall time | peak MB |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   try {
     for (const auto& c : cases) {
       if (c == "seed-2m") {

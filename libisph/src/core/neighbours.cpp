@@ -45,6 +45,11 @@ struct CellGrid {
   }
 };
 
+/// Cells a search radius spans. Cells of the radius (a stencil of 3 along each axis) measured
+/// fastest: half-radius cells scan fewer candidates (56 for the quintic's 28 neighbours in 2D
+/// instead of 81) but in more, shorter ranges, and made the 2D build 10 % and the 3D 40 % slower.
+constexpr long kCellsPerRadius = 1;
+
 /// Spreads the low 21 bits of v so that two zero bits follow each (3D) or one (2D).
 std::uint64_t spread_bits(std::uint64_t v, int dims) {
   std::uint64_t r = 0;
@@ -54,96 +59,167 @@ std::uint64_t spread_bits(std::uint64_t v, int dims) {
   return r;
 }
 
+/// Indices 0..n-1 sorted stably by key into `sorted`, and where each key's run starts into `start`
+/// (nkeys + 1 entries): a counting sort whose counts, prefix sums and scatter are split over the
+/// threads. `count` is its work space.
+void counting_sort(const std::vector<std::uint32_t>& key, std::size_t nkeys, int threads,
+                   std::vector<std::uint32_t>& sorted, std::vector<std::size_t>& start,
+                   std::vector<std::size_t>& count) {
+  const std::size_t n = key.size();
+  sorted.resize(n);
+  start.resize(nkeys + 1);
+  // count[t][k]: how many of thread t's block have key k, then where the first of them goes.
+  count.assign(static_cast<std::size_t>(threads) * nkeys, 0);
+  std::vector<std::size_t> block_base(threads + 1, 0);
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = omp_get_thread_num();
+    const std::size_t i0 = n * t / threads, i1 = n * (t + 1) / threads;
+    std::size_t* mine = count.data() + t * nkeys;
+    for (std::size_t i = i0; i < i1; ++i)
+      ++mine[key[i]];
+#pragma omp barrier
+    // In the order (key, thread): each thread sums a block of keys, the blocks are scanned, then
+    // each thread turns its keys' counts into positions.
+    const std::size_t k0 = nkeys * t / threads, k1 = nkeys * (t + 1) / threads;
+    std::size_t sum = 0;
+    for (std::size_t k = k0; k < k1; ++k)
+      for (int u = 0; u < threads; ++u)
+        sum += count[u * nkeys + k];
+    block_base[t + 1] = sum;
+#pragma omp barrier
+#pragma omp single
+    for (int u = 0; u < threads; ++u)
+      block_base[u + 1] += block_base[u];
+    std::size_t at = block_base[t];
+    for (std::size_t k = k0; k < k1; ++k) {
+      start[k] = at;
+      for (int u = 0; u < threads; ++u) {
+        const std::size_t c = count[u * nkeys + k];
+        count[u * nkeys + k] = at;
+        at += c;
+      }
+    }
+#pragma omp barrier
+    for (std::size_t i = i0; i < i1; ++i)
+      sorted[mine[key[i]]++] = static_cast<std::uint32_t>(i);
+  }
+  start[nkeys] = n;
+}
+
 } // namespace
 
 template <int D>
 void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius) {
-  build_lists(x, domain, radius, nullptr, nullptr);
+  build_lists(x, domain, radius, nullptr, nullptr, x.size());
 }
 
 template <int D>
 void NeighbourList<D>::build(const std::vector<Vec<D>>& x, const Domain<D>& domain,
-                             const Kernel& kernel, const std::vector<std::uint8_t>* boundary) {
-  build_lists(x, domain, kernel.support(), &kernel, boundary);
+                             const Kernel& kernel, const std::vector<std::uint8_t>* boundary,
+                             std::size_t active) {
+  build_lists(x, domain, kernel.support(), &kernel, boundary, std::min(active, x.size()));
 }
 
 template <int D>
 void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>& domain,
                                    double radius, const Kernel* kernel,
-                                   const std::vector<std::uint8_t>* boundary) {
+                                   const std::vector<std::uint8_t>* boundary, std::size_t active) {
   const std::size_t n = x.size();
-  const CellGrid<D> grid(domain, radius);
-  const std::size_t ncells = grid.cells();
+  const CellGrid<D> grid(domain, radius / kCellsPerRadius);
+  // The blocks below are one a thread of a team of exactly this size (one inside a parallel
+  // region).
+  const int threads = omp_in_parallel() ? 1 : omp_get_max_threads();
+  const auto fixed = [&](std::size_t i) { return boundary && (*boundary)[i] == 1; };
 
-  // Counting sort of the particles by cell.
-  std::vector<std::size_t> cell_of(n);
-  std::vector<std::size_t> start(ncells + 1, 0);
+  // The particles sorted by cell, within each cell the moving ones (fluid, free bodies) first, so
+  // that a fixed particle, which pairs with moving ones only, scans only them. A key a half-cell.
+  // Work arrays are kept between builds (fresh pages each step were a tenth of the 3D step).
+  Scratch& w = scratch_;
+  w.key.resize(active);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    cell_of[i] = grid.flat(grid.coords(x[i]));
-  for (std::size_t i = 0; i < n; ++i)
-    ++start[cell_of[i] + 1];
-  for (std::size_t c = 0; c < ncells; ++c)
-    start[c + 1] += start[c];
-  std::vector<std::uint32_t> sorted(n);
-  {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      sorted[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
-  }
+  for (std::size_t i = 0; i < active; ++i)
+    w.key[i] = static_cast<std::uint32_t>(2 * grid.flat(grid.coords(x[i])) + fixed(i));
+  counting_sort(w.key, 2 * grid.cells(), threads, w.sorted, w.start, w.count);
+  const std::vector<std::uint32_t>& sorted = w.sorted;
+  const std::vector<std::size_t>& start = w.start;
   // The positions in cell order, so that a scan over a cell range reads them contiguously.
-  std::vector<Vec<D>> in_cells(n);
+  std::vector<Vec<D>>& in_cells = w.in_cells;
+  in_cells.resize(active);
 #pragma omp parallel for schedule(static)
-  for (std::size_t q = 0; q < n; ++q)
+  for (std::size_t q = 0; q < active; ++q)
     in_cells[q] = x[sorted[q]];
 
   const double r2 = radius * radius;
+  const bool periodic =
+      std::find(domain.periodic.begin(), domain.periodic.end(), true) != domain.periodic.end();
   std::array<long, D> stencil_lo{}, stencil_n{};
   for (int a = 0; a < D; ++a) {
-    // With fewer than three cells along a periodic axis the wrapped stencil would visit a cell
-    // twice; visiting each cell once is enough because the cell is then the whole axis.
-    stencil_lo[a] = grid.n[a] >= 3 || !domain.periodic[a] ? -1 : 0;
-    stencil_n[a] = grid.n[a] >= 3 || !domain.periodic[a] ? 3 : grid.n[a];
+    // With fewer cells along a periodic axis than the stencil spans, the wrapped stencil would
+    // visit a cell twice; visiting each cell once is enough because the stencil is then the axis.
+    const bool whole = domain.periodic[a] && grid.n[a] < 2 * kCellsPerRadius + 1;
+    stencil_lo[a] = whole ? 0 : -kCellsPerRadius;
+    stencil_n[a] = whole ? grid.n[a] : 2 * kCellsPerRadius + 1;
   }
+  int across = 1;
+  for (int a = 1; a < D; ++a)
+    across *= static_cast<int>(stencil_n[a]);
 
+  // Each thread's block of particles, of about equal pairs in the last build's lists (a fluid
+  // particle has several times a wall's), or of equal counts.
+  std::vector<std::size_t> bound(threads + 1, active);
+  const bool known = active_ == active && offset_.size() == n + 1 && offset_[active] > 0;
+  for (int t = 0; t < threads; ++t)
+    bound[t] =
+        known ? static_cast<std::size_t>(std::lower_bound(offset_.begin(), offset_.begin() + active,
+                                                          offset_[active] * t / threads) -
+                                         offset_.begin())
+              : active * t / threads;
   offset_.assign(n + 1, 0);
-  const int threads = omp_get_max_threads();
   chunk_.resize(threads);
+  std::vector<std::size_t> block_pairs(threads + 1, 0);
 #pragma omp parallel num_threads(threads)
   {
-    // The list grows in a vector of this thread's own (its size and end pointer on this thread's
-    // stack, not beside the other threads' in chunk_, where every push_back shared a cache line),
-    // whose storage is kept in chunk_ between builds.
-    std::vector<std::uint32_t> local;
-    local.swap(chunk_[omp_get_thread_num()]);
+    // Each thread lists its own block of particles into storage of its own (kept in chunk_
+    // between builds), then moves them into place.
+    const int t = omp_get_thread_num();
+    const std::size_t first_i = bound[t], last_i = bound[t + 1];
+    std::vector<std::uint32_t>& local = chunk_[t];
     local.clear();
-    std::size_t first_i = n, last_i = 0; // this thread's block of particles (static schedule)
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      first_i = std::min(first_i, i);
-      last_i = i + 1;
+    for (std::size_t i = first_i; i < last_i; ++i) {
       const auto ci = grid.coords(x[i]);
       const std::size_t first = local.size();
+      const bool fixed_i = fixed(i);
       // Written without a branch on the distance (a third of the candidates are kept, and the
       // mispredicted branch was most of the search's time).
-      const bool fixed_i = boundary && (*boundary)[i] == 1;
-      const auto scan = [&](std::size_t cell_lo, std::size_t cell_hi) {
-        const std::size_t q0 = start[cell_lo], q1 = start[cell_hi + 1];
+      const Vec<D> xi = x[i];
+      const auto scan = [&](std::size_t q0, std::size_t q1) {
         std::size_t kept = local.size();
         local.resize(kept + (q1 - q0));
-        for (std::size_t q = q0; q < q1; ++q) {
-          local[kept] = sorted[q];
-          kept += (sorted[q] != i) & !(fixed_i && (*boundary)[sorted[q]] == 1) &
-                  (domain.separation(x[i], in_cells[q]).squaredNorm() < r2);
+        std::uint32_t* out = local.data();
+        const std::uint32_t self = static_cast<std::uint32_t>(i);
+        if (periodic) {
+          for (std::size_t q = q0; q < q1; ++q) {
+            out[kept] = sorted[q];
+            kept += (sorted[q] != self) & (domain.separation(xi, in_cells[q]).squaredNorm() < r2);
+          }
+        } else {
+          for (std::size_t q = q0; q < q1; ++q) {
+            out[kept] = sorted[q];
+            kept += (sorted[q] != self) & ((xi - in_cells[q]).squaredNorm() < r2);
+          }
         }
         local.resize(kept);
       };
-      // The stencil's cells along axis 0 are consecutive in the flat numbering: one range of the
-      // cell-sorted particles each (two where a periodic axis 0 wraps), for every cell of the
-      // stencil across the other axes.
-      int across = 1;
-      for (int a = 1; a < D; ++a)
-        across *= static_cast<int>(stencil_n[a]);
+      // Cells c_lo..c_hi along axis 0: one range of the sorted particles, or for a fixed particle
+      // the moving half of each cell.
+      const auto scan_cells = [&](std::size_t c_lo, std::size_t c_hi) {
+        if (!fixed_i) return scan(start[2 * c_lo], start[2 * c_hi + 2]);
+        for (std::size_t cell = c_lo; cell <= c_hi; ++cell)
+          scan(start[2 * cell], start[2 * cell + 1]);
+      };
+      // The stencil's cells along axis 0 are consecutive in the flat numbering: one range each
+      // (two where a periodic axis 0 wraps), for every cell of the stencil across the other axes.
       for (int k = 0; k < across; ++k) {
         int rest = k;
         bool inside = true;
@@ -164,46 +240,50 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
           c[0] = c0;
           return grid.flat(c);
         };
-        const long n0 = grid.n[0];
-        if (stencil_n[0] < 3) {
-          scan(flat_at(0), flat_at(n0 - 1));
-        } else if (!domain.periodic[0] || (ci[0] >= 1 && ci[0] + 1 < n0)) {
-          scan(flat_at(std::max(0L, ci[0] - 1)), flat_at(std::min(n0 - 1, ci[0] + 1)));
-        } else if (ci[0] == 0) {
-          scan(flat_at(0), flat_at(1));
-          scan(flat_at(n0 - 1), flat_at(n0 - 1));
+        const long n0 = grid.n[0], lo = ci[0] + stencil_lo[0], hi = lo + stencil_n[0] - 1;
+        if (stencil_n[0] == n0) {
+          scan_cells(flat_at(0), flat_at(n0 - 1));
+        } else if (!domain.periodic[0] || (lo >= 0 && hi < n0)) {
+          scan_cells(flat_at(std::max(0L, lo)), flat_at(std::min(n0 - 1, hi)));
+        } else if (lo < 0) { // a periodic axis 0 wraps: two ranges
+          scan_cells(flat_at(0), flat_at(hi));
+          scan_cells(flat_at(lo + n0), flat_at(n0 - 1));
         } else {
-          scan(flat_at(ci[0] - 1), flat_at(n0 - 1));
-          scan(flat_at(0), flat_at(0));
+          scan_cells(flat_at(lo), flat_at(n0 - 1));
+          scan_cells(flat_at(0), flat_at(hi - n0));
         }
       }
       std::sort(local.begin() + static_cast<long>(first), local.end());
       offset_[i + 1] = local.size() - first;
     }
+    block_pairs[t + 1] = local.size();
+#pragma omp barrier
 #pragma omp single
     {
-      for (std::size_t i = 0; i < n; ++i)
-        offset_[i + 1] += offset_[i];
-      j_.resize(offset_[n]);
-      const std::size_t pairs = kernel ? offset_[n] : 0;
-      r_.resize(pairs);
-      w_.resize(pairs);
-      f_.resize(pairs);
+      for (int b = 0; b < threads; ++b)
+        block_pairs[b + 1] += block_pairs[b];
+      j_.resize(block_pairs[threads]);
+      const std::size_t pairs = kernel ? j_.size() : 0;
+      r_.resize(pairs), w_.resize(pairs), f_.resize(pairs);
     }
-    // Each thread moves its own block into place and evaluates the kernel on its pairs.
-    if (first_i < last_i) {
-      std::copy(local.begin(), local.end(), j_.begin() + static_cast<long>(offset_[first_i]));
-      if (kernel)
-        for (std::size_t i = first_i; i < last_i; ++i)
-          for (std::size_t k = offset_[i]; k < offset_[i + 1]; ++k) {
-            const double r = domain.separation(x[i], x[j_[k]]).norm();
-            r_[k] = r;
-            w_[k] = kernel->W(r);
-            f_[k] = kernel->dW_over_r(r);
-          }
-    }
-    local.swap(chunk_[omp_get_thread_num()]);
+    // Each thread's offsets from its block's first pair, its pairs and their kernel values.
+    std::size_t k0 = block_pairs[t];
+    for (std::size_t i = first_i; i < last_i; ++i)
+      offset_[i + 1] = k0 += offset_[i + 1];
+    std::copy(local.begin(), local.end(), j_.begin() + static_cast<long>(block_pairs[t]));
+    // (offset_[first_i] is the thread before's to write: this block's pairs start at
+    // block_pairs[t].)
+    if (kernel)
+      for (std::size_t i = first_i, k = block_pairs[t]; i < last_i; ++i)
+        for (; k < offset_[i + 1]; ++k) {
+          const double r = domain.separation(x[i], x[j_[k]]).norm();
+          r_[k] = r;
+          kernel->values(r, w_[k], f_[k]);
+        }
   }
+  // Particles past `active` have no pairs.
+  std::fill(offset_.begin() + static_cast<long>(active) + 1, offset_.end(), offset_[active]);
+  active_ = active;
   x_at_build_ = x;
 }
 
@@ -225,6 +305,32 @@ std::vector<std::uint32_t> NeighbourList<D>::morton_order(const std::vector<Vec<
   for (std::size_t k = 0; k < x.size(); ++k)
     order[k] = key[k].second;
   return order;
+}
+
+template <int D>
+std::vector<std::uint8_t> NeighbourList<D>::none_within(const std::vector<Vec<D>>& x,
+                                                        const std::vector<std::uint8_t>& marked,
+                                                        const Domain<D>& domain, double distance) {
+  const CellGrid<D> grid(domain, distance);
+  std::vector<std::uint8_t> occupied(grid.cells(), 0);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (marked[i]) occupied[grid.flat(grid.coords(x[i]))] = 1;
+  std::vector<std::uint8_t> none(x.size(), 1);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const auto ci = grid.coords(x[i]);
+    for (int k = 0; k < static_cast<int>(std::pow(3, D)) && none[i]; ++k) {
+      std::array<long, D> c{};
+      bool inside = true;
+      for (int a = 0, rest = k; a < D; ++a, rest /= 3) {
+        c[a] = ci[a] + rest % 3 - 1;
+        if (domain.periodic[a]) c[a] = (c[a] + grid.n[a]) % grid.n[a];
+        inside = inside && c[a] >= 0 && c[a] < grid.n[a];
+      }
+      if (inside && occupied[grid.flat(c)]) none[i] = 0;
+    }
+  }
+  return none;
 }
 
 template class NeighbourList<2>;

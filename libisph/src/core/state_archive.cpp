@@ -10,7 +10,8 @@ namespace isph {
 
 namespace {
 
-constexpr char magic[8] = {'I', 'S', 'P', 'H', 'S', 'T', 'A', '1'};
+// The last byte is the layout's version: 2 added the dormant walls (Simulation::save).
+constexpr char magic[8] = {'I', 'S', 'P', 'H', 'S', 'T', 'A', '2'};
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;
@@ -47,6 +48,11 @@ std::string read_state_file(const std::filesystem::path& file) {
   ss << in.rdbuf();
   const std::string all = ss.str();
   constexpr std::size_t head = sizeof magic + 2 * sizeof(std::uint64_t);
+  if (all.size() >= head && all.compare(0, sizeof magic - 1, magic, sizeof magic - 1) == 0 &&
+      all[sizeof magic - 1] != magic[sizeof magic - 1])
+    throw StateError(fmt::format("{}: a checkpoint of another isph version (layout {}, this "
+                                 "version reads {}); run the scene from its start",
+                                 file.string(), all[sizeof magic - 1], magic[sizeof magic - 1]));
   if (all.size() < head || all.compare(0, sizeof magic, magic, sizeof magic) != 0)
     throw StateError(fmt::format("{}: not an isph checkpoint", file.string()));
   std::uint64_t n, sum;

@@ -119,6 +119,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // A new numbering (a Morton reorder, a migration over ranks) starts afresh: the last solution
   // and the hierarchy belong to the old one.
   const bool renumbered = !I.have_solution || I.ids.size() != n ||
+                          I.p.size() != static_cast<Eigen::Index>(c.neighbours.active()) ||
                           !std::equal(I.ids.begin(), I.ids.end(), P.id.begin());
   if (ranks_ ? ranks_->any(renumbered) : renumbered) {
     I.ids.assign(P.id.begin(), P.id.end());
@@ -250,7 +251,8 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
 
   // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
   // couples to fluid only; a fluid row to every coupled neighbour.
-  const int rows = static_cast<int>(n);
+  // Rows for the particles with neighbour lists: the dormant walls after them are at p = 0.
+  const int rows = static_cast<int>(c.neighbours.active());
   std::vector<int> row_nnz(rows + 1, 0);
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < rows; ++r) {
@@ -589,9 +591,11 @@ void PressurePoisson<D>::restore(StateReader& r, const std::vector<std::uint32_t
     I.have_solution = false;
     return;
   }
-  r.array(p, ids.size(), "the last PPE solution");
+  r.array(p); // a row for each particle but the dormant walls
+  if (p.size() > ids.size())
+    throw StateError(r.fmt("the last PPE solution has more rows than the scene has particles"));
   I.p = Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size()));
-  I.solver->restore(r, static_cast<Eigen::Index>(ids.size()));
+  I.solver->restore(r, static_cast<Eigen::Index>(p.size()));
 }
 
 template class PressurePoisson<2>;

@@ -157,8 +157,57 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
 template <int D>
 void Simulation<D>::update_neighbours() {
   if (neighbours_.current(particles_.x)) return;
+  travel_ += travel_since_build();
   build_neighbours(particles_.x);
   ++rebuilds_;
+}
+
+template <int D>
+std::vector<std::uint8_t> Simulation<D>::movers() const {
+  const auto& P = particles_;
+  std::vector<std::uint8_t> m(P.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < P.size(); ++i)
+    m[i] = is_fluid(P.phase[i]) || P.phase[i] == Phase::ElasticSoil ||
+           std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
+               cfg_.free_bodies.end();
+  return m;
+}
+
+template <int D>
+double Simulation<D>::travel_since_build() const {
+  const auto& P = particles_;
+  const auto& built = neighbours_.built_at();
+  if (built.size() != P.size() || dormant_ == 0) return 0.0;
+  // Only what is not dormant moves; the dormant tail is fixed walls.
+  const std::size_t active = P.size() - dormant_;
+  double most = 0.0;
+#pragma omp parallel for reduction(max : most) schedule(static)
+  for (std::size_t i = 0; i < active; ++i)
+    most = std::max(most, domain_.separation(P.x[i], built[i]).norm());
+  return most;
+}
+
+template <int D>
+double Simulation<D>::wake_distance() const {
+  return cfg_.neighbours.reorder_every * cfg_.time.cfl * kernel_.h();
+}
+
+template <int D>
+std::vector<std::uint32_t> Simulation<D>::wet_first_order() {
+  auto order = NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support());
+  dormant_ = 0;
+  if (ranks_) return order; // over ranks every particle takes part (docs/performance.md)
+  // Fixed walls and structures with nothing that moves (water, soil, a free body) within the
+  // kernel's support and the distance the fluid may travel before the next partition take no part
+  // in the step: they go last, with no pairs and no PPE row, until the fluid comes near.
+  const std::vector<std::uint8_t> moving = movers();
+  const std::vector<std::uint8_t> far = NeighbourList<D>::none_within(
+      particles_.x, moving, domain_, kernel_.support() + wake_distance());
+  const auto part = std::stable_partition(order.begin(), order.end(),
+                                          [&](std::uint32_t i) { return moving[i] || !far[i]; });
+  dormant_ = static_cast<std::size_t>(order.end() - part);
+  return order;
 }
 
 template <int D>
@@ -175,7 +224,7 @@ void Simulation<D>::build_neighbours(const std::vector<Vec<D>>& x) {
                            cfg_.free_bodies.end()
                        ? 2
                        : 1;
-  neighbours_.build(x, domain_, kernel_, &boundary_);
+  neighbours_.build(x, domain_, kernel_, &boundary_, P.size() - dormant_);
 }
 
 template <int D>
@@ -183,13 +232,15 @@ void Simulation<D>::reorder_if_due() {
   const int every = cfg_.neighbours.reorder_every;
   if (every <= 0) return;
   // Counted in steps, not in list rebuilds: a measurement between steps (probes, body loads)
-  // rebuilds the lists too, and must not move the renumbering.
-  if (steps_since_reorder_ < every) {
+  // rebuilds the lists too, and must not move the renumbering. Early when the fluid has travelled
+  // the distance that keeps the dormant walls out of its reach.
+  if (steps_since_reorder_ < every && travel_ + travel_since_build() < wake_distance()) {
     ++steps_since_reorder_;
     return;
   }
-  particles_.permute(NeighbourList<D>::morton_order(particles_.x, domain_, kernel_.support()));
+  particles_.permute(wet_first_order());
   steps_since_reorder_ = 0;
+  travel_ = 0.0;
   build_neighbours(particles_.x);
 }
 
@@ -203,6 +254,7 @@ void Simulation<D>::save(StateWriter& w) const {
   w.value(D);
   w.value<std::uint64_t>(P.size());
   w.value(time_), w.value(steps_), w.value(rebuilds_), w.value(steps_since_reorder_);
+  w.value<std::uint64_t>(dormant_), w.value(travel_);
   P.for_each_field([&](const auto& field) { w.array(field); });
   w.array(built);
   solid_.save(w);
@@ -220,6 +272,9 @@ void Simulation<D>::restore(StateReader& r) {
                                        "not a checkpoint of this scene",
                                        n)));
   r.value(time_), r.value(steps_), r.value(rebuilds_), r.value(steps_since_reorder_);
+  dormant_ = ranks_ ? 0 : r.value<std::uint64_t>();
+  if (ranks_) r.value<std::uint64_t>();
+  r.value(travel_);
   Particles<D> saved;
   saved.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
   std::vector<Vec<D>> built;
@@ -413,6 +468,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   for (std::size_t i = 0; i < own; ++i)
     if (is_fluid(P.phase[i])) vmax = std::max(vmax, P.v[i].norm());
   s.particles = static_cast<std::size_t>(sum_over_ranks(static_cast<double>(own)));
+  s.dormant = dormant_;
   s.max_speed = max_over_ranks(vmax);
   s.kinetic_energy = sum_over_ranks(ke);
   s.total_mass = sum_over_ranks(mass);

@@ -1,6 +1,7 @@
 #pragma once
 /// \file kernel.hpp
 /// Smoothing kernels W(r, h) and their radial derivatives dW/dr, in 2D and 3D.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string_view>
@@ -28,6 +29,8 @@ public:
       radius_factor_ = 2.0;
       norm_ = dim == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h);
     }
+    inv_h_ = 1.0 / h;
+    f_norm_ = -5.0 * norm_ / (h * h);
   }
 
   double h() const { return h_; }
@@ -38,36 +41,38 @@ public:
 
   /// W(r).
   double W(double r) const {
-    const double q = r / h_;
-    if (type_ == KernelType::Quintic) {
-      double w = 0.0;
-      if (q < 3.0) w += pow5(3.0 - q);
-      if (q < 2.0) w -= 6.0 * pow5(2.0 - q);
-      if (q < 1.0) w += 15.0 * pow5(1.0 - q);
-      return norm_ * w;
-    }
-    if (q >= 2.0) return 0.0;
-    const double a = 1.0 - 0.5 * q;
-    return norm_ * a * a * a * a * (2.0 * q + 1.0);
+    double w, f;
+    values(r, w, f);
+    return w;
   }
 
   /// dW/dr(r) divided by r: grad_i W_ij = r_ij * dW_over_r(|r_ij|). Finite at r = 0.
   double dW_over_r(double r) const {
-    const double q = r / h_;
+    double w, f;
+    values(r, w, f);
+    return f;
+  }
+
+  /// W(r) and dW/dr / r together, without a branch on r (the neighbour lists evaluate them for
+  /// pairs at random distances, where the branches of the spline's pieces were mispredicted).
+  void values(double r, double& w, double& f) const {
+    const double q = r * inv_h_;
     if (type_ == KernelType::Quintic) {
-      // dW/dq = -5 a [(3-q)^4 - 6(2-q)^4 + 15(1-q)^4].
-      if (q >= 3.0) return 0.0;
-      // For q < 1 the bracket equals q (24 - 24 q^2 + 10 q^3) exactly; dividing by q analytically
-      // keeps grad W finite and smooth at r = 0.
-      if (q < 1.0) return -5.0 * norm_ * (24.0 + q * q * (10.0 * q - 24.0)) / (h_ * h_);
-      double d = pow4(3.0 - q);
-      if (q < 2.0) d -= 6.0 * pow4(2.0 - q);
-      return -5.0 * norm_ * d / (q * h_ * h_);
+      const double t3 = std::max(0.0, 3.0 - q), t2 = std::max(0.0, 2.0 - q),
+                   t1 = std::max(0.0, 1.0 - q);
+      w = norm_ * (pow5(t3) - 6.0 * pow5(t2) + 15.0 * pow5(t1));
+      // dW/dq = -5 a [(3-q)^4 - 6(2-q)^4 + 15(1-q)^4]. For q < 1 the bracket equals
+      // q (24 - 24 q^2 + 10 q^3) exactly; dividing by q analytically keeps grad W finite and
+      // smooth at r = 0.
+      const double inner = f_norm_ * (24.0 + q * q * (10.0 * q - 24.0));
+      const double outer = f_norm_ * (pow4(t3) - 6.0 * pow4(t2)) / q;
+      f = q < 1.0 ? inner : outer;
+      return;
     }
-    if (q >= 2.0) return 0.0;
-    // d/dq [(1-q/2)^4 (2q+1)] = -5 q (1-q/2)^3
-    const double a = 1.0 - 0.5 * q;
-    return -5.0 * norm_ * a * a * a / (h_ * h_);
+    // Wendland C2: d/dq [(1-q/2)^4 (2q+1)] = -5 q (1-q/2)^3.
+    const double a = std::max(0.0, 1.0 - 0.5 * q);
+    w = norm_ * a * a * a * a * (2.0 * q + 1.0);
+    f = f_norm_ * a * a * a;
   }
 
   /// dW/dr(r).
@@ -81,6 +86,8 @@ private:
   double h_;
   double radius_factor_ = 3.0;
   double norm_ = 0.0;
+  double inv_h_ = 0.0;
+  double f_norm_ = 0.0; ///< -5 a_d / h^2: dW/dr / r = f_norm_ times the spline's own factor
 };
 
 } // namespace isph

@@ -22,9 +22,11 @@ public:
   /// Builds the lists of the pairs within the kernel's support, with their kernel values. With
   /// `boundary` (one entry a particle), pairs of two particles marked 1 are left out: no operator
   /// reads a pair of fixed boundary particles (0: fluid, 2: a boundary that needs its boundary
-  /// pairs, a free body's contact).
+  /// pairs, a free body's contact). Particles from `active` on have no pairs and are nobody's
+  /// neighbour (dormant walls, far from any fluid: Simulation).
   void build(const std::vector<Vec<D>>& x, const Domain<D>& domain, const Kernel& kernel,
-             const std::vector<std::uint8_t>* boundary = nullptr);
+             const std::vector<std::uint8_t>* boundary = nullptr,
+             std::size_t active = static_cast<std::size_t>(-1));
 
   /// Whether the lists were built at exactly the positions x.
   bool current(const std::vector<Vec<D>>& x) const { return x == x_at_build_; }
@@ -33,6 +35,16 @@ public:
   /// Particles::permute, then rebuild.
   static std::vector<std::uint32_t> morton_order(const std::vector<Vec<D>>& x,
                                                  const Domain<D>& domain, double cell);
+
+  /// For each particle, whether no particle marked in `marked` lies within `distance` of it (a
+  /// conservative test: "false" may also mean one lies within 2 distance, in a neighbouring cell
+  /// of a grid of cells at least `distance` wide).
+  static std::vector<std::uint8_t> none_within(const std::vector<Vec<D>>& x,
+                                               const std::vector<std::uint8_t>& marked,
+                                               const Domain<D>& domain, double distance);
+
+  /// The particles with lists, the first ones (the others have no pairs).
+  std::size_t active() const { return active_; }
 
   /// The positions the lists were built from (a checkpoint rebuilds them from these).
   const std::vector<Vec<D>>& built_at() const { return x_at_build_; }
@@ -51,12 +63,22 @@ public:
 
 private:
   void build_lists(const std::vector<Vec<D>>& x, const Domain<D>& domain, double radius,
-                   const Kernel* kernel, const std::vector<std::uint8_t>* boundary);
+                   const Kernel* kernel, const std::vector<std::uint8_t>* boundary,
+                   std::size_t active);
+
   std::vector<std::size_t> offset_;
   std::vector<std::uint32_t> j_;
   std::vector<double> r_, w_, f_;
   std::vector<Vec<D>> x_at_build_;
+  std::size_t active_ = 0;
   std::vector<std::vector<std::uint32_t>> chunk_; ///< each thread's lists while building
+  /// The cell sort's work arrays: keys (cell and fixed), the particles sorted, where each key's
+  /// run starts, the per-thread counts, the positions in that order.
+  struct Scratch {
+    std::vector<std::uint32_t> key, sorted;
+    std::vector<std::size_t> start, count;
+    std::vector<Vec<D>> in_cells;
+  } scratch_;
 };
 
 } // namespace isph

@@ -76,6 +76,15 @@ private:
   /// Renumbers the particles along the Morton curve every `neighbours.reorder_every` + 1 steps
   /// (at the start of a step only, so that no caller's indices change between steps).
   void reorder_if_due();
+  /// The Morton order with the dormant walls last (dormant_ of them; docs/performance.md,
+  /// "Walls that face no water").
+  std::vector<std::uint32_t> wet_first_order();
+  /// Whether each particle can move: fluid, elastic soil, a free body's.
+  std::vector<std::uint8_t> movers() const;
+  /// How far the farthest particle that is not dormant moved since the lists were built.
+  double travel_since_build() const;
+  /// How far the fluid may travel between two partitions: reorder_every steps at time.cfl.
+  double wake_distance() const;
   /// Builds the neighbour lists at positions x (the particles' own, or a checkpoint's).
   void build_neighbours(const std::vector<Vec<D>>& x);
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
@@ -144,6 +153,8 @@ private:
   long steps_ = 0;
   long rebuilds_ = 0;
   long steps_since_reorder_ = 1L << 30;
+  std::size_t dormant_ = 0; ///< the last particles of the store, walls far from any fluid
+  double travel_ = 0.0;     ///< the farthest travel of a moving particle since the partition
   double lattice_sum_ = 1.0;
   bool has_soil_ = false;
   bool coupled_ = false;            ///< elastic soil and water: coupled_projection()

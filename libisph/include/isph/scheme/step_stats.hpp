@@ -12,6 +12,7 @@ struct StepStats {
   double time = 0.0; ///< simulated time after the step [s]
   double dt = 0.0;   ///< [s]
   std::size_t particles = 0;
+  std::size_t dormant = 0; ///< walls far from any fluid, left out of the step (this rank's)
   PressureStats ppe;
   ViscousStats viscous;        ///< the implicit viscous solve (zero when explicit)
   double max_speed = 0.0;      ///< max |v| over fluid particles [m/s]
