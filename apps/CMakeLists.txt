@@ -7,14 +7,20 @@ add_library(isph_metrics isph/metrics.cpp isph/run_json.cpp)
 target_include_directories(isph_metrics PUBLIC isph)
 target_link_libraries(isph_metrics PUBLIC isph_scene isph_core PRIVATE fmt::fmt)
 
+# --ranks N: the programs start themselves under mpiexec (the one FindMPI found, or $ISPH_MPIEXEC).
+add_library(isph_launch launch/over_ranks.cpp)
+target_include_directories(isph_launch PUBLIC launch)
+target_compile_definitions(isph_launch PRIVATE ISPH_MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
+target_link_libraries(isph_launch PRIVATE fmt::fmt)
+
 add_executable(isph isph/main.cpp isph/run.cpp isph/seed.cpp isph/mesh_check_cmd.cpp
                     isph/compare.cpp isph/report.cpp)
 target_include_directories(isph PRIVATE isph)
 target_link_libraries(isph PRIVATE isph_metrics)
-target_link_libraries(isph PRIVATE isph_scene isph_core isph_geom CLI11::CLI11 fmt::fmt)
+target_link_libraries(isph PRIVATE isph_scene isph_core isph_geom isph_launch CLI11::CLI11 fmt::fmt)
 
 add_executable(isph-bench bench/bench.cpp)
-target_link_libraries(isph-bench PRIVATE isph_scene isph_core isph_geom CLI11::CLI11 fmt::fmt)
+target_link_libraries(isph-bench PRIVATE isph_scene isph_core isph_geom isph_launch CLI11::CLI11 fmt::fmt)
 target_link_libraries(isph-bench PRIVATE isph_render)
 
 # The off-screen renderer: OSMesa only (a libGL linked before it would draw nothing).

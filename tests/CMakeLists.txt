@@ -143,6 +143,11 @@ if(PVPYTHON)
   endforeach()
 endif()
 
+# isph run --ranks N: the launch line it hands mpiexec (a stand-in), and its exit codes.
+add_test(NAME cli.ranks_flag
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_ranks_flag.sh $<TARGET_FILE:isph>
+          ${PROJECT_SOURCE_DIR}/assets/scenes/dam_break_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_ranks_flag)
+
 # The same bytes on 1, 2 and 3 threads, and stopped on 1 and restarted on 2 (about 50 steps each).
 add_test(NAME cli.threads_dam_break
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_threads.sh $<TARGET_FILE:isph>

@@ -1,6 +1,6 @@
 # `isph run` on 2 ranks under mpiexec against the same scene on one rank: it runs to its end,
 # writes the same outputs (frames, diagnostics) and takes the same steps, with the kinetic energy
-# equal to 1e-4 (the PPE's tolerance, 1e-6, and differently ordered sums), also after its
+# equal to 1e-4 (the scene's PPE density error, 1e-10 a step, and differently ordered sums), also after its
 # checkpoint is restarted on 3 ranks; a setting that does
 # not run on several ranks yet is refused (exit code 2, a message, nothing written), and a rank
 # that fails alone takes the run down.

@@ -3,8 +3,8 @@
 // docs/parallel.md), run on every rank over MPI_COMM_WORLD and, for reference, alone on rank 0.
 // Checked: the particle count and mass over the ranks exact and every id owned exactly once at
 // every step (no particle lost or doubled by a migration), and positions, velocities and pressures
-// equal to the one-rank run's within what the PPE's tolerance leaves (the two solve to 1e-10 with
-// differently ordered sums).
+// equal to the one-rank run's within what the PPE's tolerance leaves (the two solve to a density
+// change of 1e-14 a step, with differently ordered sums).
 #include "isph/scheme/simulation.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include <algorithm>
@@ -102,7 +102,7 @@ void compare_with_one_rank(const char* name, const Fill& fill, double height, do
   isph::SimulationConfig cfg;
   cfg.dx = dx;
   cfg.time.end = end;
-  cfg.pressure.tolerance = 1e-10;
+  cfg.pressure.density_error = 1e-14;
   cfg.domain_lo = {-6 * dx, -6 * dx, 0.0};
   cfg.domain_hi = {box_w + 6 * dx, 3 * height, 0.0};
   if (structure_density > 0.0) cfg.free_bodies = {2}, cfg.structure.density = structure_density;

@@ -38,6 +38,19 @@ TEST(Scene, UnknownKeyNamesLineAndKey) {
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
 }
 
+// The PPE's old stopping key (a relative residual) is refused with what replaced it, not taken
+// silently as a density change of another size.
+TEST(Scene, OldPressureToleranceKeyNamesItsReplacement) {
+  const auto e = error_of(std::string(good) + "pressure: {tolerance: 1.0e-6}\n");
+  EXPECT_NE(e.find("s.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("pressure.tolerance"), std::string::npos) << e;
+  EXPECT_NE(e.find("pressure.density_error"), std::string::npos) << e;
+  EXPECT_EQ(error_of(std::string(good) + "pressure: {density_error: 1.0e-6}\n"), "");
+  EXPECT_NE(
+      error_of(std::string(good) + "pressure: {density_error: 0}\n").find("pressure.density_error"),
+      std::string::npos);
+}
+
 TEST(Scene, WrongTypeNamesKey) {
   const auto e = error_of(std::string(good) + "h_over_dx: lots\n");
   EXPECT_NE(e.find("s.yaml:7"), std::string::npos) << e;

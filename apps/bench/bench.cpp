@@ -7,6 +7,7 @@
 #include "geom/mesh_seed.hpp"
 #include "isph/parallel/distributed_particles.hpp"
 #include "isph/scheme/time_loop.hpp"
+#include "over_ranks.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
 #include <CLI/CLI.hpp>
@@ -237,10 +238,16 @@ int main(int argc, char** argv) {
   cli.add_option("--steps", steps, "Steps per case")->capture_default_str();
   cli.add_option("--time", sim_time, "Simulated time per case instead of --steps [s]");
   cli.add_option("--threads", threads, "OpenMP threads");
+  int ranks = 1;
+  cli.add_option("--ranks", ranks,
+                 "Run over this many MPI ranks (started with mpiexec, one thread each)")
+      ->check(CLI::PositiveNumber);
   cli.add_option("--solver", solver, "PPE solver: cg, bicgstab, cholmod, umfpack")
       ->capture_default_str();
   cli.add_option("--set", overrides, "Scene override key.path=value (repeatable)");
   CLI11_PARSE(cli, argc, argv);
+  if (ranks > 1 && !launch::under_mpiexec())
+    return launch::exec_over_ranks(ranks, launch::arguments_without_ranks(argc, argv));
   if (threads > 0) omp_set_num_threads(threads);
   isph::start_mpi();
   int rank = 0;

@@ -4,6 +4,7 @@
 #include "isph/version.hpp"
 #include "mesh_check_cmd.hpp"
 #include "number_checks.hpp"
+#include "over_ranks.hpp"
 #include "render_run.hpp"
 #include "report.hpp"
 #include "run.hpp"
@@ -39,6 +40,13 @@ int main(int argc, char** argv) {
   r->add_option("--threads", run.threads, "OpenMP threads (default: all cores)")
       ->check(app::whole_number_at_least(1));
   r->add_flag("--quiet", run.quiet, "No progress output");
+  int run_ranks = 1;
+  r->add_option("--ranks", run_ranks,
+                "Run over this many MPI ranks, started with mpiexec, one thread each (the fast "
+                "path on a multi-core machine: docs/performance.md; the scene must run on several "
+                "ranks, docs/parallel.md)")
+      ->check(app::whole_number_at_least(1))
+      ->excludes("--threads");
 
   app::SeedOptions sd;
   auto* s = cli.add_subcommand(
@@ -107,6 +115,8 @@ int main(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : app::InputError;
   }
+  if (*r && run_ranks > 1 && !launch::under_mpiexec())
+    return launch::exec_over_ranks(run_ranks, launch::arguments_without_ranks(argc, argv));
   if (*r) return app::run(run);
   if (*s) return app::seed(sd);
   if (*mc) return app::mesh_check(mesh_files);

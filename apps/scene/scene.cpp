@@ -428,9 +428,15 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   }
   if (const auto t = root["pressure"]) {
     const std::string p = "pressure";
+    if (t["tolerance"])
+      r.fail(t["tolerance"], "pressure.tolerance",
+             "no longer a key: the PPE's iterative solvers stop at pressure.density_error, the "
+             "density change a step the solve leaves (RMS, default 1e-7; docs/method.md); remove "
+             "the key or set density_error instead");
     r.keys(t, p,
-           {"solver", "preconditioner", "tolerance", "max_iterations", "gamma", "surface_threshold",
-            "gradient", "clamp_negative", "amg_max_solves", "amg_iteration_rise"});
+           {"solver", "preconditioner", "density_error", "max_iterations", "gamma",
+            "surface_threshold", "gradient", "clamp_negative", "amg_max_solves",
+            "amg_iteration_rise"});
     r.boolean(t, p, "clamp_negative", c.pressure.clamp_negative);
     if (t["gradient"])
       c.pressure.gradient = r.choice<isph::PressureGradient>(t["gradient"], "pressure.gradient");
@@ -439,7 +445,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     if (t["preconditioner"])
       c.pressure.preconditioner =
           r.choice<isph::Preconditioner>(t["preconditioner"], "pressure.preconditioner");
-    r.number(t, p, "tolerance", c.pressure.tolerance);
+    r.number(t, p, "density_error", c.pressure.density_error);
     r.integer(t, p, "max_iterations", c.pressure.max_iterations);
     r.number(t, p, "gamma", c.pressure.gamma);
     r.number(t, p, "surface_threshold", c.pressure.surface_threshold);

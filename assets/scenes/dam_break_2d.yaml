@@ -13,7 +13,7 @@ bodies:
   - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.4572, 0.4572]}, open_top: true}
   - {name: column, kind: water, box: {lo: [0, 0], hi: [0.05715, 0.1143]}}
 time: {end: 0.6, output_interval: 0.01, cfl: 0.2}
-pressure: {solver: cg, preconditioner: amg, tolerance: 1.0e-6, gamma: 0.02}
+pressure: {solver: cg, preconditioner: amg, density_error: 1.0e-10, gamma: 0.02}
 turbulence: {enabled: true, cs: 0.2, length_over_h: 3}
 render: {color: velocity, range: [0, 2.5], width: 1280, height: 720}   # renders/<run>/frame_NNNNN.png
 # Sensors on the far wall (x = 8a), as the wall-pressure experiments place them: probes.csv.

@@ -19,7 +19,7 @@ bodies:
   - {name: bed, kind: soil, box: {lo: [0, 0], hi: [2.0, 0.06]}}
   - {name: reservoir, kind: water, box: {lo: [0, 0.06], hi: [1.0, 0.16]}}
 time: {end: 1.0, output_interval: 0.05, cfl: 0.2}
-pressure: {solver: cg, preconditioner: amg, tolerance: 1.0e-6, gamma: 0.02}
+pressure: {solver: cg, preconditioner: amg, density_error: 1.0e-10, gamma: 0.02}
 turbulence: {enabled: true, cs: 0.2, length_over_h: 3}
 render: {color: phase, width: 1280, height: 360}
 profiles: {times: [0.25, 0.5, 0.75, 1.0]}   # DIR/profiles: series.csv and t_0.250.csv ...

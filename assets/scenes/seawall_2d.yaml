@@ -14,4 +14,4 @@ bodies:
   - {name: flume, kind: wall, mesh: {file: ../meshes/flume.stl}}
   - {name: reservoir, kind: water, box: {lo: [0, 0], hi: [0.5, 0.3]}}
 time: {end: 1.0, output_interval: 0.02, cfl: 0.2}
-pressure: {solver: cg, preconditioner: amg, tolerance: 1.0e-6, gamma: 0.02}
+pressure: {solver: cg, preconditioner: amg, density_error: 1.0e-10, gamma: 0.02}

@@ -51,7 +51,8 @@ void validate(const SimulationConfig& c) {
   if (c.viscosity.max_iterations < 1) fail("viscosity.max_iterations", "must be at least 1");
   if (!(c.structure.density > 0)) fail("materials.structure.density", "must be positive");
   const auto& p = c.pressure;
-  if (!(p.tolerance > 0 && p.tolerance < 1)) fail("pressure.tolerance", "must lie in (0, 1)");
+  if (!(p.density_error > 0 && p.density_error < 1))
+    fail("pressure.density_error", "must lie in (0, 1) (a relative density change a step)");
   if (p.max_iterations < 1) fail("pressure.max_iterations", "must be at least 1");
   if (!(p.gamma >= 0 && p.gamma <= 1)) fail("pressure.gamma", "must lie in [0, 1] (Eq. 18)");
   if (p.amg_reuse.max_solves < 1)

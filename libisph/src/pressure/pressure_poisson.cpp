@@ -29,7 +29,9 @@ struct PressurePoisson<D>::Impl {
   std::vector<Vec<D>> normal;
   std::vector<std::uint8_t> sees_one_body; ///< fluid whose boundary neighbours are of one body
   bool closed = false;                     ///< no Dirichlet condition anywhere: p up to a constant
-  double b_scale = 0.0;                    ///< |b| before the projection: the residual's reference
+  double b_scale = 0.0;                    ///< |b| before the projection (closed-domain test)
+  /// sqrt(unknowns) / dt^2: |b - A p| over it is the RMS density change a step the solve leaves.
+  double reference = 0.0;
   /// The system has a row for every particle, in store order, so that its size and numbering
   /// change only when the store is reordered (Morton): the AMG hierarchy of one step then
   /// preconditions the next ones, and p (unclamped) warm-starts the next solve.
@@ -73,9 +75,9 @@ void PressurePoisson<D>::distribute(const DistributedParticles<D>* ranks) {
 
 namespace {
 
-/// The relative residual to which the first pass of an active-set update is solved (its
-/// pressures only decide which walls are held; docs/performance.md).
-constexpr double kSetTolerance = 1e-3;
+/// How much looser than pressure.density_error the first pass of an active-set update is solved
+/// (its pressures only decide which walls are held; docs/performance.md).
+constexpr double kSetLooser = 100.0;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -140,7 +142,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // either solved on (the set stood) or the next pass starts from it, so that a step costs about
   // one solve's iterations whether or not the set changed.
   const bool iterative = is_iterative(settings_.solver);
-  const double rough = std::max(settings_.tolerance, kSetTolerance);
+  const double target = settings_.density_error, rough = kSetLooser * target;
   std::vector<std::uint8_t> changed;
   for (int pass = 0;; ++pass) {
     if (pass == 0)
@@ -153,10 +155,10 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       assemble(c, v_star, v_ext, faces_fluid, dt, st);
     ++st.solves;
     const bool first = update && iterative && pass == 0 && !I.closed;
-    solve_system(P, st, first ? rough : settings_.tolerance);
+    solve_system(P, st, first ? rough : target);
     if (I.closed || !update || pass + 1 == max_solves) break; // closed: no water line
     if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0, changed)) {
-      if (first) solve_system(P, st, settings_.tolerance);
+      if (first) solve_system(P, st, target);
       break;
     }
     st.active_set_changed = true;
@@ -276,7 +278,7 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
 #pragma omp parallel for schedule(static)
   for (int r = 0; r < rows; ++r)
     fill_row(c, v_star, v_ext, dt, r);
-  finish_assembly(P, faces_fluid, st);
+  finish_assembly(P, faces_fluid, dt, st);
   I.matrix_change = MatrixChange::Pattern;
   st.assemble_seconds += seconds_since(t0);
 }
@@ -304,7 +306,7 @@ void PressurePoisson<D>::reassemble_rows(const SphContext<D>& c, const std::vect
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < rows.size(); ++k)
     fill_row(c, v_star, v_ext, dt, rows[k]);
-  finish_assembly(P, faces_fluid, st);
+  finish_assembly(P, faces_fluid, dt, st);
   I.matrix_change = MatrixChange::Values;
   st.assemble_seconds += seconds_since(t0);
 }
@@ -379,7 +381,7 @@ void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<
 
 template <int D>
 void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
-                                         const std::vector<std::uint8_t>& faces_fluid,
+                                         const std::vector<std::uint8_t>& faces_fluid, double dt,
                                          PressureStats& st) {
   auto& I = *impl_;
   const int rows = static_cast<int>(I.b.size());
@@ -411,6 +413,7 @@ void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
   I.closed = fixed == 0 && unknowns > 0;
   const auto over_ranks = [&](double v) { return ranks_ ? ranks_->sum(v) : v; };
   I.b_scale = std::sqrt(over_ranks(I.b.head(owned).squaredNorm()));
+  I.reference = std::sqrt(static_cast<double>(std::max(1L, unknowns))) / (dt * dt);
   if (I.closed) {
     const double mean = over_ranks(I.b.head(owned).sum()) / static_cast<double>(unknowns);
     for (int r = 0; r < rows; ++r)
@@ -529,7 +532,7 @@ Solution PressurePoisson<D>::solve_over_ranks(SparseSolver& solver, double toler
     solver.set_matrix(I.owned_rows, *I.matrix_change);
   }
   Eigen::VectorXd x = I.p.head(owned);
-  const Solution s = solver.solve(I.b.head(owned), x, tolerance, I.b_scale);
+  const Solution s = solver.solve(I.b.head(owned), x, tolerance, I.reference);
   I.p.head(owned) = x;
   R.share(I.p.data());
   return s;
@@ -542,8 +545,8 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
   if (I.b.size() > 0 || ranks_) { // over ranks each takes part, with rows or without
     SparseSolver& solver = I.closed ? *I.closed_solver : *I.solver;
     if (I.matrix_change && !ranks_) solver.set_matrix(I.A, *I.matrix_change);
-    const Solution s =
-        ranks_ ? solve_over_ranks(solver, tolerance) : solver.solve(I.b, I.p, tolerance, I.b_scale);
+    const Solution s = ranks_ ? solve_over_ranks(solver, tolerance)
+                              : solver.solve(I.b, I.p, tolerance, I.reference);
     I.matrix_change.reset();
     st.iterations += s.iterations;
     st.amg_setups += s.setups;

@@ -59,6 +59,10 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
                           cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
   rigid_.distribute(ranks_.get());
   coupled_ = has(Phase::Water) && (has(Phase::ElasticSoil) || !rigid_.empty());
+  // A free body or the elastic soil moves by the pressure integrated over its surface, which the
+  // density criterion does not bound: their projection is solved ten times tighter (docs/method.md,
+  // "The PPE's stopping criterion").
+  if (coupled_) ppe_.set_density_error(0.1 * cfg_.pressure.density_error);
   interface_.present = has(Phase::Water) && has_soil_;
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
@@ -645,10 +649,11 @@ void Simulation<D>::check_health(const StepStats& s) const {
                     context, cfg_.time.dt_min, s.max_speed));
   if (!s.ppe.converged)
     throw BlowUp(
-        fmt::format("{}: pressure Poisson equation not converging (relative residual {:.3g} "
-                    "after {} iterations, tolerance {:.3g}); try pressure.solver: cholmod, a "
-                    "larger pressure.max_iterations, or a smaller time.cfl",
-                    context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.tolerance));
+        fmt::format("{}: pressure Poisson equation not converging (it leaves a density change "
+                    "of {:.3g} a step after {} iterations, pressure.density_error {:.3g}); try "
+                    "pressure.solver: cholmod, a larger pressure.max_iterations, or a smaller "
+                    "time.cfl",
+                    context, s.ppe.residual, s.ppe.iterations, cfg_.pressure.density_error));
   if (coupled_ && s.coupling_iterations >= cfg_.coupling.max_iterations &&
       s.coupling_residual > 10.0 * coupling_tolerance(s.dt))
     throw BlowUp(fmt::format(

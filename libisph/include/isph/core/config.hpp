@@ -27,7 +27,10 @@ enum class PressureGradient { Corrected, Symmetric };
 struct PressureSettings {
   LinearSolver solver = LinearSolver::CG;
   Preconditioner preconditioner = Preconditioner::AMG;
-  double tolerance = 1e-5;   ///< relative residual |b - A p| / |b| of the iterative solvers
+  /// The iterative solvers stop when the density change a step that the solve leaves, dt^2 times
+  /// its residual (RMS over the unknowns), is below it (docs/method.md, "The PPE's stopping
+  /// criterion"; 1e-6 was measured too loose).
+  double density_error = 1e-7;
   int max_iterations = 2000; ///< an iterative solve that reaches it without converging is a blow-up
   double gamma = 0.02;       ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
   double surface_threshold = 0.9; ///< beta: free surface where sum_j V_j W_ij < beta

@@ -23,8 +23,8 @@ struct PressureStats {
   /// Products with the system matrix, or their cost in the AMG-CG (its V-cycles counted in fine
   /// matrix products: AmgCg::products_per_iteration), the true-residual checks included.
   double matrix_products = 0.0;
-  double residual =
-      0.0; ///< relative residual |b - A p| / |b| (b before the closed-domain projection)
+  /// The density change a step the solve leaves: dt^2 |b - A p| / sqrt(unknowns) (RMS).
+  double residual = 0.0;
   /// The last system's verdict: its residual is finite and, for the iterative solvers, within 10
   /// times its tolerance (CG's recursive residual may stop a little above the true one's target).
   bool converged = true;
@@ -67,6 +67,9 @@ public:
   /// pressure.clamp_negative clamps the others; null or empty: none. The caller keeps it alive
   /// and current.
   void keep_suction(const std::vector<std::uint8_t>* where) { suction_ = where; }
+  /// The density change a step at which the iterative solvers stop, in place of
+  /// pressure.density_error (the coupled projection's tighter one: Simulation).
+  void set_density_error(double eta) { settings_.density_error = eta; }
   /// Over several ranks (docs/parallel.md): the store is `ranks`' owned particles and ghosts; the
   /// system's rows are the owned particles', numbered globally, solved over all ranks. The caller
   /// keeps it alive; null (the default): one rank.
@@ -93,7 +96,7 @@ private:
                 const std::vector<Vec<D>>& v_ext, double dt, int r);
   /// The rows held at p = 0 at the mean diagonal, the closed-domain test and projection.
   void finish_assembly(const Particles<D>& P, const std::vector<std::uint8_t>& faces_fluid,
-                       PressureStats& st);
+                       double dt, PressureStats& st);
   /// One update of the walls held at p = 0 from the pressure just solved: holds the walls at the
   /// water line whose pressure is negative and, with `release`, releases held walls whose
   /// extrapolated pressure is clearly positive. Marks the walls that changed in `changed`;
@@ -115,8 +118,9 @@ private:
   /// numbering, by `solver` (made over the ranks' communicator); the ghosts' pressures from their
   /// owners.
   Solution solve_over_ranks(SparseSolver& solver, double tolerance);
-  /// Solves the assembled system to the relative residual `tolerance` (the iterative solvers;
-  /// from the last solution) and scatters the pressures (0 off the system) to the particles.
+  /// Solves the assembled system until the density change it leaves is below `tolerance` (the
+  /// iterative solvers; from the last solution) and scatters the pressures (0 off the system) to
+  /// the particles.
   void solve_system(Particles<D>& P, PressureStats& st, double tolerance);
   struct Impl;
   PressureSettings settings_;
