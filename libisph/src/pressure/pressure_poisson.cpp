@@ -78,6 +78,8 @@ namespace {
 /// How much looser than pressure.density_error the first pass of an active-set update is solved
 /// (its pressures only decide which walls are held; docs/performance.md).
 constexpr double kSetLooser = 100.0;
+/// How much tighter a preconditioner without a coarse correction solves (measured on the 3D tank).
+constexpr double kOneLevelTighter = 1e-3;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -142,7 +144,13 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // either solved on (the set stood) or the next pass starts from it, so that a step costs about
   // one solve's iterations whether or not the set changed.
   const bool iterative = is_iterative(settings_.solver);
-  const double target = settings_.density_error, rough = kSetLooser * target;
+  // A one-level preconditioner (Jacobi, also a closed domain's) leaves the smooth part of the
+  // pressure's error, whose gradient moves the water though its residual is small: it solves to
+  // kOneLevelTighter of the target (docs/method.md, "The PPE's stopping criterion").
+  const auto target = [&] {
+    const bool amg = !I.closed && settings_.preconditioner == Preconditioner::AMG;
+    return settings_.density_error * (amg ? 1.0 : kOneLevelTighter);
+  };
   std::vector<std::uint8_t> changed;
   for (int pass = 0;; ++pass) {
     if (pass == 0)
@@ -155,10 +163,10 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       assemble(c, v_star, v_ext, faces_fluid, dt, st);
     ++st.solves;
     const bool first = update && iterative && pass == 0 && !I.closed;
-    solve_system(P, st, first ? rough : target);
+    solve_system(P, st, first ? kSetLooser * target() : target());
     if (I.closed || !update || pass + 1 == max_solves) break; // closed: no water line
     if (!update_held_walls(c, v_star, faces_fluid, dt, pass == 0, changed)) {
-      if (first) solve_system(P, st, target);
+      if (first) solve_system(P, st, target());
       break;
     }
     st.active_set_changed = true;
