@@ -180,11 +180,14 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
   std::vector<std::size_t> block_pairs(threads + 1, 0);
 #pragma omp parallel num_threads(threads)
   {
-    // Each thread lists its own block of particles into storage of its own (kept in chunk_
-    // between builds), then moves them into place.
+    // Each thread lists its own block of particles into a vector of its own (its size and end
+    // pointer on this thread's stack, not beside the other threads' in chunk_, where every resize
+    // shared a cache line), whose storage is kept in chunk_ between builds; then moves them into
+    // place.
     const int t = omp_get_thread_num();
     const std::size_t first_i = bound[t], last_i = bound[t + 1];
-    std::vector<std::uint32_t>& local = chunk_[t];
+    std::vector<std::uint32_t> local;
+    local.swap(chunk_[t]);
     local.clear();
     for (std::size_t i = first_i; i < last_i; ++i) {
       const auto ci = grid.coords(x[i]);
@@ -280,6 +283,7 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
           r_[k] = r;
           kernel->values(r, w_[k], f_[k]);
         }
+    local.swap(chunk_[t]);
   }
   // Particles past `active` have no pairs.
   std::fill(offset_.begin() + static_cast<long>(active) + 1, offset_.end(), offset_[active]);
