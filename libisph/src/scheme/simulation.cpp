@@ -94,9 +94,7 @@ Particles<D> Simulation<D>::free_body_particles() const {
   const auto& P = particles_;
   std::vector<std::uint32_t> slots;
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.phase[i] == Phase::Structure &&
-        std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
-            cfg_.free_bodies.end())
+    if (P.phase[i] == Phase::Structure && on_free_body(i))
       slots.push_back(static_cast<std::uint32_t>(i));
   return P.gather(slots);
 }
@@ -172,10 +170,14 @@ std::vector<std::uint8_t> Simulation<D>::movers() const {
   std::vector<std::uint8_t> m(P.size());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i)
-    m[i] = is_fluid(P.phase[i]) || P.phase[i] == Phase::ElasticSoil ||
-           std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
-               cfg_.free_bodies.end();
+    m[i] = is_fluid(P.phase[i]) || P.phase[i] == Phase::ElasticSoil || on_free_body(i);
   return m;
+}
+
+template <int D>
+bool Simulation<D>::on_free_body(std::size_t i) const {
+  const auto& bodies = cfg_.free_bodies;
+  return std::find(bodies.begin(), bodies.end(), particles_.body[i]) != bodies.end();
 }
 
 template <int D>
@@ -223,11 +225,7 @@ void Simulation<D>::build_neighbours(const std::vector<Vec<D>>& x) {
   boundary_.resize(P.size());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i)
-    boundary_[i] = is_fluid(P.phase[i]) ? 0
-                   : std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), P.body[i]) !=
-                           cfg_.free_bodies.end()
-                       ? 2
-                       : 1;
+    boundary_[i] = is_fluid(P.phase[i]) ? 0 : on_free_body(i) ? 2 : 1;
   neighbours_.build(x, domain_, kernel_, &boundary_, P.size() - dormant_);
 }
 

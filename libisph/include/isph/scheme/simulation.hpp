@@ -79,6 +79,8 @@ private:
   /// The Morton order with the dormant walls last (dormant_ of them; docs/performance.md,
   /// "Walls that face no water").
   std::vector<std::uint32_t> wet_first_order();
+  /// Whether particle i belongs to a body free to move (scene motion: free).
+  bool on_free_body(std::size_t i) const;
   /// Whether each particle can move: fluid, elastic soil, a free body's.
   std::vector<std::uint8_t> movers() const;
   /// How far the farthest particle that is not dormant moved since the lists were built.
