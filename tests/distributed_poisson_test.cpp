@@ -66,8 +66,7 @@ void solve_over_ranks(int n) {
   }
   isph::CsrMatrix A(static_cast<int>(owned), count);
   A.setFromTriplets(entries.begin(), entries.end());
-  const isph::AmgResult r =
-      isph::solve_distributed(MPI_COMM_WORLD, A, b, p, 1e-12, 200);
+  const isph::AmgResult r = isph::solve_distributed(MPI_COMM_WORLD, A, b, p, 1e-12, 200);
   double worst = 0.0, worst_all = 0.0;
   for (std::size_t i = 0; i < owned; ++i)
     worst = std::max(worst, std::abs(p[static_cast<Eigen::Index>(i)] - exact(P.id[i], P.x[i])));

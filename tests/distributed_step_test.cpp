@@ -4,7 +4,10 @@
 // Checked: the particle count and mass over the ranks exact and every id owned exactly once at
 // every step (no particle lost or doubled by a migration), and positions, velocities and pressures
 // equal to the one-rank run's within what the PPE's tolerance leaves (the two solve to a density
-// change of 1e-14 a step, with differently ordered sums).
+// change of 1e-14 a step, with differently ordered sums) and the neighbour lists' single-precision
+// kernel values amplify (a position that differs by 1e-13 m rounds a pair's W to the other float
+// now and then, 6e-8 of it: up to 1.5e-4 Pa in the dam break, 2.5e-3 Pa in the sealed island,
+// whose pressure hangs on one pinned particle; a missing ghost or pair costs pascals).
 #include "isph/scheme/simulation.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include <algorithm>
@@ -163,7 +166,7 @@ TEST(DistributedStep, HydrostaticTankAsOnOneRank) {
 
 TEST(DistributedStep, DamBreakAsOnOneRank) {
   compare_with_one_rank("dry dam break", column(0.3, 0.6, Phase::Water), 0.6, 1.2, 0.1, 1e-9, 1e-7,
-                        1e-4);
+                        1e-3);
 }
 
 TEST(DistributedStep, BinghamSoilColumnAsOnOneRank) {
@@ -211,6 +214,20 @@ TEST(DistributedStep, BoxOnASoilBedAsOnOneRank) {
     return x[1] < 0.25 ? Phase::Water : Phase::Wall;
   };
   compare_with_one_rank("box on a soil bed", bed_and_box, 0.3, 1.0, 0.1, 1e-9, 1e-6, 1e-3, 2800.0);
+}
+
+TEST(DistributedStep, WaterSealedUnderAStructureAsOnOneRank) {
+  // A fixed inverted U (seven layers thick, thicker than the kernel's support) standing on the
+  // floor across the ranks' cut seals the water under it from the free surface outside: an island
+  // of the PPE over both ranks, pinned at the same particle (its fluid's smallest id) as on one.
+  const Fill sealed = [](const isph::Vec<2>& x) {
+    const bool lid = x[0] > 0.1 && x[0] < 0.9 && x[1] < 0.26;
+    const bool under = x[0] > 0.24 && x[0] < 0.76 && x[1] < 0.12;
+    if (lid && !under) return Phase::Structure;
+    return x[1] < 0.3 ? Phase::Water : Phase::Wall;
+  };
+  compare_with_one_rank("water sealed under a structure", sealed, 0.35, 1.0, 0.05, 1e-9, 1e-7,
+                        1e-2);
 }
 
 TEST(DistributedStep, DamBreakOverAnElasticBedAsOnOneRank) {

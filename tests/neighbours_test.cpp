@@ -97,9 +97,9 @@ TEST(Neighbours, KernelBuildHoldsThePairsWithinTheSupportAndTheirKernelValues) {
       if (j == i || r >= kernel.support()) continue;
       ASSERT_LT(k, nl.offset(i + 1)) << "particle " << i;
       ASSERT_EQ(nl.neighbour(k), j);
-      EXPECT_DOUBLE_EQ(nl.distance(k), r);
-      EXPECT_DOUBLE_EQ(nl.weight(k), kernel.W(r));
-      EXPECT_DOUBLE_EQ(nl.gradient_factor(k), kernel.dW_over_r(r));
+      EXPECT_EQ(nl.distance(k), static_cast<float>(r)); // held in single precision
+      EXPECT_EQ(nl.weight(k), static_cast<float>(kernel.W(r)));
+      EXPECT_EQ(nl.gradient_factor(k), static_cast<float>(kernel.dW_over_r(r)));
       ++k, ++pairs;
     }
     ASSERT_EQ(k, nl.offset(i + 1)) << "particle " << i;
@@ -143,8 +143,8 @@ void compare_marked_with_brute_force(unsigned seed) {
     ASSERT_EQ(found, brute) << "particle " << i;
     for (std::size_t k = nl.offset(i); k < nl.offset(i + 1); ++k) {
       const double r = dom.separation(x[i], x[nl.neighbour(k)]).norm();
-      ASSERT_DOUBLE_EQ(nl.distance(k), r);
-      ASSERT_DOUBLE_EQ(nl.weight(k), kernel.W(r));
+      ASSERT_EQ(nl.distance(k), static_cast<float>(r));
+      ASSERT_EQ(nl.weight(k), static_cast<float>(kernel.W(r)));
       fixed_fluid += mark[i] == 1 && mark[nl.neighbour(k)] != 1;
     }
   }

@@ -280,8 +280,11 @@ void NeighbourList<D>::build_lists(const std::vector<Vec<D>>& x, const Domain<D>
       for (std::size_t i = first_i, k = block_pairs[t]; i < last_i; ++i)
         for (; k < offset_[i + 1]; ++k) {
           const double r = domain.separation(x[i], x[j_[k]]).norm();
-          r_[k] = r;
-          kernel->values(r, w_[k], f_[k]);
+          double weight, factor;
+          kernel->values(r, weight, factor);
+          r_[k] = static_cast<float>(r);
+          w_[k] = static_cast<float>(weight);
+          f_[k] = static_cast<float>(factor);
         }
     local.swap(chunk_[t]);
   }

@@ -445,7 +445,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
       const int r = stack.back();
       stack.pop_back();
       anchored = anchored || I.anchored[r];
-      if (fluid_row < 0 && is_fluid(P.phase[r])) fluid_row = r;
+      if (is_fluid(P.phase[r]) && (fluid_row < 0 || P.id[r] < P.id[fluid_row])) fluid_row = r;
       for (CsrMatrix::InnerIterator it(I.A, r); it; ++it)
         if (component[it.col()] < 0 && I.index[it.col()] >= 0) { // not through held walls
           component[it.col()] = seed;
@@ -466,55 +466,55 @@ bool PressurePoisson<D>::pin_islands_over_ranks(Particles<D>& P) {
   const auto& R = *ranks_;
   const int rows = static_cast<int>(I.b.size()), owned = static_cast<int>(R.owned());
   constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
-  // Of each row's island: its smallest particle id, its fluid's smallest id, whether a free
-  // surface anchors it.
-  std::vector<std::uint32_t> label(rows, none), fluid(rows, none);
-  std::vector<std::uint8_t> anchored(I.anchored);
-  for (int r = 0; r < owned; ++r) {
-    if (I.index[r] < 0) continue;
-    label[r] = P.id[r];
-    if (is_fluid(P.phase[r])) fluid[r] = P.id[r];
-  }
-  const auto share = [&] { R.share(label), R.share(fluid), R.share(anchored); };
-  share();
-  std::vector<int> component(rows, -1), members, stack;
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::fill(component.begin(), component.end(), -1);
-    for (int seed = 0; seed < owned; ++seed) {
-      if (component[seed] >= 0 || I.index[seed] < 0) continue;
-      // The component of seed among the owned rows (not through held walls), with the ghosts it
-      // touches; a ghost may touch several (their link is on its owner's rank).
-      component[seed] = seed;
-      members.assign(1, seed);
-      stack.assign(1, seed);
-      while (!stack.empty()) {
-        const int r = stack.back();
-        stack.pop_back();
-        for (CsrMatrix::InnerIterator it(I.A, r); it; ++it) {
-          const int j = static_cast<int>(it.col());
-          if (I.index[j] < 0 || component[j] == seed || (j < owned && component[j] >= 0)) continue;
-          component[j] = seed;
-          members.push_back(j);
-          if (j < owned) stack.push_back(j);
+  // The components among the owned rows (not through held walls), found once, with the ghost rows
+  // each touches; a ghost may touch several (their link is on its owner's rank).
+  std::vector<int> component(rows, -1), stack;
+  std::vector<std::pair<int, int>> touches; // (component, ghost row)
+  std::vector<std::uint32_t> fluid;         // of each component: its fluid's smallest id
+  std::vector<std::uint8_t> anchored;       // and whether a free surface anchors it
+  for (int seed = 0; seed < owned; ++seed) {
+    if (component[seed] >= 0 || I.index[seed] < 0) continue;
+    const int k = static_cast<int>(fluid.size());
+    fluid.push_back(none), anchored.push_back(0);
+    component[seed] = k;
+    stack.assign(1, seed);
+    while (!stack.empty()) {
+      const int r = stack.back();
+      stack.pop_back();
+      if (is_fluid(P.phase[r])) fluid[k] = std::min(fluid[k], P.id[r]);
+      anchored[k] |= I.anchored[r];
+      for (CsrMatrix::InnerIterator it(I.A, r); it; ++it) {
+        const int j = static_cast<int>(it.col());
+        if (I.index[j] < 0 || component[j] == k) continue;
+        if (j >= owned) {
+          component[j] = k; // marks the touch once for this component
+          touches.emplace_back(k, j);
+        } else if (component[j] < 0) {
+          component[j] = k;
+          stack.push_back(j);
         }
       }
-      std::uint32_t l = none, f = none;
-      std::uint8_t a = 0;
-      for (const int m : members)
-        l = std::min(l, label[m]), f = std::min(f, fluid[m]), a |= anchored[m];
-      for (const int m : members)
-        if (m < owned && (label[m] != l || fluid[m] != f || anchored[m] != a)) {
-          label[m] = l, fluid[m] = f, anchored[m] = a;
-          changed = true;
-        }
     }
-    share();
+  }
+  // An island may span ranks: its components exchange their values through the ghost rows they
+  // touch until no value changes on any rank.
+  std::vector<std::uint32_t> row_fluid(rows, none);
+  std::vector<std::uint8_t> row_anchored(rows, 0);
+  for (bool changed = true; changed;) {
+    for (int r = 0; r < owned; ++r)
+      if (I.index[r] >= 0)
+        row_fluid[r] = fluid[component[r]], row_anchored[r] = anchored[component[r]];
+    R.share(row_fluid), R.share(row_anchored);
+    changed = false;
+    for (const auto& [k, j] : touches) {
+      if (row_fluid[j] < fluid[k]) fluid[k] = row_fluid[j], changed = true;
+      if (row_anchored[j] > anchored[k]) anchored[k] = 1, changed = true;
+    }
     changed = R.any(changed);
   }
   bool pinned = false;
   for (int r = 0; r < owned; ++r)
-    if (I.index[r] >= 0 && !anchored[r] && fluid[r] == P.id[r]) {
+    if (I.index[r] >= 0 && !anchored[component[r]] && fluid[component[r]] == P.id[r]) {
       P.surface[r] = 1;
       pinned = true;
     }

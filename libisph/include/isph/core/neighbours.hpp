@@ -52,7 +52,9 @@ public:
   const std::uint32_t* begin(std::size_t i) const { return j_.data() + offset_[i]; }
   const std::uint32_t* end(std::size_t i) const { return j_.data() + offset_[i + 1]; }
   std::size_t count(std::size_t i) const { return offset_[i + 1] - offset_[i]; }
-  /// The k-th listed pair's |r_ij|, W_ij and dW/dr / r (k from offset(i); kernel builds only).
+  /// The k-th listed pair's |r_ij|, W_ij and dW/dr / r (k from offset(i); kernel builds only),
+  /// evaluated in double and held in single precision (to 6e-8 relative; the sums over pairs are
+  /// in double): the lists are most of a 3D run's memory and of the neighbour pass's writes.
   std::size_t offset(std::size_t i) const { return offset_[i]; }
   std::uint32_t neighbour(std::size_t k) const { return j_[k]; }
   double distance(std::size_t k) const { return r_[k]; }
@@ -68,7 +70,7 @@ private:
 
   std::vector<std::size_t> offset_;
   std::vector<std::uint32_t> j_;
-  std::vector<double> r_, w_, f_;
+  std::vector<float> r_, w_, f_;
   std::vector<Vec<D>> x_at_build_;
   std::size_t active_ = 0;
   std::vector<std::vector<std::uint32_t>> chunk_; ///< each thread's lists while building

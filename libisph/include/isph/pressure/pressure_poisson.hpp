@@ -106,13 +106,15 @@ private:
                          std::vector<std::uint8_t>& changed);
   /// Water cut off from every free surface (trapped between a structure and the floor, say) makes
   /// an island of the system with only Neumann conditions: singular, and its right-hand side in
-  /// general inconsistent, which breaks the solvers. One fluid particle of each such island is
-  /// set to p = 0 (as a free surface), as the global closed-domain case fixes the mean. Returns
+  /// general inconsistent, which breaks the solvers. The fluid particle of the smallest id of each
+  /// such island is set to p = 0 (as a free surface), as the global closed-domain case fixes the
+  /// mean; by id, so that the island's pressure is the same on any rank count. Returns
   /// whether it pinned any (the system must then be assembled again).
   bool pin_islands(Particles<D>& P);
-  /// pin_islands() over several ranks: an island may span them, so each is labelled by its
-  /// smallest particle id, found by alternating the components within each rank with the ghosts'
-  /// labels until no label changes on any rank; its fluid particle of the smallest id is pinned.
+  /// pin_islands() over several ranks: an island may span them, so the components within each
+  /// rank (found once) exchange their fluid's smallest id and whether they are anchored through
+  /// the ghost rows they touch until nothing changes on any rank; an island's fluid particle of
+  /// the smallest id is pinned.
   bool pin_islands_over_ranks(Particles<D>& P);
   /// solve_system()'s solve over several ranks: the owned rows, their columns in the global
   /// numbering, by `solver` (made over the ranks' communicator); the ghosts' pressures from their
