@@ -215,9 +215,9 @@ void bench_render(const std::string& name, std::size_t n, bool three_d, int fram
 
 /// The water particle count of a dam-break case ("2d-20k" -> 20000), 0 for any other name.
 double water_particles(const std::string& name) {
-  static const std::map<std::string, double> cases{{"2d-20k", 2e4},  {"2d-50k", 5e4},
-                                                   {"2d-80k", 8e4},  {"2d-320k", 3.2e5},
-                                                   {"2d-400k", 4e5}, {"3d-200k", 2e5}};
+  static const std::map<std::string, double> cases{
+      {"2d-20k", 2e4},  {"2d-50k", 5e4},  {"2d-80k", 8e4}, {"2d-320k", 3.2e5},
+      {"2d-400k", 4e5}, {"3d-200k", 2e5}, {"3d-800k", 8e5}};
   const auto it = cases.find(name);
   return it == cases.end() ? 0.0 : it->second;
 }
@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
   std::string solver = "cg";
   std::vector<std::string> overrides;
   cli.add_option("--case", cases,
-                 "Cases: 2d-20k, 2d-50k, 2d-80k, 2d-320k, 2d-400k, 3d-200k, seed-2m, "
+                 "Cases: 2d-20k, 2d-50k, 2d-80k, 2d-320k, 2d-400k, 3d-200k, 3d-800k, seed-2m, "
                  "render-100k, render-1m, render-2d-100k")
       ->capture_default_str();
   cli.add_option("--steps", steps, "Steps per case")->capture_default_str();
