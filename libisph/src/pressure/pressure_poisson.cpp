@@ -29,7 +29,6 @@ struct PressurePoisson<D>::Impl {
   std::vector<Vec<D>> normal;
   std::vector<std::uint8_t> sees_one_body; ///< fluid whose boundary neighbours are of one body
   bool closed = false;                     ///< no Dirichlet condition anywhere: p up to a constant
-  double b_scale = 0.0;                    ///< |b| before the projection (closed-domain test)
   /// sqrt(unknowns) / dt^2: |b - A p| over it is the RMS density change a step the solve leaves.
   double reference = 0.0;
   /// The system has a row for every particle, in store order, so that its size and numbering
@@ -420,7 +419,6 @@ void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
   // no pressure gradient.
   I.closed = fixed == 0 && unknowns > 0;
   const auto over_ranks = [&](double v) { return ranks_ ? ranks_->sum(v) : v; };
-  I.b_scale = std::sqrt(over_ranks(I.b.head(owned).squaredNorm()));
   I.reference = std::sqrt(static_cast<double>(std::max(1L, unknowns))) / (dt * dt);
   if (I.closed) {
     const double mean = over_ranks(I.b.head(owned).sum()) / static_cast<double>(unknowns);
