@@ -1,4 +1,5 @@
-add_library(isph_scene scene/scene.cpp)
+add_library(isph_scene scene/scene.cpp scene/scene_settings.cpp scene/read_mesh.cpp
+                       scene/read_probes.cpp scene/read_body.cpp scene/seed_particles.cpp)
 target_include_directories(isph_scene PUBLIC scene)
 target_link_libraries(isph_scene PUBLIC isph_core isph_geom PRIVATE yaml-cpp fmt::fmt)
 
@@ -14,7 +15,7 @@ target_compile_definitions(isph_launch PRIVATE ISPH_MPIEXEC_EXECUTABLE="${MPIEXE
 target_link_libraries(isph_launch PRIVATE fmt::fmt)
 
 add_executable(isph isph/main.cpp isph/run.cpp isph/seed.cpp isph/mesh_check_cmd.cpp
-                    isph/compare.cpp isph/report.cpp)
+                    isph/compare.cpp isph/report.cpp isph/keys.cpp)
 target_include_directories(isph PRIVATE isph)
 target_link_libraries(isph PRIVATE isph_metrics)
 target_link_libraries(isph PRIVATE isph_scene isph_core isph_geom isph_launch CLI11::CLI11 fmt::fmt)

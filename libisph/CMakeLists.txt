@@ -3,6 +3,8 @@ add_library(isph_core
   src/bodies/coupling.cpp
   src/bodies/rigid.cpp
   src/core/config.cpp
+  src/core/settings.cpp
+  src/core/seeding.cpp
   src/core/material_interface.cpp
   src/core/neighbours.cpp
   src/core/particles.cpp

@@ -7,7 +7,7 @@ add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp
   sparse_solver_test.cpp coupling_test.cpp
   elastic_test.cpp
   suspension_test.cpp
-  scene_test.cpp)
+  scene_test.cpp settings_test.cpp)
 target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
 # amg_test.cpp and sparse_solver_test.cpp test libisph's internal linear solvers.
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
@@ -53,6 +53,9 @@ add_test(NAME cli.compare_designs
 add_test(NAME cli.validation_report
   COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/cli_report
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.cmake)
+add_test(NAME docs.readme_keys
+  COMMAND ${CMAKE_COMMAND} -DISPH=$<TARGET_FILE:isph> -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_keys.cmake)
 add_test(NAME docs.readme_images
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_images.cmake)
 # Checkpoint and restart: runs stopped by SIGTERM and SIGKILL, continued, equal the whole run.

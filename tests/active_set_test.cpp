@@ -27,7 +27,7 @@ TEST(ActiveSet, HeldWallsCarryNoPressureAndTheDamBreakToeStaysOnTheFloor) {
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (isph::is_fluid(P.phase[i])) {
         fastest = std::max(fastest, P.v[i].norm());
-      } else if (P.surface[i]) {
+      } else if (P.pressure_condition[i] == isph::PressureCondition::DryWall) {
         ++held;
         loaded_held_walls += P.p[i] != 0.0;
       }

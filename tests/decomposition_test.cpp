@@ -11,6 +11,12 @@
 
 namespace {
 
+/// Another pressure condition than c (a field changed by a phase of the step).
+isph::PressureCondition flipped(isph::PressureCondition c) {
+  return c == isph::PressureCondition::Solved ? isph::PressureCondition::DryWall
+                                              : isph::PressureCondition::Solved;
+}
+
 int rank_of_world() {
   int r = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &r);
@@ -38,7 +44,7 @@ isph::Particles<D> lattice(int n, double dx) {
     P.rho.back() = 999.0 + 1e-4 * k;
     P.mu.back() = 1e-3 * (k % 11);
     P.mu_t.back() = 1e-5 * k;
-    P.surface.back() = k % 2;
+    P.pressure_condition.back() = static_cast<isph::PressureCondition>(k % 5);
     P.stress.back() = isph::Mat<D>::Constant(0.5 * k);
   }
   return P;
@@ -102,7 +108,7 @@ void expect_fields_carried(const isph::Particles<D>& P, const isph::Particles<D>
     EXPECT_EQ(P.mu[i], reference_all.mu[k]);
     EXPECT_EQ(P.mu_t[i], reference_all.mu_t[k]);
     EXPECT_EQ(P.phase[i], reference_all.phase[k]);
-    EXPECT_EQ(P.surface[i], reference_all.surface[k]);
+    EXPECT_EQ(P.pressure_condition[i], reference_all.pressure_condition[k]);
     EXPECT_EQ(P.body[i], reference_all.body[k]);
     EXPECT_EQ(P.stress[i], reference_all.stress[k]);
   }
@@ -193,7 +199,7 @@ void ghosts_refreshed(int n) {
     P.x[i] += isph::Vec<D>::Constant(0.1 * dx);
     P.v[i] *= -2.0;
     P.p[i] = 7.0 * P.id[i] + dd.rank();
-    P.surface[i] = !P.surface[i];
+    P.pressure_condition[i] = flipped(P.pressure_condition[i]);
   }
   dd.refresh(P, layer);
   EXPECT_EQ(layer.particles.id, ids);
@@ -207,7 +213,7 @@ void ghosts_refreshed(int n) {
     EXPECT_EQ(layer.particles.x[k], moved.x[id] + isph::Vec<D>::Constant(0.1 * dx));
     EXPECT_EQ(layer.particles.v[k], -2.0 * moved.v[id]);
     EXPECT_EQ(layer.particles.p[k], 7.0 * id + owner.at(id));
-    EXPECT_EQ(layer.particles.surface[k], !moved.surface[id]);
+    EXPECT_EQ(layer.particles.pressure_condition[k], flipped(moved.pressure_condition[id]));
   }
 }
 

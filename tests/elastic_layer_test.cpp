@@ -111,7 +111,7 @@ TEST(ElasticSoil, StillWaterOnTheLayerStaysStill) {
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (P.phase[i] != isph::Phase::Water) continue;
       water_vmax = std::max(water_vmax, P.v[i].norm());
-      if (P.surface[i]) continue;
+      if (P.pressure_condition[i] != isph::PressureCondition::Solved) continue;
       const double y = P.x[i][1], p = P.p[i];
       sy += y, sp += p, syy += y * y, syp += y * p, ++n;
     }

@@ -32,7 +32,7 @@ Hydrostatic measure_tank(const isph::Particles<D>& P, double H, double width, do
     ymin = std::min(ymin, y);
     for (int a = 0; a < D; ++a)
       outside += P.x[i][a] < 0.0 || (a < D - 1 && P.x[i][a] > width);
-    if (P.surface[i]) continue;
+    if (P.pressure_condition[i] != isph::PressureCondition::Solved) continue;
     n += 1;
     sy += y;
     sp += P.p[i];
@@ -121,7 +121,9 @@ double pressure_slope(const isph::Particles<D>& P, isph::Phase phase, double lo,
   double n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     const double y = P.x[i][D - 1];
-    if (P.phase[i] != phase || P.surface[i] || y <= lo || y >= hi) continue;
+    if (P.phase[i] != phase || P.pressure_condition[i] != isph::PressureCondition::Solved ||
+        y <= lo || y >= hi)
+      continue;
     n += 1;
     sy += y;
     sp += P.p[i];

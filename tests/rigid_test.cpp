@@ -20,7 +20,9 @@ double water_line(const isph::Particles<D>& P, Keep keep) {
   double sz = 0, sp = 0, szz = 0, szp = 0;
   int n = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.phase[i] != isph::Phase::Water || P.surface[i] || !keep(P.x[i])) continue;
+    if (P.phase[i] != isph::Phase::Water ||
+        P.pressure_condition[i] != isph::PressureCondition::Solved || !keep(P.x[i]))
+      continue;
     const double z = P.x[i][D - 1], p = P.p[i];
     sz += z, sp += p, szz += z * z, szp += z * p, ++n;
   }

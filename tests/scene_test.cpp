@@ -1,7 +1,9 @@
 // Scene input: every fault names the file, the line and the key; overrides apply before
 // validation; the lattice seeding tiles regions without overlap.
 #include "scene.hpp"
+#include <cmath>
 #include <filesystem>
+#include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
 
@@ -206,6 +208,73 @@ TEST(Scene, SeedingTilesWithoutOverlap) {
 }
 
 } // namespace
+
+// The reader walks the settings' declarations: every key of both tables, given a value of its
+// own, reaches its member (and reads back as given).
+TEST(Scene, EveryDeclaredKeyIsReadIntoItsMember) {
+  const auto other_value = [](const auto& st, const auto& defaults) -> std::string {
+    using Type = isph::SettingType;
+    if (st.type == Type::Word) {
+      const auto words = st.words();
+      return words.back() != st.text(defaults) ? words.back() : words.front();
+    }
+    if (st.type == Type::Flag) return st.get(defaults) != 0.0 ? "false" : "true";
+    const double d = st.get(defaults);
+    double v = d != 0.0 ? 1.5 * d : 0.5;
+    if (!st.bounds.holds(v)) v = 0.5 * (d + st.bounds.hi);
+    if (st.type == Type::Integer) v = std::round(v);
+    return isph::number_text(v);
+  };
+  const auto scene_with = [&](const std::string& set) {
+    // pressure.preconditioner's other word (jacobi) goes with cg; render needs its range.
+    return scene::parse_scene(std::string(good) + "render: {enabled: false, range: [0, 1]}\n",
+                              "s.yaml", {set});
+  };
+  int read = 0;
+  const isph::SimulationConfig c0;
+  for (const auto& st : isph::simulation_settings()) {
+    if (st.key == "dimension") continue; // a 3D scene needs 3D boxes: Scene.* read it
+    const auto v = other_value(st, c0);
+    ASSERT_NE(v, st.text(c0)) << st.key;
+    const auto sc = scene_with(fmt::format("{}={}", st.key, v));
+    EXPECT_EQ(st.text(sc.config), v) << st.key;
+    ++read;
+  }
+  const scene::Scene s0;
+  for (const auto& st : scene::scene_settings()) {
+    const auto v = other_value(st, s0);
+    const auto sc = scene_with(fmt::format("{}={}", st.key, v));
+    EXPECT_EQ(st.text(sc), v) << st.key;
+    ++read;
+  }
+  EXPECT_GE(read, 65);
+}
+
+// The messages of a bad value, whole: where, which key, the rule and why.
+TEST(Scene, ABadValueIsToldWhereWhichKeyAndTheRule) {
+  EXPECT_EQ(error_of(good, {"pressure.gamma=2"}),
+            "--set pressure.gamma: key 'pressure.gamma': must lie in [0, 1] (Eq. 18)");
+  EXPECT_EQ(error_of(std::string(good) + "contact: {period_steps: 2}\n"),
+            "s.yaml:7:25: key 'contact.period_steps': must be at least 5 (a shorter contact is "
+            "not resolved)");
+  EXPECT_EQ(error_of(std::string(good) + "checkpoint: {every_steps: -3}\n"),
+            "s.yaml:7:27: key 'checkpoint.every_steps': must not be negative (0: off)");
+  EXPECT_EQ(error_of(good, {"render.width=10"}),
+            "--set render.width: key 'render.width': must lie in [64, 8192] px");
+  EXPECT_EQ(error_of(good, {"neighbours.reorder_every=1.5"}),
+            "--set neighbours.reorder_every: key 'neighbours.reorder_every': expected an integer");
+  EXPECT_EQ(error_of(good, {"kernel=cubic"}),
+            "--set kernel: key 'kernel': 'cubic' is not one of: quintic, wendland");
+  EXPECT_EQ(error_of(std::string(good) + "shifting: {enabled: 3}\n"),
+            "s.yaml:7:21: key 'shifting.enabled': expected true or false");
+  EXPECT_EQ(error_of(std::string(good) + "time: {end: 1}\n"),
+            "s.yaml:7:1: key 'time': given twice");
+  EXPECT_EQ(error_of(std::string(good) + "shifting: {strength: 1}\n"),
+            "s.yaml:7:12: key 'shifting.strength': unknown key (allowed here: enabled, "
+            "coefficient, tensile, max_over_dx)");
+  EXPECT_EQ(error_of("dimension: 2\nbodies: []\n"),
+            "s.yaml:1:1: key 'dx': missing (the particle spacing, in m)");
+}
 
 TEST(Scene, RenderBlockChoosesSurfacesAndWalls) {
   auto s =

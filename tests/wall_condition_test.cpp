@@ -189,7 +189,8 @@ TEST(WallCondition, AtTheWaterLineWhereTheSurfaceTouchesTheWall) {
   auto sim = still_tank();
   const auto c = sim->context();
   const auto& P = sim->particles();
-  EXPECT_TRUE(P.surface[nearest(P, isph::Phase::Water, {0.005, 0.095})]);
+  EXPECT_EQ(P.pressure_condition[nearest(P, isph::Phase::Water, {0.005, 0.095})],
+            isph::PressureCondition::FreeSurface);
   EXPECT_TRUE(isph::at_water_line(c, nearest(P, isph::Phase::Wall, {-0.005, 0.095})));
   EXPECT_FALSE(isph::at_water_line(c, nearest(P, isph::Phase::Wall, {0.1, -0.005})));
   EXPECT_FALSE(isph::at_water_line(c, nearest(P, isph::Phase::Wall, {-0.005, 0.045})));

@@ -5,6 +5,7 @@
 /// iterations; peak memory. Case seed-2m times the seeding of about 2M particles from a closed mesh
 /// of about 50k faces. Not a test: run by hand, figures go to docs/performance.md.
 #include "geom/mesh_seed.hpp"
+#include "isph/core/seconds_since.hpp"
 #include "isph/parallel/distributed_particles.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include "over_ranks.hpp"
@@ -85,7 +86,7 @@ void bench(const std::string& name, const std::string& yaml, int steps, double s
     ++count;
     return sim_time > 0 || count < steps ? isph::Continue::Yes : isph::Continue::Stop;
   });
-  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double total = isph::seconds_since(t0);
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
   const double n = sim.ranks() ? static_cast<double>(sim.ranks()->total())
@@ -204,7 +205,7 @@ void bench_render(const std::string& name, std::size_t n, bool three_d, int fram
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < frames; ++k)
       r.draw(f, view, style);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s = isph::seconds_since(t0);
     fmt::print("| {} | {} | {} | {} | {}x{} | {:.1f} | {:.2f} |\n", name, omp_get_max_threads(),
                !three_d   ? "2D discs"
                : surfaces ? "3D surfaces"

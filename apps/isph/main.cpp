@@ -2,6 +2,7 @@
 /// The `isph` command line: verbs wired to the libraries.
 #include "compare.hpp"
 #include "isph/version.hpp"
+#include "keys.hpp"
 #include "mesh_check_cmd.hpp"
 #include "number_checks.hpp"
 #include "over_ranks.hpp"
@@ -54,6 +55,14 @@ int main(int argc, char** argv) {
   s->add_option("scene", sd.scene, "Scene file (YAML)")->required()->check(CLI::ExistingFile);
   s->add_option("--out", sd.out, "Output directory (default runs/<scene name>)");
   s->add_option("--set", sd.overrides, "Override a scene value: key.path=value (repeatable)");
+
+  app::KeysOptions ko;
+  auto* k = cli.add_subcommand(
+      "keys", "Every scalar scene key: default, unit, values allowed, what it is (with a scene: "
+              "its values too)");
+  k->add_option("scene", ko.scene, "Scene file (YAML)")->check(CLI::ExistingFile);
+  k->add_option("--set", ko.overrides, "Override a scene value: key.path=value (repeatable)");
+  k->add_flag("--markdown", ko.markdown, "As the README's Markdown table");
 
   std::vector<std::filesystem::path> mesh_files;
   auto* m = cli.add_subcommand("mesh", "Mesh tools");
@@ -119,6 +128,7 @@ int main(int argc, char** argv) {
     return launch::exec_over_ranks(run_ranks, launch::arguments_without_ranks(argc, argv));
   if (*r) return app::run(run);
   if (*s) return app::seed(sd);
+  if (*k) return app::keys(ko);
   if (*mc) return app::mesh_check(mesh_files);
   if (*v) {
     if (profiles_on || profiles_off) ren.profiles = profiles_on ? 1 : 0;

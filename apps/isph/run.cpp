@@ -1,4 +1,5 @@
 #include "run.hpp"
+#include "isph/core/seconds_since.hpp"
 #include "isph/core/state_archive.hpp"
 #include "isph/io/output.hpp"
 #include "isph/io/profiles.hpp"
@@ -653,8 +654,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, const Resume& fro
   if (!outputs) return Ok;
   if (!quiet)
     fmt::print(stderr, "isph: done, {} steps, {} frames, {:.1f} s wall{}\n", sim.steps(),
-               outputs->frames(),
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+               outputs->frames(), isph::seconds_since(t0),
                outputs->images().empty() ? "" : "; images in " + outputs->images().string());
   return Ok;
 }

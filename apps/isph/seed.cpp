@@ -1,6 +1,7 @@
 #include "seed.hpp"
 #include "geom/mass_properties.hpp"
 #include "geom/mesh_check.hpp"
+#include "isph/core/seconds_since.hpp"
 #include "isph/io/output.hpp"
 #include "run.hpp"
 #include "scene.hpp"
@@ -68,8 +69,7 @@ template <int D>
 std::string seed_dim(scene::Scene& sc, const fs::path& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto P = scene::seed_particles<D>(sc);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds = isph::seconds_since(t0);
   const auto& c = sc.config;
   fs::create_directories(out);
   {
@@ -97,7 +97,7 @@ std::string seed_dim(scene::Scene& sc, const fs::path& out) {
   for (std::size_t k = 0; k < sc.bodies.size(); ++k) {
     const auto& b = sc.bodies[k];
     s += fmt::format("  {:>3} {:<20} {:<10} {:>10} particles  {}\n", k, b.name,
-                     scene::kind_name(b.kind), at[k].size(),
+                     isph::word_of(b.kind), at[k].size(),
                      b.mesh ? b.mesh_file.string() : std::string("box"));
   }
   s += "materials:\n";

@@ -6,6 +6,7 @@
 #include "geom/mesh.hpp"
 #include "isph/core/config.hpp"
 #include "isph/core/particles.hpp"
+#include "isph/core/settings.hpp"
 #include "isph/io/probes.hpp"
 #include <filesystem>
 #include <optional>
@@ -34,9 +35,6 @@ struct Body {
   std::filesystem::path mesh_file;
   double section = 0.0;
 };
-
-/// The word a scene uses for a body kind ("water", "soil", "wall", "container", "structure").
-const char* kind_name(Body::Kind k);
 
 /// A particle position as a lattice point (z = 0 in 2D).
 template <int D>
@@ -121,4 +119,19 @@ Scene parse_scene(const std::string& text, const std::string& name,
 template <int D>
 isph::Particles<D> seed_particles(Scene& s);
 
+/// The settings of the app's own blocks (render, profiles, checkpoint), declared once as libisph
+/// declares the run's (isph::simulation_settings): read, bounded and printed from this table.
+const std::vector<isph::Setting<Scene>>& scene_settings();
+
 } // namespace scene
+
+/// The scene's words for the body kinds.
+template <>
+struct isph::Words<scene::Body::Kind> {
+  using K = scene::Body::Kind;
+  static constexpr std::array<std::pair<const char*, K>, 5> table{{{"water", K::Water},
+                                                                   {"soil", K::Soil},
+                                                                   {"wall", K::Wall},
+                                                                   {"container", K::Container},
+                                                                   {"structure", K::Structure}}};
+};

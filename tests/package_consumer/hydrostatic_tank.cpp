@@ -20,7 +20,9 @@ int main() {
   double n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
   const auto& Q = sim.particles();
   for (std::size_t i = 0; i < Q.size(); ++i) {
-    if (Q.phase[i] != isph::Phase::Water || Q.surface[i]) continue;
+    if (Q.phase[i] != isph::Phase::Water ||
+        Q.pressure_condition[i] != isph::PressureCondition::Solved)
+      continue;
     const double y = Q.x[i][1];
     n += 1, sy += y, sp += Q.p[i], syy += y * y, syp += y * Q.p[i];
   }

@@ -10,8 +10,10 @@ namespace isph {
 
 namespace {
 
-// The last byte is the layout's version: 2 added the dormant walls (Simulation::save).
-constexpr char magic[8] = {'I', 'S', 'P', 'H', 'S', 'T', 'A', '2'};
+// The last byte is the layout's version: 2 added the dormant walls (Simulation::save), 3 the
+// particles' pressure conditions (a dry wall was 1, now PressureCondition::DryWall) and dropped
+// the neighbour lists' rebuild count.
+constexpr char magic[8] = {'I', 'S', 'P', 'H', 'S', 'T', 'A', '3'};
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;

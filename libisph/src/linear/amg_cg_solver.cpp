@@ -8,7 +8,7 @@ namespace {
 
 /// AmgCg (or DistributedAmgCg) as a SparseSolver whose hierarchy serves the matrices that follow
 /// (the PPE of the next steps) until a solve needs clearly more iterations than the first one on
-/// it, or it has served amg_reuse.max_solves solves. A solve is restarted from where CG stopped
+/// it, or it has served amg_max_solves solves. A solve is restarted from where CG stopped
 /// while the true residual is above the target: CG's recursive residual drifts from the true one on
 /// the stiffest systems (water thrown against a wall), where hypre reports convergence at a true
 /// residual tens of times the tolerance.
@@ -25,9 +25,8 @@ public:
   void note_solve(int iterations) override {
     ++solves_since_setup_;
     if (setup_iterations_ < 0) setup_iterations_ = iterations;
-    const auto& reuse = choice_.amg_reuse;
-    if (iterations > (1.0 + reuse.iteration_rise) * setup_iterations_ + 1.0 ||
-        solves_since_setup_ >= reuse.max_solves)
+    if (iterations > (1.0 + choice_.amg_iteration_rise) * setup_iterations_ + 1.0 ||
+        solves_since_setup_ >= choice_.amg_max_solves)
       stale_ = true;
   }
   void save(StateWriter& w) const override;

@@ -62,7 +62,8 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-/// AmgCg as a SparseSolver (CG with BoomerAMG, the hierarchy reused by the settings' amg_reuse).
+/// AmgCg as a SparseSolver (CG with BoomerAMG, the hierarchy reused by the settings' amg_max_solves
+/// and amg_iteration_rise).
 std::unique_ptr<SparseSolver> make_amg_cg_solver(const SolverChoice& choice);
 /// The same over the ranks of `comm` (DistributedAmgCg; with `jacobi`, the diagonal instead of
 /// AMG), for a matrix of each rank's rows with global columns.

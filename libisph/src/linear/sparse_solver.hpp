@@ -18,9 +18,10 @@ struct SolverChoice {
   LinearSolver method = LinearSolver::CG;
   Preconditioner preconditioner = Preconditioner::AMG;
   int max_iterations = 2000;
-  /// When an AMG hierarchy is built anew (preconditioner amg); a solver made for one system
-  /// builds it once.
-  PressureSettings::AmgReuse amg_reuse;
+  /// When an AMG hierarchy is built anew (preconditioner amg; PressureSettings); a solver made
+  /// for one system builds it once.
+  int amg_max_solves = PressureSettings{}.amg_max_solves;
+  double amg_iteration_rise = PressureSettings{}.amg_iteration_rise;
 };
 
 /// The outcome of one solve.

@@ -1,6 +1,7 @@
 #include "isph/pressure/pressure_poisson.hpp"
 #include "isph/core/operators.hpp"
 #include "isph/core/ordered_sum.hpp"
+#include "isph/core/seconds_since.hpp"
 #include "isph/parallel/distributed_particles.hpp"
 #include "isph/pressure/wall_condition.hpp"
 #include "linear/distributed_amg_cg.hpp"
@@ -54,7 +55,8 @@ PressurePoisson<D>::PressurePoisson(const PressureSettings& s)
     : settings_(s), impl_(std::make_unique<Impl>()) {
   // Made here, with the run (MPI and hypre start with the AMG solver), not inside the first
   // (timed) solve.
-  const SolverChoice choice{s.solver, s.preconditioner, s.max_iterations, s.amg_reuse};
+  const SolverChoice choice{s.solver, s.preconditioner, s.max_iterations, s.amg_max_solves,
+                            s.amg_iteration_rise};
   impl_->solver = make_sparse_solver(choice);
   impl_->closed_solver = make_sparse_solver(choice, true);
 }
@@ -67,7 +69,8 @@ void PressurePoisson<D>::distribute(const DistributedParticles<D>* ranks) {
   ranks_ = ranks;
   if (!ranks_) return;
   const PressureSettings& s = settings_;
-  const SolverChoice choice{s.solver, s.preconditioner, s.max_iterations, s.amg_reuse};
+  const SolverChoice choice{s.solver, s.preconditioner, s.max_iterations, s.amg_max_solves,
+                            s.amg_iteration_rise};
   impl_->solver = make_sparse_solver(choice, false, ranks_->comm());
   impl_->closed_solver = make_sparse_solver(choice, true, ranks_->comm());
 }
@@ -79,10 +82,6 @@ namespace {
 constexpr double kSetLooser = 100.0;
 /// How much tighter a preconditioner without a coarse correction solves (measured on the 3D tank).
 constexpr double kOneLevelTighter = 1e-3;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 } // namespace
 
@@ -132,11 +131,11 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
 
   // Active set for p >= 0 on walls: a wall above the water line would extrapolate a negative
   // (sucking) pressure; it is held at p = 0 instead. The set carries over between steps in
-  // `surface` (so usually one pass). Walls are released only in the first pass and the set then
-  // only grows, so that it settles (an update that may also release cycles); the last solve is
-  // always that of the final set, so that pressure and set agree. A pass after the first starts
-  // from the previous pass's unclamped solution, on the same AMG hierarchy. Each rule's measured
-  // reason: docs/method.md, "The wall condition's rules".
+  // `pressure_condition` (so usually one pass). Walls are released only in the first pass and the
+  // set then only grows, so that it settles (an update that may also release cycles); the last
+  // solve is always that of the final set, so that pressure and set agree. A pass after the first
+  // starts from the previous pass's unclamped solution, on the same AMG hierarchy. Each rule's
+  // measured reason: docs/method.md, "The wall condition's rules".
   constexpr int max_solves = 6;
   const bool update = mode == ActiveSet::Update;
   // The first pass of an update decides the set only: it is solved to a rough tolerance, then
@@ -175,8 +174,8 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   // held, so water leaving a fixed wall bodily would meet the wall's suction. Only what the
   // corrector applies is clamped (the rows keep the solution's values), and only once the set is
   // final, since every pass's hold test reads the walls' unclamped pressures. Structures and the
-  // elastic soil keep their suction (flag_free_surface). Measured reasons: docs/method.md, "The
-  // wall condition's rules".
+  // elastic soil keep their suction (density_and_free_surface). Measured reasons: docs/method.md,
+  // "The wall condition's rules".
   if (!I.closed && settings_.clamp_negative) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -198,13 +197,14 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
 #pragma omp parallel for schedule(static) reduction(|| : any)
   for (std::size_t w = 0; w < n; ++w) {
     if (is_fluid(P.phase[w]) || !faces_fluid[w]) continue;
-    if (!P.surface[w]) {
+    auto& state = P.pressure_condition[w];
+    if (state != PressureCondition::DryWall) {
       // Only a wall at the water line (at_water_line) is held: under water a negative wall
       // pressure is the wall condition's normal term amplifying the noise of the fluid's normal
       // velocity (rho v_n r_n / dt), not water leaving the wall (docs/method.md, "The wall
       // condition's rules").
       if (I.solution(w) < 0.0 && at_water_line(c, w)) {
-        P.surface[w] = 1;
+        state = PressureCondition::DryWall;
         changed[w] = 1;
         any = true;
       }
@@ -224,14 +224,14 @@ bool PressurePoisson<D>::update_held_walls(const SphContext<D>& c,
       accel = std::max(accel, P.rho0[q.j] * (v_star[q.j] - P.v[q.j]).norm() / dt);
     });
     if (den > 0.0 && num > 0.5 * c.kernel.h() * accel * den) {
-      P.surface[w] = 0;
+      state = PressureCondition::Solved;
       changed[w] = 1;
       any = true;
     }
   }
   if (!ranks_) return any;
   // What the ghosts decided (from their part of a support) is replaced by their owners' decisions.
-  ranks_->share(changed), ranks_->share(P.surface);
+  ranks_->share(changed), ranks_->share(P.pressure_condition);
   const auto owned = static_cast<std::ptrdiff_t>(ranks_->owned());
   return ranks_->any(std::find(changed.begin(), changed.begin() + owned, 1) !=
                      changed.begin() + owned);
@@ -254,8 +254,9 @@ void PressurePoisson<D>::assemble(const SphContext<D>& c, const std::vector<Vec<
   I.coupled.assign(n, 0);
   I.index.assign(n, -1);
   for (std::size_t i = 0; i < n; ++i) {
-    I.coupled[i] = is_fluid(P.phase[i]) ? !P.surface[i] : faces_fluid[i];
-    if (I.coupled[i] && !P.surface[i]) I.index[i] = static_cast<int>(i);
+    const bool solved = P.pressure_condition[i] == PressureCondition::Solved;
+    I.coupled[i] = is_fluid(P.phase[i]) ? solved : faces_fluid[i];
+    if (I.coupled[i] && solved) I.index[i] = static_cast<int>(i);
   }
 
   // Row sizes, then rows filled in parallel straight into the compressed storage. A wall row
@@ -303,7 +304,7 @@ void PressurePoisson<D>::reassemble_rows(const SphContext<D>& c, const std::vect
   std::vector<std::uint8_t> dirty(P.size(), 0);
   for (std::size_t w = 0; w < P.size(); ++w) {
     if (!changed[w]) continue;
-    I.index[w] = P.surface[w] ? -1 : static_cast<int>(w);
+    I.index[w] = c.dry_wall(w) ? -1 : static_cast<int>(w);
     dirty[w] = 1;
     c.for_each_pair(w, [&](const Pair<D>& q) { dirty[q.j] |= I.coupled[q.j]; });
   }
@@ -342,12 +343,9 @@ void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<
   const bool fluid = is_fluid(P.phase[i]);
   int k = k0;
   int diag_pos = -1;
-  double diag = 0.0, rhs = 0.0, div = 0.0, number = c.volume(i) * c.kernel.W(0.0);
+  double diag = 0.0, rhs = 0.0, div = 0.0;
   c.for_each_pair(i, [&](const Pair<D>& q) {
     const std::uint32_t j = q.j;
-    // The density sees every wall, dry or not: a dry wall is still there, and leaving it out
-    // would turn the density-invariance term into suction along it.
-    if (fluid) number += c.volume(j) * q.W; // rho0_i times it: Eq. 27, several materials
     if (!fluid && !is_fluid(P.phase[j])) return;
     // A held wall (or every neighbour of a held wall's row) keeps its place, at 0.
     const bool coupling = unknown && !c.dry_wall(j);
@@ -378,9 +376,7 @@ void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<
   I.diagonal[r] = diag;
   if (fluid) {
     // Eq. 18: div((1/rho) grad p) = s  <=>  sum_j c_ij (p_i - p_j) = -s.
-    const double rho = P.rho0[i] * number / c.full_support_sum;
-    rhs = -(div / dt + settings_.gamma * (P.rho0[i] - rho) / (P.rho0[i] * dt * dt));
-    P.rho[i] = rho;
+    rhs = -(div / dt + settings_.gamma * (P.rho0[i] - P.rho[i]) / (P.rho0[i] * dt * dt));
   }
   I.b[r] = rhs;
   if (!I.have_solution) I.p[r] = P.p[i];
@@ -398,7 +394,8 @@ void PressurePoisson<D>::finish_assembly(const Particles<D>& P,
 #pragma omp parallel for schedule(static) reduction(+ : unknowns, fixed)
   for (int r = 0; r < owned; ++r) {
     unknowns += I.index[r] >= 0;
-    fixed += P.surface[r] && (is_fluid(P.phase[r]) || faces_fluid[r]);
+    fixed += P.pressure_condition[r] != PressureCondition::Solved &&
+             (is_fluid(P.phase[r]) || faces_fluid[r]);
   }
   double diagonal_sum = ordered_sum(static_cast<std::size_t>(owned), 0.0,
                                     [&](std::size_t r) { return I.diagonal[r]; });
@@ -451,7 +448,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
         }
     }
     if (!anchored && fluid_row >= 0) {
-      P.surface[fluid_row] = 1;
+      P.pressure_condition[fluid_row] = PressureCondition::Island;
       pinned = true;
     }
   }
@@ -513,10 +510,10 @@ bool PressurePoisson<D>::pin_islands_over_ranks(Particles<D>& P) {
   bool pinned = false;
   for (int r = 0; r < owned; ++r)
     if (I.index[r] >= 0 && !anchored[component[r]] && fluid[component[r]] == P.id[r]) {
-      P.surface[r] = 1;
+      P.pressure_condition[r] = PressureCondition::Island;
       pinned = true;
     }
-  R.share(P.surface);
+  R.share(P.pressure_condition);
   return R.any(pinned);
 }
 

@@ -41,9 +41,10 @@ bool at_water_line(const SphContext<D>& c, std::size_t w) {
   bool found = false, near_body = false, nearest_surface = false;
   double nearest = 1e300;
   c.for_each_pair(w, [&](const Pair<D>& q) {
-    found = found || (is_fluid(P.phase[q.j]) && P.surface[q.j]);
+    found = found || (is_fluid(P.phase[q.j]) && at_free_surface(P.pressure_condition[q.j]));
     near_body = near_body || P.phase[q.j] == Phase::Structure;
-    if (is_fluid(P.phase[q.j]) && q.r < nearest) nearest = q.r, nearest_surface = P.surface[q.j];
+    if (is_fluid(P.phase[q.j]) && q.r < nearest)
+      nearest = q.r, nearest_surface = at_free_surface(P.pressure_condition[q.j]);
   });
   return near_body ? found : nearest_surface;
 }

@@ -14,11 +14,12 @@ std::vector<Vec<D>> particle_shift(const SphContext<D>& c, const ShiftingSetting
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!is_fluid(P.phase[i])) continue;
     Vec<D> grad_c = Vec<D>::Zero();
-    bool near_surface = P.surface[i];
+    bool near_surface = at_free_surface(P.pressure_condition[i]);
     c.for_each_pair(i, [&](const Pair<D>& q) {
       const double ratio = q.W / w_dx;
       grad_c += c.volume(q.j) * (1.0 + s.tensile * ratio * ratio * ratio * ratio) * q.gradW();
-      near_surface = near_surface || (is_fluid(P.phase[q.j]) && P.surface[q.j]);
+      near_surface =
+          near_surface || (is_fluid(P.phase[q.j]) && at_free_surface(P.pressure_condition[q.j]));
     });
     Vec<D> dr = -s.coefficient * h * P.v[i].norm() * dt * grad_c;
     if (near_surface) {

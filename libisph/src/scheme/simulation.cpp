@@ -2,6 +2,7 @@
 #include "isph/bodies/contact.hpp"
 #include "isph/core/operators.hpp"
 #include "isph/core/ordered_sum.hpp"
+#include "isph/core/seconds_since.hpp"
 #include "isph/pressure/water_load.hpp"
 #include "isph/scheme/particle_shifting.hpp"
 #include "isph/soil/bingham.hpp"
@@ -16,12 +17,6 @@
 #include <stdexcept>
 
 namespace isph {
-
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-} // namespace
 
 template <int D>
 Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, MPI_Comm comm)
@@ -109,7 +104,7 @@ std::vector<Vec<D>> Simulation<D>::rest_load() {
   std::vector<Vec<D>> v_star(P.v);
   for (std::size_t i = 0; i < n; ++i)
     if (is_fluid(P.phase[i])) v_star[i] += dt * gravity_;
-  flag_free_surface(c);
+  density_and_free_surface(c);
   ppe_.solve(c, v_star, dt);
   std::vector<Vec<D>> load(n, Vec<D>::Zero());
   for (std::size_t i = 0; i < n; ++i)
@@ -118,7 +113,7 @@ std::vector<Vec<D>> Simulation<D>::rest_load() {
 }
 
 template <int D>
-void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
+void Simulation<D>::density_and_free_surface(const SphContext<D>& c) {
   auto& P = particles_;
   const double beta = cfg_.pressure.surface_threshold;
   if (!rigid_.empty()) {
@@ -128,10 +123,17 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!is_fluid(P.phase[i])) continue;
-    P.surface[i] = kernel_sum(c, i) < beta;
+    // Eq. 27 with several materials: rho0_i times the number density, over a full support's.
+    // It sees every wall, dry or not: a dry wall is still there, and leaving it out would turn
+    // the PPE's density-invariance term into suction along it.
+    double number = c.volume(i) * c.kernel.W(0.0);
+    c.for_each_pair(i, [&](const Pair<D>& q) { number += c.volume(q.j) * q.W; });
+    P.rho[i] = P.rho0[i] * number / c.full_support_sum;
+    const bool surface = number / c.full_support_sum < beta;
+    P.pressure_condition[i] = surface ? PressureCondition::FreeSurface : PressureCondition::Solved;
     if (rigid_.empty()) continue;
     suction_[i] = 0;
-    if (P.surface[i]) continue;
+    if (surface) continue;
     // Fluid pinched between a free body and another boundary, in a gap narrower than 1.8 dx
     // (the sum of its distances to the nearest particle of each), holds less than one particle
     // layer: its pressure is not resolved there, and it is held at p = 0, as under a body sealed
@@ -148,7 +150,7 @@ void Simulation<D>::flag_free_surface(const SphContext<D>& c) {
         to_other = std::min(to_other, q.r);
       }
     });
-    if (to_body + to_other < 1.8 * cfg_.dx) P.surface[i] = 1;
+    if (to_body + to_other < 1.8 * cfg_.dx) P.pressure_condition[i] = PressureCondition::NarrowGap;
     // Beside a free body the soil keeps its suction, so that it follows a tilting slab up; the
     // water does not, or it is pulled into a box moving through it (docs/method.md, "Rules beside
     // free bodies").
@@ -161,7 +163,6 @@ void Simulation<D>::update_neighbours() {
   if (neighbours_.current(particles_.x)) return;
   travel_ += travel_since_build();
   build_neighbours(particles_.x);
-  ++rebuilds_;
 }
 
 template <int D>
@@ -255,7 +256,7 @@ void Simulation<D>::save(StateWriter& w) const {
   w.section("simulation");
   w.value(D);
   w.value<std::uint64_t>(P.size());
-  w.value(time_), w.value(steps_), w.value(rebuilds_), w.value(steps_since_reorder_);
+  w.value(time_), w.value(steps_), w.value(steps_since_reorder_);
   w.value<std::uint64_t>(dormant_), w.value(travel_);
   P.for_each_field([&](const auto& field) { w.array(field); });
   w.array(built);
@@ -273,7 +274,7 @@ void Simulation<D>::restore(StateReader& r) {
     throw StateError(r.fmt(fmt::format("saved with another particle count than the scene's {}: "
                                        "not a checkpoint of this scene",
                                        n)));
-  r.value(time_), r.value(steps_), r.value(rebuilds_), r.value(steps_since_reorder_);
+  r.value(time_), r.value(steps_), r.value(steps_since_reorder_);
   dormant_ = ranks_ ? 0 : r.value<std::uint64_t>();
   if (ranks_) r.value<std::uint64_t>();
   r.value(travel_);
@@ -369,17 +370,42 @@ StepStats Simulation<D>::step(double dt_cap) {
                                             dt_cap, time_));
   const auto t0 = std::chrono::steady_clock::now();
   StepStats s;
-  auto& P = particles_;
-  const std::size_t n = P.size();
-
-  if (!ranks_) reorder_if_due(); // over ranks, at each migration
-  update_neighbours();
-  rigid_.locate(P);
+  find_neighbours();
   s.neighbour_seconds = seconds_since(t0);
   if (interface_.present) locate_interface(context(), half_space_, interface_, ranks_.get());
   const SphContext<D> c = context();
+  const WallVelocities<D> wall_v = viscosities(c);
+  const bool log_law = cfg_.turbulence.enabled && cfg_.turbulence.wall_function;
+  double dt = 0.0;
+  std::vector<Vec<D>> v_star = predict(c, wall_v, log_law, dt_cap, dt, s);
+  const std::vector<Vec<D>> held = held_forces(c, wall_v.no_slip, log_law);
+  project(c, v_star, held, dt, s);
+  correct_and_move(c, v_star, dt);
+  move_solids(held, dt, s);
+  time_ += dt;
+  ++steps_;
+  s.step = steps_;
+  s.time = time_;
+  s.dt = dt;
+  summarise(s);
+  check_health(s);
+  synchronise_ranks(); // timed with the step (the ghosts' refresh or a migration)
+  s.wall_seconds = seconds_since(t0);
+  s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds -
+                    s.ppe.solve_seconds - s.viscous.seconds;
+  return s;
+}
 
-  // Viscosity and predictor velocity (Eq. 12-13).
+template <int D>
+void Simulation<D>::find_neighbours() {
+  if (!ranks_) reorder_if_due(); // over ranks, at each migration
+  update_neighbours();
+  rigid_.locate(particles_);
+}
+
+template <int D>
+WallVelocities<D> Simulation<D>::viscosities(const SphContext<D>& c) {
+  auto& P = particles_;
   WallVelocities<D> wall_v = wall_velocities(c);
   share(wall_v.slip), share(wall_v.no_slip);
   water_viscosity(c, wall_v.slip, cfg_.water, cfg_.turbulence);
@@ -387,9 +413,15 @@ StepStats Simulation<D>::step(double dt_cap) {
   if (interface_.present && cfg_.suspension.enabled)
     suspension_viscosity(c, wall_v.no_slip, interface_, cfg_);
   share(P.mu), share(P.mu_t);
-  const bool log_law = cfg_.turbulence.enabled && cfg_.turbulence.wall_function;
+  return wall_v;
+}
+
+template <int D>
+std::vector<Vec<D>> Simulation<D>::predict(const SphContext<D>& c, const WallVelocities<D>& wall_v,
+                                           bool log_law, double dt_cap, double& dt, StepStats& s) {
+  auto& P = particles_;
+  const std::size_t n = P.size();
   std::vector<Vec<D>> acc(n, Vec<D>::Zero());
-  double dt = 0.0;
   std::vector<Vec<D>> v_star;
   if (implicit_viscosity_) {
 #pragma omp parallel for schedule(static)
@@ -410,26 +442,30 @@ StepStats Simulation<D>::step(double dt_cap) {
       if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
   }
   share(v_star);
+  return v_star;
+}
 
-  const std::vector<Vec<D>> held = held_forces(c, wall_v.no_slip, log_law);
-
-  // Pressure Poisson equation (Eq. 18), free surface from the kernel sum. The projection is done
-  // at x_n, not at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g,
-  // which puts spurious sources along them (docs/method.md, "Choices that differ").
-  flag_free_surface(c);
-  share(P.surface);
+template <int D>
+void Simulation<D>::project(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
+                            const std::vector<Vec<D>>& held, double dt, StepStats& s) {
+  density_and_free_surface(c);
+  share(particles_.pressure_condition), share(particles_.rho);
   if (!rigid_.empty()) share(suction_);
-  if (coupled_) {
+  if (coupled_)
     coupled_projection(c, v_star, held, dt, s);
-  } else {
+  else
     s.ppe = ppe_.solve(c, v_star, dt);
-  }
+}
 
-  // Corrector (Eq. 15): v_{n+1} = v* - dt grad p / rho; then x_{n+1} = x_n + dt v_{n+1}.
+template <int D>
+void Simulation<D>::correct_and_move(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
+                                     double dt) {
+  auto& P = particles_;
+  const std::size_t n = P.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if (is_fluid(P.phase[i])) P.v[i] = v_star[i] + pressure_step(c, i, dt);
-  // Shifting (from the distribution at x_n, with this step's surface flags) rides on the move.
+  // Shifting (from the distribution at x_n, with this step's free surface) rides on the move.
   const std::vector<Vec<D>> shift = cfg_.shifting.enabled
                                         ? particle_shift(c, cfg_.shifting, cfg_.dx, dt)
                                         : std::vector<Vec<D>>(n, Vec<D>::Zero());
@@ -439,9 +475,11 @@ StepStats Simulation<D>::step(double dt_cap) {
     P.x[i] += dt * P.v[i] + shift[i];
     domain_.wrap(P.x[i]);
   }
-  // The elastic soil and the free bodies: with water, as they responded to the projection's
-  // load; without, the soil's explicit sub-steps over the same dt and the bodies under gravity
-  // and what is held (predict() keeps the start of the step that respond() goes from).
+}
+
+template <int D>
+void Simulation<D>::move_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s) {
+  auto& P = particles_;
   if (coupled_) {
     solid_.commit(P);
   } else {
@@ -450,12 +488,11 @@ StepStats Simulation<D>::step(double dt_cap) {
     rigid_.respond(P, gravity_, held, dt);
   }
   rigid_.commit(P);
+}
 
-  time_ += dt;
-  ++steps_;
-  s.step = steps_;
-  s.time = time_;
-  s.dt = dt;
+template <int D>
+void Simulation<D>::summarise(StepStats& s) const {
+  const auto& P = particles_;
   const std::size_t own = owned();
   // Kinetic energy, fluid mass, soil mass, soil particles, in an order of any thread count's.
   const Eigen::Vector4d sums = ordered_sum(own, Eigen::Vector4d::Zero().eval(), [&](std::size_t i) {
@@ -464,7 +501,6 @@ StepStats Simulation<D>::step(double dt_cap) {
     return Eigen::Vector4d(fluid ? 0.5 * P.m[i] * P.v[i].squaredNorm() : 0.0, fluid ? P.m[i] : 0.0,
                            soil ? P.m[i] : 0.0, soil ? 1.0 : 0.0);
   });
-  const double ke = sums[0], mass = sums[1], soil_mass = sums[2], soil_count = sums[3];
   double vmax = 0.0;
 #pragma omp parallel for reduction(max : vmax) schedule(static)
   for (std::size_t i = 0; i < own; ++i)
@@ -472,16 +508,10 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.particles = static_cast<std::size_t>(sum_over_ranks(static_cast<double>(own)));
   s.dormant = dormant_;
   s.max_speed = max_over_ranks(vmax);
-  s.kinetic_energy = sum_over_ranks(ke);
-  s.total_mass = sum_over_ranks(mass);
-  s.soil_mass = sum_over_ranks(soil_mass);
-  s.soil_particles = static_cast<std::size_t>(sum_over_ranks(soil_count));
-  check_health(s);
-  synchronise_ranks(); // timed with the step (the ghosts' refresh or a migration)
-  s.wall_seconds = seconds_since(t0);
-  s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds -
-                    s.ppe.solve_seconds - s.viscous.seconds;
-  return s;
+  s.kinetic_energy = sum_over_ranks(sums[0]);
+  s.total_mass = sum_over_ranks(sums[1]);
+  s.soil_mass = sum_over_ranks(sums[2]);
+  s.soil_particles = static_cast<std::size_t>(sum_over_ranks(sums[3]));
 }
 
 template <int D>

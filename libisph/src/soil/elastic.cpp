@@ -53,9 +53,8 @@ ElasticSolid<D>::ElasticSolid(const Particles<D>& P, const Kernel& kernel, const
     : mat_(mat), kernel_(kernel), domain_(domain) {
   const double support = kernel.support();
   const std::vector<std::size_t> slots = solid_then_clamp(P, P.size(), domain, support);
-  solid_count_ = static_cast<std::size_t>(
-      std::count_if(slots.begin(), slots.end(),
-                    [&](std::size_t i) { return P.phase[i] == Phase::ElasticSoil; }));
+  solid_count_ = static_cast<std::size_t>(std::count_if(
+      slots.begin(), slots.end(), [&](std::size_t i) { return P.phase[i] == Phase::ElasticSoil; }));
   if (solid_count_ == 0) return;
   const std::size_t m = slots.size();
   ids_.resize(m);
@@ -127,7 +126,9 @@ void ElasticSolid<D>::acceleration(const Vec<D>& gravity, std::vector<Vec<D>>& a
       if (vr >= 0.0) continue;
       const double r2 = rkj.squaredNorm();
       const double mu = h * vr / (r2 + 0.01 * h * h);
-      const double pi = (-mat_.law.alpha * c0 * mu + mat_.law.beta * mu * mu) / rho0;
+      const double pi = (-mat_.law.artificial_viscosity * c0 * mu +
+                         mat_.law.artificial_viscosity_quadratic * mu * mu) /
+                        rho0;
       f.noalias() -= V0_[j] * rho0 * pi * rkj * kernel_.dW_over_r(std::sqrt(r2));
     }
     acc[k] = f / rho0 + gravity;

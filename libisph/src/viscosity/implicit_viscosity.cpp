@@ -1,4 +1,5 @@
 #include "isph/viscosity/implicit_viscosity.hpp"
+#include "isph/core/seconds_since.hpp"
 #include "isph/parallel/distributed_particles.hpp"
 #include "isph/viscosity/viscosity.hpp"
 #include "linear/sparse_solver.hpp"
@@ -119,7 +120,7 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
   for (int r = 0; r < unknowns; ++r)
     for (int a = 0; a < D; ++a)
       v_star[rows[r]][a] = x[a][r] + dt * pressure_acc[r][a];
-  st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  st.seconds = isph::seconds_since(t0);
   return st;
 }
 

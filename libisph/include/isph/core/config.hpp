@@ -3,6 +3,7 @@
 /// Every physical and numerical setting of a run, in SI units: the single source of truth that the
 /// scene file fills and the solver reads. Defaults are the ones documented in README.md ("Scenes").
 #include "isph/core/kernel.hpp"
+#include "isph/core/words.hpp"
 #include <array>
 #include <cmath>
 #include <optional>
@@ -39,12 +40,9 @@ struct PressureSettings {
   /// the tensile instability) are set to 0 after the solve. Not applied in closed domains.
   bool clamp_negative = true;
   /// When the AMG hierarchy (preconditioner amg) is built anew; between setups a solve reuses it
-  /// on its own matrix (docs/performance.md). Scene keys pressure.amg_max_solves and
-  /// pressure.amg_iteration_rise.
-  struct AmgReuse {
-    int max_solves = 20;         ///< a hierarchy serves at most this many solves
-    double iteration_rise = 0.5; ///< set up again once a solve needs (1 + rise) x the first's + 1
-  } amg_reuse;
+  /// on its own matrix (docs/performance.md).
+  int amg_max_solves = 20;         ///< a hierarchy serves at most this many solves
+  double amg_iteration_rise = 0.5; ///< set up again once a solve needs (1 + rise) x the first's + 1
 };
 
 struct TurbulenceSettings {
@@ -121,10 +119,10 @@ enum class InitialStress {
 };
 
 struct Elasticity {
-  double youngs_modulus = 1.0e6; ///< E [Pa]
-  double poisson_ratio = 0.3;    ///< nu (the paper writes lambda)
-  double alpha = 0.1;            ///< artificial viscosity, linear term
-  double beta = 0.0;             ///< artificial viscosity, quadratic term
+  double youngs_modulus = 1.0e6;               ///< E [Pa]
+  double poisson_ratio = 0.3;                  ///< nu (the paper writes lambda)
+  double artificial_viscosity = 0.1;           ///< alpha of Eq. 39-40, the linear term
+  double artificial_viscosity_quadratic = 0.0; ///< beta of Eq. 39-40
   InitialStress initial_stress = InitialStress::Geostatic;
 
   double bulk_modulus() const { return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson_ratio)); }
@@ -189,6 +187,8 @@ struct SimulationConfig {
   NeighbourSettings neighbours;
 
   double h() const { return h_over_dx * dx; }
+  /// The kernel's support radius [m].
+  double support() const { return support_over_h(kernel) * h(); }
   /// The vertical: the axis of gravity's largest component (the last axis without gravity).
   int vertical_axis() const {
     int up = dim - 1;
@@ -201,11 +201,7 @@ struct SimulationConfig {
 /// Throws ConfigError naming the first impossible value.
 void validate(const SimulationConfig& cfg);
 
-/// The scene's word for each value of an enum: one table per enum, read by the scene reader (its
-/// error lists the words) and written back wherever a value is named. `Words<E>::table` pairs
-/// each word with its value.
-template <class E>
-struct Words;
+// The words of each enum above (words.hpp).
 template <>
 struct Words<KernelType> {
   static constexpr std::array<std::pair<const char*, KernelType>, 2> table{
@@ -253,30 +249,5 @@ struct Words<ViscousSolve> {
        {"explicit", ViscousSolve::Explicit},
        {"implicit", ViscousSolve::Implicit}}};
 };
-
-/// The value named by `word`, or nothing when no entry of the table has that word.
-template <class E>
-std::optional<E> from_word(std::string_view word) {
-  for (const auto& [w, e] : Words<E>::table)
-    if (word == w) return e;
-  return std::nullopt;
-}
-
-/// The word of value e.
-template <class E>
-const char* word_of(E e) {
-  for (const auto& [w, v] : Words<E>::table)
-    if (v == e) return w;
-  return "?";
-}
-
-/// Every word of E's table, in order.
-template <class E>
-std::vector<std::string> words_of() {
-  std::vector<std::string> out;
-  for (const auto& [w, e] : Words<E>::table)
-    out.emplace_back(w);
-  return out;
-}
 
 } // namespace isph

@@ -10,6 +10,11 @@ namespace isph {
 
 enum class KernelType { Quintic, WendlandC2 };
 
+/// The radius beyond which W = 0, over h: 3 for the quintic (Eq. 30), 2 for Wendland C2.
+constexpr double support_over_h(KernelType type) {
+  return type == KernelType::Quintic ? 3.0 : 2.0;
+}
+
 /// A radially symmetric smoothing kernel with smoothing length h.
 ///
 /// Quintic spline (Eq. 30, Morris et al. 1997), support 3h:
@@ -22,11 +27,10 @@ class Kernel {
 public:
   Kernel(KernelType type, int dim, double h) : type_(type), dim_(dim), h_(h) {
     const double pi = std::numbers::pi;
+    radius_factor_ = support_over_h(type);
     if (type == KernelType::Quintic) {
-      radius_factor_ = 3.0;
       norm_ = dim == 2 ? 7.0 / (478.0 * pi * h * h) : 1.0 / (120.0 * pi * h * h * h);
     } else {
-      radius_factor_ = 2.0;
       norm_ = dim == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h);
     }
     inv_h_ = 1.0 / h;

@@ -14,23 +14,23 @@ namespace isph {
 /// through the space-filling-curve reordering so that output can be matched across frames.
 template <int D>
 struct Particles {
-  std::vector<Vec<D>> x;             ///< position [m]
-  std::vector<Vec<D>> v;             ///< velocity [m/s]
-  std::vector<double> p;             ///< pressure [Pa]
-  std::vector<double> rho;           ///< SPH density sum_j m_j W_ij [kg/m^3]
-  std::vector<double> rho0;          ///< rest density of the particle's material [kg/m^3]
-  std::vector<double> m;             ///< mass [kg]
-  std::vector<double> mu;            ///< constitutive dynamic viscosity this step [Pa s]
-  std::vector<double> mu_t;          ///< eddy (Smagorinsky) viscosity this step [Pa s]
-  std::vector<Phase> phase;          ///< what the particle is
-  std::vector<std::uint8_t> surface; ///< 1 where the particle is on the free surface (p = 0)
-  std::vector<std::uint32_t> id;     ///< permanent particle number
-  std::vector<std::uint16_t> body;   ///< the scene body (region) the particle was seeded from
-  std::vector<Mat<D>> stress;        ///< Cauchy stress of elastic solids [Pa] (zero elsewhere)
+  std::vector<Vec<D>> x;    ///< position [m]
+  std::vector<Vec<D>> v;    ///< velocity [m/s]
+  std::vector<double> p;    ///< pressure [Pa]
+  std::vector<double> rho;  ///< SPH density sum_j m_j W_ij [kg/m^3]
+  std::vector<double> rho0; ///< rest density of the particle's material [kg/m^3]
+  std::vector<double> m;    ///< mass [kg]
+  std::vector<double> mu;   ///< constitutive dynamic viscosity this step [Pa s]
+  std::vector<double> mu_t; ///< eddy (Smagorinsky) viscosity this step [Pa s]
+  std::vector<Phase> phase; ///< what the particle is
+  std::vector<PressureCondition> pressure_condition; ///< solved for, or why held at p = 0
+  std::vector<std::uint32_t> id;                     ///< permanent particle number
+  std::vector<std::uint16_t> body; ///< the scene body (region) the particle was seeded from
+  std::vector<Mat<D>> stress;      ///< Cauchy stress of elastic solids [Pa] (zero elsewhere)
 
   std::size_t size() const { return x.size(); }
 
-  /// Appends one particle; derived fields (rho, p, mu, surface) start at rest values.
+  /// Appends one particle; derived fields (rho, p, mu, pressure_condition) start at rest values.
   void add(const Vec<D>& pos, const Vec<D>& vel, double mass, double rest_density, Phase ph,
            std::uint16_t from_body = 0) {
     x.push_back(pos);
@@ -42,7 +42,7 @@ struct Particles {
     mu.push_back(0.0);
     mu_t.push_back(0.0);
     phase.push_back(ph);
-    surface.push_back(0);
+    pressure_condition.push_back(PressureCondition::Solved);
     id.push_back(static_cast<std::uint32_t>(id.size()));
     body.push_back(from_body);
     stress.push_back(Mat<D>::Zero());
@@ -62,8 +62,8 @@ struct Particles {
   /// permute() and checkpoints).
   template <class F>
   void for_each_field(F&& f) {
-    f(x), f(v), f(p), f(rho), f(rho0), f(m), f(mu), f(mu_t), f(phase), f(surface), f(id), f(body),
-        f(stress);
+    f(x), f(v), f(p), f(rho), f(rho0), f(m), f(mu), f(mu_t), f(phase), f(pressure_condition), f(id),
+        f(body), f(stress);
   }
   template <class F>
   void for_each_field(F&& f) const {

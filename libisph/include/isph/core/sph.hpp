@@ -54,7 +54,7 @@ struct SphContext {
   /// A wall particle above the water line (held at p = 0 by the pressure solver): absent for the
   /// pressure (PPE, pressure gradient, density and free-surface tests), present for viscosity.
   bool dry_wall(std::size_t j) const {
-    return !is_fluid(particles.phase[j]) && particles.surface[j];
+    return particles.pressure_condition[j] == PressureCondition::DryWall;
   }
 
   /// Calls f(pair) for every neighbour j of i within the support that takes part in the pressure.

@@ -22,6 +22,25 @@ using Mat = Eigen::Matrix<double, D, D>;
 /// water is a moving boundary like a wall.
 enum class Phase : std::uint8_t { Water = 0, Wall = 1, Soil = 2, Structure = 3, ElasticSoil = 4 };
 
+/// Why the pressure projection holds a particle's pressure at 0 (a Dirichlet condition) instead
+/// of solving for it. Each state has one writer.
+enum class PressureCondition : std::uint8_t {
+  Solved = 0,      ///< an unknown of the PPE
+  FreeSurface = 1, ///< fluid on the free surface: kernel sum below pressure.surface_threshold
+  NarrowGap = 2,   ///< fluid in a gap under one particle layer beside a free body, held as the
+                   ///< free surface is (Simulation::density_and_free_surface, docs/method.md)
+  Island = 3,      ///< the fluid particle that pins water cut off from every free surface at 0
+                   ///< (PressurePoisson, the closed domain's mean)
+  DryWall = 4,     ///< a wall above the water line: it can push the water but not pull it (the
+                   ///< PPE's active set)
+};
+
+/// True where the fluid's pressure is the atmosphere's: the free surface, and a narrow gap held
+/// as it is.
+inline bool at_free_surface(PressureCondition c) {
+  return c == PressureCondition::FreeSurface || c == PressureCondition::NarrowGap;
+}
+
 /// True for the phases whose velocity is solved for (not fixed boundaries).
 inline bool is_fluid(Phase p) {
   return p == Phase::Water || p == Phase::Soil;

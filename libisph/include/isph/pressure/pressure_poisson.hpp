@@ -39,8 +39,8 @@ enum class ActiveSet {
   Keep,   ///< leave the set as it is (the coupling's last iterations end with one system)
 };
 
-/// Solves, at the predicted positions x*,
-///   div((1/rho) grad p)_i = div(v*)_i / dt + gamma (rho0 - rho*_i) / (rho0 dt^2)   (Eq. 18)
+/// Solves, at the step's positions x_n (not the predicted x*: docs/method.md),
+///   div((1/rho) grad p)_i = div(v*)_i / dt + gamma (rho0 - rho_i) / (rho0 dt^2)   (Eq. 18)
 /// for every fluid particle not on the free surface (free-surface particles: p = 0, Dirichlet).
 /// Wall particles are unknowns too; their row is the projection's Neumann condition: along the
 /// wall normal the pressure gradient must bring the predicted velocity back to the wall's,
@@ -52,7 +52,7 @@ enum class ActiveSet {
 ///   sum_f c_wf (p_w - p_f) = sum_f c_wf (grad p)_wall . (x_w - x_f),
 /// weighted by the same coefficients c_ij as the fluid rows, which makes the whole matrix
 /// symmetric positive definite: CG and CHOLMOD apply. Walls above the water line are held at
-/// p = 0 (an active set, `surface` = 1 on such walls) rather than sucking the fluid. Pressures of
+/// p = 0 (an active set: PressureCondition::DryWall) rather than sucking the fluid. Pressures of
 /// particles outside the system are set to 0. The previous pressure is the initial guess of the
 /// iterative solvers.
 template <int D>

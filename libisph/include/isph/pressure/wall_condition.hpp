@@ -39,7 +39,7 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
 /// at p = 0: its nearest fluid particle is on the free surface (the surface
 /// touches the wall there), so that the floor under a thin surge and a wall under water are not;
 /// beside a structure, where the water pinched in a gap is held at p = 0
-/// (Simulation::flag_free_surface), any free-surface particle within its support.
+/// (Simulation::density_and_free_surface), any free-surface particle within its support.
 template <int D>
 bool at_water_line(const SphContext<D>& c, std::size_t w);
 

@@ -10,6 +10,7 @@
 #include "isph/scheme/step_stats.hpp"
 #include "isph/soil/elastic.hpp"
 #include "isph/viscosity/implicit_viscosity.hpp"
+#include "isph/viscosity/viscosity.hpp"
 #include <memory>
 
 namespace isph {
@@ -59,7 +60,7 @@ public:
             domain_,    lattice_sum_, interface_.present ? &interface_ : nullptr};
   }
   /// Everything that changes as the run goes (the particles in their current order, time, step
-  /// and rebuild counters, where the neighbour lists were built, the elastic soil, the free
+  /// counters, where the neighbour lists were built, the elastic soil, the free
   /// bodies), for a checkpoint. restore() into a Simulation built from the same scene puts it
   /// where save() was: the steps that follow are bit for bit those of the run saved (on any
   /// thread count). StateError when the state does not fit this scene.
@@ -90,6 +91,32 @@ private:
   /// Builds the neighbour lists at positions x (the particles' own, or a checkpoint's).
   void build_neighbours(const std::vector<Vec<D>>& x);
   double choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) const;
+  // The step's physics, in its order (step()):
+  /// The Morton reorder when due, the neighbour lists, the free bodies' particles located.
+  void find_neighbours();
+  /// Each particle's viscosity this step: the water's with Smagorinsky's eddy viscosity (Eq. 6),
+  /// the soil's Bingham law (Eq. 19-21), the suspension layers' (Eq. 22-23); the walls' velocities
+  /// for the viscous terms.
+  WallVelocities<D> viscosities(const SphContext<D>& c);
+  /// The predictor (Eq. 12-13): the step dt chosen from the accelerations, v* = v + dt (viscous +
+  /// body force), explicit or backward Euler (viscosity.solve).
+  std::vector<Vec<D>> predict(const SphContext<D>& c, const WallVelocities<D>& wall_v, bool log_law,
+                              double dt_cap, double& dt, StepStats& s);
+  /// The projection (Eq. 18) at x_n, with the free surface from the kernel sum; with elastic soil
+  /// or free structures, coupled to them (coupled_projection). The projection is done at x_n, not
+  /// at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g, which puts
+  /// spurious sources along them (docs/method.md, "Choices that differ").
+  void project(const SphContext<D>& c, std::vector<Vec<D>>& v_star, const std::vector<Vec<D>>& held,
+               double dt, StepStats& s);
+  /// The corrector (Eq. 15), v_{n+1} = v* - dt grad p / rho, then x_{n+1} = x_n + dt v_{n+1} with
+  /// the particle shift.
+  void correct_and_move(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt);
+  /// The elastic soil and the free bodies: with water, as they responded to the projection's
+  /// load; without, the soil's explicit sub-steps over dt and the bodies under gravity and what is
+  /// held.
+  void move_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s);
+  /// The step's diagnostics: particles, kinetic energy, masses, the fastest fluid particle.
+  void summarise(StepStats& s) const;
   /// Over several ranks: the owners' values of a per-slot field into the ghosts (nothing on one
   /// rank), after a phase that computed it, before one that reads it at neighbours.
   template <class T>
@@ -116,9 +143,11 @@ private:
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
   Vec<D> pressure_step(const SphContext<D>& c, std::size_t i, double dt) const;
-  /// Flags the fluid particles on the free surface (kernel sum below pressure.surface_threshold);
-  /// walls keep their dry flag.
-  void flag_free_surface(const SphContext<D>& c);
+  /// Each fluid particle's density rho0 sum_j V_j W_ij / sum_lattice (Eq. 27, several materials)
+  /// and its pressure condition: on the free surface where that number density is below
+  /// pressure.surface_threshold, in a narrow gap beside a free body, else solved for. Walls keep
+  /// theirs (the PPE's active set).
+  void density_and_free_surface(const SphContext<D>& c);
   /// The water's load per unit mass on each elastic-soil particle (store-indexed) with the water
   /// at rest: what the geostatic stress must carry besides the soil's weight.
   std::vector<Vec<D>> rest_load();
@@ -153,7 +182,6 @@ private:
   Vec<D> gravity_;
   double time_ = 0.0;
   long steps_ = 0;
-  long rebuilds_ = 0;
   long steps_since_reorder_ = 1L << 30;
   std::size_t dormant_ = 0; ///< the last particles of the store, walls far from any fluid
   double travel_ = 0.0;     ///< the farthest travel of a moving particle since the partition
@@ -163,9 +191,10 @@ private:
   bool implicit_viscosity_ = false; ///< the viscous predictor is solved (ViscousSolve)
   HalfSpaceFraction half_space_;
   MaterialInterface<D> interface_;
-  ElasticSolid<D> solid_;             ///< the elastic soil, empty without one
-  RigidBodies<D> rigid_;              ///< the structures free to move, empty without one
-  std::vector<std::uint8_t> suction_; ///< fluid beside a free body: p < 0 kept (flag_free_surface)
+  ElasticSolid<D> solid_; ///< the elastic soil, empty without one
+  RigidBodies<D> rigid_;  ///< the structures free to move, empty without one
+  std::vector<std::uint8_t>
+      suction_; ///< fluid beside a free body: p < 0 kept (density_and_free_surface)
 };
 
 } // namespace isph

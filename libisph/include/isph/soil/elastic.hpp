@@ -3,17 +3,9 @@
 /// Soil as a Hooke elastic solid (Section 2.2.3 and 3.3, Eq. 24-26, 35-40), in the total
 /// Lagrangian form: the kernel, the neighbours and the kernel gradients belong to the initial
 /// configuration, and the deformation gradient F is measured from the current positions.
-///
-/// Why not the paper's updated-Lagrangian form (stress rate with the Jaumann terms, neighbours in
-/// the current configuration, Gray and Monaghan's artificial stress, Eq. 41-42): measured on the
-/// oscillating plate (tests/elastic_test.cpp, H = 5 dx), that form without artificial stress loses
-/// 80 % of its kinetic energy within a period at V_f = 0.01 (tensile instability), and with it
-/// (epsilon = 0.3, n = 4) gains energy from a non-conservative pair force until it blows up, even
-/// at V_f = 0.001 (t = 0.40 s). The total Lagrangian form has no tensile instability, needs no
-/// artificial stress, and derives its forces from a stored energy, so the leapfrog keeps the
-/// amplitude. Hooke's law is kept as the constitutive law: St Venant-Kirchhoff, S = lambda tr(E) I
-/// + 2 G E with the Green strain E = (F^T F - I) / 2, which is Eq. 24-25 for small strains and
-/// objective under the large rotations for which the paper adds the Jaumann terms.
+/// St Venant-Kirchhoff: Hooke's law (Eq. 24-25) on the Green strain, objective under the large
+/// rotations for which the paper adds the Jaumann terms. Why not the paper's updated-Lagrangian
+/// form: docs/method.md, "Elastic soil".
 #include "isph/bodies/coupling.hpp"
 #include "isph/core/config.hpp"
 #include "isph/core/domain.hpp"

@@ -1,0 +1,61 @@
+#include "reader.hpp"
+
+namespace scene {
+
+void read_probes(const Reader& r, const YAML::Node& t, const isph::SimulationConfig& c,
+                 isph::ProbeSettings& out) {
+  r.keys(t, "probes", {"interval", "pressure", "velocity", "gauges", "loads"});
+  r.number(t, "probes", "interval", out.interval);
+  const auto each = [&](const char* kind, std::initializer_list<const char*> allowed,
+                        const auto& read_one) {
+    const auto list = t[kind];
+    if (!list) return;
+    const std::string path = fmt::format("probes.{}", kind);
+    if (!list.IsSequence()) r.fail(list, path, "expected a list of probes");
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string key = fmt::format("{}.{}", path, k);
+      r.keys(list[k], key, allowed);
+      if (!list[k]["at"] && std::string(kind) != "loads") r.fail(list[k], key + ".at", "missing");
+      const auto name = list[k]["name"];
+      if (name && !name.IsScalar()) r.fail(name, key + ".name", "expected a name");
+      read_one(list[k], key, name ? name.Scalar() : std::string());
+    }
+  };
+  each("pressure", {"name", "at", "size", "normal"},
+       [&](const YAML::Node& n, const std::string& key, const std::string& name) {
+         isph::PressureProbe p{name, r.vec(n["at"], key + ".at", c.dim)};
+         r.number(n, key, "size", p.size);
+         if (n["normal"]) p.normal = r.vec(n["normal"], key + ".normal", c.dim);
+         out.pressure.push_back(p);
+       });
+  each("velocity", {"name", "at"},
+       [&](const YAML::Node& n, const std::string& key, const std::string& name) {
+         out.velocity.push_back({name, r.vec(n["at"], key + ".at", c.dim)});
+       });
+  each("gauges", {"name", "at"},
+       [&](const YAML::Node& n, const std::string& key, const std::string& name) {
+         // The horizontal coordinates only: x in 2D, x and the other horizontal axis in 3D.
+         const auto h = r.vec(n["at"], key + ".at", c.dim - 1);
+         isph::WaveGauge g{name, {}};
+         for (int a = 0, k = 0; a < c.dim; ++a)
+           if (a != c.vertical_axis()) g.at[a] = h[k++];
+         out.gauges.push_back(g);
+       });
+  each("loads", {"name", "body", "region", "about"},
+       [&](const YAML::Node& n, const std::string& key, const std::string& name) {
+         isph::LoadProbe l{name};
+         if (!n["body"]) r.fail(n, key + ".body", "missing (the index of a scene body)");
+         r.integer(n, key, "body", l.body);
+         if (const auto g = n["region"]) {
+           r.keys(g, key + ".region", {"lo", "hi"});
+           if (!g["lo"] || !g["hi"]) r.fail(g, key + ".region", "a region needs both lo and hi");
+           l.region = true;
+           l.lo = r.vec(g["lo"], key + ".region.lo", c.dim);
+           l.hi = r.vec(g["hi"], key + ".region.hi", c.dim);
+         }
+         if (n["about"]) l.about = r.vec(n["about"], key + ".about", c.dim);
+         out.loads.push_back(l);
+       });
+}
+
+} // namespace scene
