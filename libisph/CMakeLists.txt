@@ -3,6 +3,7 @@ add_library(isph_core
   src/bodies/coupling.cpp
   src/bodies/rigid.cpp
   src/core/config.cpp
+  src/core/ranks.cpp
   src/core/settings.cpp
   src/core/seeding.cpp
   src/core/material_interface.cpp

@@ -107,7 +107,9 @@ foreach(ranks 1 2 3)
   add_test(NAME mpi.np${ranks}
            COMMAND ${ISPH_MPIEXEC} -n ${ranks} --oversubscribe
                    $<TARGET_FILE:mpi_tests>)
-  set_tests_properties(mpi.np${ranks} PROPERTIES TIMEOUT 120 LABELS mpi
+  # A hang guard: 3 oversubscribed ranks took 40 s beside a two-job build and over 120 s beside
+  # the build and two other tests (measured 2026-12-24); a busy machine must not fail them.
+  set_tests_properties(mpi.np${ranks} PROPERTIES TIMEOUT 300 LABELS mpi
     ENVIRONMENT "${ISPH_MPI_ENV}")
 endforeach()
 

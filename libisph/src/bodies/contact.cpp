@@ -1,5 +1,5 @@
 #include "isph/bodies/contact.hpp"
-#include "isph/parallel/distributed_particles.hpp"
+#include "isph/core/ranks.hpp"
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
 #include "isph/bodies/coupling.hpp"
-#include "isph/parallel/distributed_particles.hpp"
+#include "isph/core/ranks.hpp"
 #include <Eigen/QR>
 
 namespace isph {
@@ -9,7 +9,7 @@ CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
                               const Particles<D>& P, const Vec<D>& gravity, double dt,
                               const CouplingSettings& s, double tolerance,
                               std::vector<Vec<D>>& v_star, const CoupledProjection<D>& project,
-                              const DistributedParticles<D>* ranks) {
+                              const Ranks* ranks) {
   const std::size_t n = P.size();
   CouplingStats out;
   std::vector<std::size_t> moving;
@@ -88,12 +88,10 @@ CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
 template CouplingStats couple_to_water<2>(const std::vector<CoupledPartner<2>*>&,
                                           const Particles<2>&, const Vec<2>&, double,
                                           const CouplingSettings&, double, std::vector<Vec<2>>&,
-                                          const CoupledProjection<2>&,
-                                          const DistributedParticles<2>*);
+                                          const CoupledProjection<2>&, const Ranks*);
 template CouplingStats couple_to_water<3>(const std::vector<CoupledPartner<3>*>&,
                                           const Particles<3>&, const Vec<3>&, double,
                                           const CouplingSettings&, double, std::vector<Vec<3>>&,
-                                          const CoupledProjection<3>&,
-                                          const DistributedParticles<3>*);
+                                          const CoupledProjection<3>&, const Ranks*);
 
 } // namespace isph

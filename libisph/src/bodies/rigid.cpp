@@ -1,5 +1,5 @@
 #include "isph/bodies/rigid.hpp"
-#include "isph/parallel/distributed_particles.hpp"
+#include "isph/core/ranks.hpp"
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 #include "isph/core/material_interface.hpp"
-#include "isph/parallel/distributed_particles.hpp"
+#include "isph/core/ranks.hpp"
 #include <algorithm>
 #include <cmath>
 
@@ -48,7 +48,7 @@ double HalfSpaceFraction::inverse(double c) const {
 
 template <int D>
 void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H, MaterialInterface<D>& out,
-                      const DistributedParticles<D>* ranks) {
+                      const Ranks* ranks) {
   const auto& P = c.particles;
   const std::size_t n = P.size();
   out.soil_fraction.assign(n, 0.0);
@@ -98,8 +98,8 @@ void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H, Materi
 }
 
 template void locate_interface(const SphContext<2>&, const HalfSpaceFraction&,
-                               MaterialInterface<2>&, const DistributedParticles<2>*);
+                               MaterialInterface<2>&, const Ranks*);
 template void locate_interface(const SphContext<3>&, const HalfSpaceFraction&,
-                               MaterialInterface<3>&, const DistributedParticles<3>*);
+                               MaterialInterface<3>&, const Ranks*);
 
 } // namespace isph

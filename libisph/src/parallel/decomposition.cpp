@@ -1,5 +1,5 @@
 #include "isph/parallel/decomposition.hpp"
-#include "isph/parallel/exchange.hpp"
+#include "isph/core/exchange.hpp"
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -58,16 +58,6 @@ Particles<D> exchange_particles(MPI_Comm comm, const Particles<D>& P,
   std::vector<int> send_count;
   const std::vector<std::uint32_t> order = by_destination(dest, ranks, send_count);
   return send_fields(comm, P, order, send_count, receive_counts(comm, send_count));
-}
-
-std::vector<long> first_numbers(MPI_Comm comm, long owned) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  std::vector<long> count(ranks), first(ranks, 0);
-  MPI_Allgather(&owned, 1, MPI_LONG, count.data(), 1, MPI_LONG, comm);
-  for (int r = 1; r < ranks; ++r)
-    first[r] = first[r - 1] + count[r - 1];
-  return first;
 }
 
 template <int D>

@@ -12,7 +12,7 @@ void start_mpi() {
 template <int D>
 DistributedParticles<D>::DistributedParticles(MPI_Comm comm, double support, double skin,
                                               PartitionMethod method)
-    : comm_(comm), width_(support + skin), skin_(skin), decomposition_(comm, method) {}
+    : Ranks(comm), width_(support + skin), skin_(skin), decomposition_(comm, method) {}
 
 template <int D>
 MigrationStats DistributedParticles<D>::migrate(Particles<D>& P,
@@ -63,33 +63,6 @@ void DistributedParticles<D>::share(Particles<D>& P) const {
 }
 
 template <int D>
-double DistributedParticles<D>::reduce(double local, MPI_Op op) const {
-  double out = local;
-  MPI_Allreduce(&local, &out, 1, MPI_DOUBLE, op, comm_);
-  return out;
-}
-
-template <int D>
-long DistributedParticles<D>::sum(long local) const {
-  long out = local;
-  MPI_Allreduce(&local, &out, 1, MPI_LONG, MPI_SUM, comm_);
-  return out;
-}
-
-template <int D>
-bool DistributedParticles<D>::any(bool local) const {
-  int in = local, out = 0;
-  MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, comm_);
-  return out != 0;
-}
-
-template <int D>
-void DistributedParticles<D>::sum_in_place(std::vector<double>& values) const {
-  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM,
-                comm_);
-}
-
-template <int D>
 Particles<D> everyones(MPI_Comm comm, const Particles<D>& mine) {
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
@@ -114,18 +87,6 @@ std::vector<std::uint32_t> id_order(const std::vector<std::uint32_t>& ids) {
   std::sort(order.begin(), order.end(),
             [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
   return order;
-}
-
-template <int D>
-std::string DistributedParticles<D>::first_text(const std::string& local) const {
-  int mine = local.empty() ? size() : rank(), from = size();
-  MPI_Allreduce(&mine, &from, 1, MPI_INT, MPI_MIN, comm_);
-  if (from == size()) return {};
-  int length = static_cast<int>(local.size());
-  MPI_Bcast(&length, 1, MPI_INT, from, comm_);
-  std::string text = rank() == from ? local : std::string(length, ' ');
-  MPI_Bcast(text.data(), length, MPI_CHAR, from, comm_);
-  return text;
 }
 
 template Particles<2> everyones<2>(MPI_Comm, const Particles<2>&);

@@ -1,8 +1,8 @@
 #include "isph/pressure/pressure_poisson.hpp"
 #include "isph/core/operators.hpp"
 #include "isph/core/ordered_sum.hpp"
+#include "isph/core/ranks.hpp"
 #include "isph/core/seconds_since.hpp"
-#include "isph/parallel/distributed_particles.hpp"
 #include "isph/pressure/wall_condition.hpp"
 #include "linear/distributed_amg_cg.hpp"
 #include "linear/sparse_solver.hpp"
@@ -65,7 +65,7 @@ template <int D>
 PressurePoisson<D>::~PressurePoisson() = default;
 
 template <int D>
-void PressurePoisson<D>::distribute(const DistributedParticles<D>* ranks) {
+void PressurePoisson<D>::distribute(const Ranks* ranks) {
   ranks_ = ranks;
   if (!ranks_) return;
   const PressureSettings& s = settings_;

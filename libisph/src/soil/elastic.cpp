@@ -1,5 +1,5 @@
 #include "isph/soil/elastic.hpp"
-#include "isph/parallel/distributed_particles.hpp"
+#include "isph/core/ranks.hpp"
 #include <algorithm>
 #include <array>
 #include <cmath>

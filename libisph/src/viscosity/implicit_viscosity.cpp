@@ -1,6 +1,6 @@
 #include "isph/viscosity/implicit_viscosity.hpp"
+#include "isph/core/ranks.hpp"
 #include "isph/core/seconds_since.hpp"
-#include "isph/parallel/distributed_particles.hpp"
 #include "isph/viscosity/viscosity.hpp"
 #include "linear/sparse_solver.hpp"
 #include <chrono>
@@ -11,7 +11,7 @@ namespace isph {
 template <int D>
 ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, double dt,
                                 bool log_law, double dx, const ViscositySettings& s,
-                                std::vector<Vec<D>>& v_star, const DistributedParticles<D>* ranks) {
+                                std::vector<Vec<D>>& v_star, const Ranks* ranks) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto& P = c.particles;
   const std::size_t n = P.size(), owned = ranks ? ranks->owned() : n;
@@ -126,9 +126,9 @@ ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, d
 
 template ViscousStats implicit_predictor<2>(const SphContext<2>&, const Vec<2>&, double, bool,
                                             double, const ViscositySettings&, std::vector<Vec<2>>&,
-                                            const DistributedParticles<2>*);
+                                            const Ranks*);
 template ViscousStats implicit_predictor<3>(const SphContext<3>&, const Vec<3>&, double, bool,
                                             double, const ViscositySettings&, std::vector<Vec<3>>&,
-                                            const DistributedParticles<3>*);
+                                            const Ranks*);
 
 } // namespace isph

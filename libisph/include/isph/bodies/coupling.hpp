@@ -12,8 +12,7 @@
 
 namespace isph {
 
-template <int D>
-class DistributedParticles;
+class Ranks;
 
 /// What the water's projection is coupled to each step: particles of the store that the water
 /// sees as moving walls, moved by their own dynamics under the water's load.
@@ -69,6 +68,6 @@ CouplingStats couple_to_water(const std::vector<CoupledPartner<D>*>& partners,
                               const Particles<D>& P, const Vec<D>& gravity, double dt,
                               const CouplingSettings& s, double tolerance,
                               std::vector<Vec<D>>& v_star, const CoupledProjection<D>& project,
-                              const DistributedParticles<D>* ranks = nullptr);
+                              const Ranks* ranks = nullptr);
 
 } // namespace isph

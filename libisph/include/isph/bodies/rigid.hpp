@@ -15,8 +15,7 @@
 
 namespace isph {
 
-template <int D>
-class DistributedParticles;
+class Ranks;
 
 template <int D>
 class RigidBodies final : public CoupledPartner<D> {
@@ -30,8 +29,8 @@ public:
   /// Over several ranks (docs/parallel.md): every rank holds every body's motion, its own
   /// particles of them are the store's owned ones, and the loads and drags are summed over the
   /// ranks. The caller keeps `ranks` alive; null: one rank.
-  void distribute(const DistributedParticles<D>* ranks) { ranks_ = ranks; }
-  const DistributedParticles<D>* ranks() const { return ranks_; }
+  void distribute(const Ranks* ranks) { ranks_ = ranks; }
+  const Ranks* ranks() const { return ranks_; }
 
   bool empty() const { return bodies_.empty(); }
   std::size_t count() const { return bodies_.size(); }
@@ -96,7 +95,7 @@ private:
   std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed by locate()
   std::vector<int> body_of_slot_;
   std::size_t owned_ = 0; ///< the store's owned slots, as of locate()
-  const DistributedParticles<D>* ranks_ = nullptr;
+  const Ranks* ranks_ = nullptr;
 };
 
 } // namespace isph

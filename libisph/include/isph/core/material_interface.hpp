@@ -8,8 +8,7 @@
 
 namespace isph {
 
-template <int D>
-class DistributedParticles;
+class Ranks;
 
 /// The soil fraction H(s) seen by a particle at signed distance s (> 0 inside) from a flat
 /// interface, on the initial lattice of spacing dx with the interface between two rows: exact at
@@ -50,6 +49,6 @@ struct MaterialInterface {
 /// else null) the ghosts' values are their owners'.
 template <int D>
 void locate_interface(const SphContext<D>& c, const HalfSpaceFraction& H, MaterialInterface<D>& out,
-                      const DistributedParticles<D>* ranks = nullptr);
+                      const Ranks* ranks = nullptr);
 
 } // namespace isph

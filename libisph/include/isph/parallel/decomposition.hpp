@@ -5,6 +5,7 @@
 /// particles by their positions and keeps its cuts, and MPI moves every field of the particles
 /// that change rank. The ghost layer is each rank's copy of the other ranks' particles within a
 /// given width (the kernel support plus the neighbour lists' skin) of its own.
+#include "isph/core/exchange.hpp"
 #include "isph/core/particles.hpp"
 #include <memory>
 #include <mpi.h>
@@ -36,10 +37,6 @@ struct GhostLayer {
   std::vector<std::uint32_t> sent;
   std::vector<int> send_count, recv_count;
 };
-
-/// The global numbering of the particles the ranks own: rank r's particles are numbered from
-/// first[r], in slot order, rank after rank (the rows of a distributed system). Collective.
-std::vector<long> first_numbers(MPI_Comm comm, long owned);
 
 /// A domain decomposition of the particles over the ranks of `comm` (MPI must be initialised).
 template <int D>

@@ -9,8 +9,7 @@
 
 namespace isph {
 
-template <int D>
-class DistributedParticles;
+class Ranks;
 
 struct Solution;
 class SparseSolver;
@@ -73,7 +72,7 @@ public:
   /// Over several ranks (docs/parallel.md): the store is `ranks`' owned particles and ghosts; the
   /// system's rows are the owned particles', numbered globally, solved over all ranks. The caller
   /// keeps it alive; null (the default): one rank.
-  void distribute(const DistributedParticles<D>* ranks);
+  void distribute(const Ranks* ranks);
   /// What carries over from one solve to the next (the last unclamped solution, the next warm
   /// start; the matrix the AMG hierarchy was built from, so that a restored run rebuilds the very
   /// same hierarchy), for a checkpoint. restore() takes the particle ids of the store order saved.
@@ -127,7 +126,7 @@ private:
   struct Impl;
   PressureSettings settings_;
   const std::vector<std::uint8_t>* suction_ = nullptr;
-  const DistributedParticles<D>* ranks_ = nullptr;
+  const Ranks* ranks_ = nullptr;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -59,7 +59,7 @@ public:
   /// Over several ranks (docs/parallel.md): every rank holds and advances the whole solid (its
   /// particles in the store are this rank's owned ones and ghosts), the loads on it are set by
   /// the ranks that own its particles. The caller keeps `ranks` alive; null: one rank.
-  void distribute(const DistributedParticles<D>* ranks) { ranks_ = ranks; }
+  void distribute(const Ranks* ranks) { ranks_ = ranks; }
 
   bool empty() const { return ids_.empty(); }
   /// Number of solid particles, the clamping walls excluded.
@@ -136,7 +136,7 @@ private:
   std::vector<std::uint32_t> nbr_;  ///< compact index of each reference neighbour
   std::vector<Vec<D>> grad0_;       ///< grad_k W_kj in the initial configuration
   std::vector<std::uint32_t> slot_of_id_; ///< the store's slot of each id, refreshed per gather
-  const DistributedParticles<D>* ranks_ = nullptr;
+  const Ranks* ranks_ = nullptr;
 };
 
 } // namespace isph

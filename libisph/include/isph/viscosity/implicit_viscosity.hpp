@@ -7,8 +7,7 @@
 
 namespace isph {
 
-template <int D>
-class DistributedParticles;
+class Ranks;
 
 struct ViscousStats {
   int iterations = 0; ///< CG iterations, all components
@@ -30,11 +29,10 @@ struct ViscousStats {
 /// h^2 of order one or more: soil at its Bingham cap) and by the diagonal otherwise. Walls and
 /// structures keep their velocity in v_star. Over several ranks (`ranks`, else null): the rows of
 /// the owned fluid particles, numbered over all ranks, solved over them; v_star is then this
-/// rank's owned particles' (the ghosts' from their owners: DistributedParticles::share).
+/// rank's owned particles' (the ghosts' from their owners: Ranks::share).
 template <int D>
 ViscousStats implicit_predictor(const SphContext<D>& c, const Vec<D>& gravity, double dt,
                                 bool log_law, double dx, const ViscositySettings& s,
-                                std::vector<Vec<D>>& v_star,
-                                const DistributedParticles<D>* ranks = nullptr);
+                                std::vector<Vec<D>>& v_star, const Ranks* ranks = nullptr);
 
 } // namespace isph

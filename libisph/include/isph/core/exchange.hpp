@@ -8,6 +8,18 @@
 
 namespace isph {
 
+/// The global numbering of the particles the ranks own: rank r's particles are numbered from
+/// first[r], in slot order, rank after rank (the rows of a distributed system). Collective.
+inline std::vector<long> first_numbers(MPI_Comm comm, long owned) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  std::vector<long> count(ranks), first(ranks, 0);
+  MPI_Allgather(&owned, 1, MPI_LONG, count.data(), 1, MPI_LONG, comm);
+  for (int r = 1; r < ranks; ++r)
+    first[r] = first[r - 1] + count[r - 1];
+  return first;
+}
+
 /// What each rank receives from each when this rank sends send_count[r] values to rank r.
 /// Collective.
 inline std::vector<int> receive_counts(MPI_Comm comm, const std::vector<int>& send_count) {
@@ -16,10 +28,6 @@ inline std::vector<int> receive_counts(MPI_Comm comm, const std::vector<int>& se
   return recv_count;
 }
 
-/// Sends the values `out` rank by rank (send_count[r] consecutive ones to rank r) and writes those
-/// received rank by rank (recv_count[r] from rank r) to `in`, which must have room for them. The
-/// element type travels as bytes (MPI's int counts: below 2^31 bytes a field between two ranks).
-/// Collective.
 /// The bytes of count[r] values of type T for each rank r (into `bytes`) and where each rank's
 /// block starts when they lie rank after rank (returned): the counts and displacements of MPI's
 /// v-collectives over MPI_BYTE.
@@ -34,6 +42,10 @@ std::vector<int> byte_blocks(const std::vector<int>& count, std::vector<int>& by
   return at;
 }
 
+/// Sends the values `out` rank by rank (send_count[r] consecutive ones to rank r) and writes those
+/// received rank by rank (recv_count[r] from rank r) to `in`, which must have room for them. The
+/// element type travels as bytes (MPI's int counts: below 2^31 bytes a field between two ranks).
+/// Collective.
 template <class T>
 void exchange_values(MPI_Comm comm, const T* out, const std::vector<int>& send_count, T* in,
                      const std::vector<int>& recv_count) {
