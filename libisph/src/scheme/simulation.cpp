@@ -449,7 +449,7 @@ template <int D>
 void Simulation<D>::project(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
                             const std::vector<Vec<D>>& held, double dt, StepStats& s) {
   density_and_free_surface(c);
-  share(particles_.pressure_condition), share(particles_.rho);
+  share(particles_.pressure_condition);
   if (!rigid_.empty()) share(suction_);
   if (coupled_)
     coupled_projection(c, v_star, held, dt, s);
