@@ -106,15 +106,6 @@ public:
     return *isph::from_word<E>(word(n, key, isph::words_of<E>()));
   }
 
-  /// The particle spacing `dx` of the scene `root` (given, positive).
-  double dx(const YAML::Node& root) const {
-    if (!root["dx"]) fail(root, "dx", "missing (the particle spacing, in m)");
-    double value = 0.0;
-    number(root, "", "dx", value);
-    if (!(value > 0)) fail(root["dx"], "dx", "must be positive");
-    return value;
-  }
-
   /// A vector of exactly `dim` numbers.
   std::array<double, 3> vec(const YAML::Node& n, const std::string& key, int dim) const {
     if (!n.IsSequence() || static_cast<int>(n.size()) != dim)

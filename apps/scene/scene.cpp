@@ -50,44 +50,40 @@ std::string apply_override(YAML::Node root, const std::string& assignment) {
   return path;
 }
 
-/// The node of dotted key `key` ("materials.soil.viscosity_max", "bodies.1.velocity") in `root`,
-/// or of the longest prefix of it that the scene gives (a default value has no node of its own).
-YAML::Node nearest_node(const YAML::Node& root, const std::string& key) {
+/// How far dotted key `key` ("materials.soil.viscosity_max", "bodies.1.velocity") reaches into
+/// `root`: the node of the key, or of the longest prefix of it that the scene gives (a default
+/// value has no node of its own), and whether that is the whole key.
+struct Reach {
+  YAML::Node node;
+  bool whole = false;
+};
+
+Reach reach(const YAML::Node& root, std::string_view key) {
   // Read through const nodes and move with reset(): a lookup or an assignment would change the
   // scene (yaml-cpp's operator= writes into the tree).
-  YAML::Node at;
-  at.reset(root);
-  std::size_t from = 0;
-  while (from <= key.size()) {
+  Reach out;
+  out.node.reset(root);
+  for (std::size_t from = 0; from <= key.size();) {
     const std::size_t dot = std::min(key.find('.', from), key.size());
-    const std::string part = key.substr(from, dot - from);
-    const YAML::Node here = at;
+    const std::string part(key.substr(from, dot - from));
+    const YAML::Node here = out.node;
     const bool index = !part.empty() && part.find_first_not_of("0123456789") == std::string::npos;
     const YAML::Node next = here.IsMap() ? here[part]
                             : here.IsSequence() && index && std::stoul(part) < here.size()
                                 ? here[std::stoul(part)]
                                 : YAML::Node(YAML::NodeType::Undefined);
-    if (!next.IsDefined()) break;
-    at.reset(next);
+    if (!next.IsDefined()) return out;
+    out.node.reset(next);
     from = dot + 1;
   }
-  return at;
+  out.whole = true;
+  return out;
 }
 
 /// The node of dotted key `key` in `root`, undefined when the scene does not give it.
 YAML::Node node_at(const YAML::Node& root, std::string_view key) {
-  YAML::Node at;
-  at.reset(root);
-  for (std::size_t from = 0; from <= key.size();) {
-    const std::size_t dot = std::min(key.find('.', from), key.size());
-    const YAML::Node here = at;
-    if (!here.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node next = here[std::string(key.substr(from, dot - from))];
-    if (!next.IsDefined()) return next;
-    at.reset(next);
-    from = dot + 1;
-  }
-  return at;
+  Reach r = reach(root, key);
+  return r.whole ? r.node : YAML::Node(YAML::NodeType::Undefined);
 }
 
 /// The keys a block of the scene ("pressure", "materials", "" for the top) may hold: the next
@@ -265,7 +261,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   // The validator's verdict, pointed at the key's line (or its nearest given parent's).
   const auto point_at_key = [&](const isph::ConfigError& e) {
     if (e.key().empty()) throw SceneError(fmt::format("{}: {}", name, e.what()));
-    r.fail(nearest_node(root, e.key()), e.key(), e.why());
+    r.fail(reach(root, e.key()).node, e.key(), e.why());
   };
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
   auto top = keys_under(settings, "", {"gravity", "domain", "bodies"});
@@ -377,8 +373,16 @@ std::optional<double> scene_dx(const std::filesystem::path& file) {
   } catch (const YAML::Exception&) {
     return std::nullopt;
   }
-  if (!root.IsMap() || !root["dx"]) return std::nullopt;
-  return Reader(file.string(), {}).dx(root);
+  const YAML::Node n = node_at(root, "dx");
+  if (!root.IsMap() || !n.IsDefined()) return std::nullopt;
+  // Read and bounded as read() does, from dx's declaration.
+  const auto& table = isph::simulation_settings();
+  const auto dx =
+      std::find_if(table.begin(), table.end(), [](const auto& s) { return s.key == "dx"; });
+  const Reader r(file.string(), {});
+  const double value = r.number(n, "dx");
+  if (!dx->bounds.holds(value)) r.fail(n, "dx", dx->rule());
+  return value;
 }
 
 Scene load_scene(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
