@@ -6,6 +6,7 @@ add_library(isph_core
   src/core/ranks.cpp
   src/core/settings.cpp
   src/core/seeding.cpp
+  src/core/lattice_case.cpp
   src/core/material_interface.cpp
   src/core/neighbours.cpp
   src/core/particles.cpp
@@ -42,7 +43,7 @@ add_custom_target(isph_version
   COMMENT "isph version and git revision")
 add_dependencies(isph_core isph_version)
 target_link_libraries(isph_core
-  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt MPI::MPI_CXX
+  PUBLIC isph_lattice Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt MPI::MPI_CXX
   PRIVATE PkgConfig::ISPH_HDF5 SuiteSparse::SuiteSparse HYPRE::HYPRE Zoltan::Zoltan)
 # Installed as isph::solver (the top-level CMakeLists.txt, "cmake --install").
 # A program built on the installed library compiles its headers (Eigen's types) for the same

@@ -13,7 +13,7 @@ cmake --build build -j2
 ctest --test-dir build -LE "validation|soak|fuzz|paraview" --output-on-failure --no-tests=error
 
 cmake -S . -B build-asan -DISPH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
-cmake --build build-asan -j2 --target unit_tests geom_tests seeding_tests physics_tests
+cmake --build build-asan -j2 --target unit_tests geom_tests seeding_tests scene_case_tests
 # Full stacks, so that the suppressions (leaks inside assimp, OSMesa, Open MPI) match; Open MPI's
 # plugins stay loaded, so that their frames have names.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0:malloc_context_size=40
@@ -24,6 +24,6 @@ export OMPI_MCA_mca_base_component_disable_dlclose=1
 build-asan/tests/unit_tests --gtest_filter='-*Validation*:Elastic.OscillatingPlateFivePeriods' --gtest_brief=1
 build-asan/tests/geom_tests --gtest_brief=1
 build-asan/tests/seeding_tests --gtest_brief=1
-build-asan/tests/physics_tests --gtest_filter='Checkpoint.*:BlowUpWatch.*' --gtest_brief=1
+build-asan/tests/scene_case_tests --gtest_filter='Checkpoint.*:BlowUpWatch.*' --gtest_brief=1
 ./scripts/fuzz.sh 30
 echo "test.sh: the default suite, the sanitizer build's tests and the fuzz targets pass"

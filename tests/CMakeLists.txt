@@ -7,7 +7,7 @@ add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp
   sparse_solver_test.cpp coupling_test.cpp
   elastic_test.cpp
   suspension_test.cpp
-  scene_test.cpp settings_test.cpp)
+  scene_test.cpp settings_test.cpp lattice_case_test.cpp)
 target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
 # amg_test.cpp and sparse_solver_test.cpp test libisph's internal linear solvers.
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
@@ -30,15 +30,24 @@ add_executable(render_tests render_test.cpp plot_test.cpp surface_test.cpp)
 target_link_libraries(render_tests PRIVATE isph_render GTest::gtest_main)
 gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 
-# Physics tests: whole simulations against exact or published answers.
+# Physics tests: whole simulations against exact or published answers, their cases built with
+# libisph alone (isph/core/lattice_case.hpp).
 add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp bingham_test.cpp dam_break_test.cpp
-  louvain_test.cpp elastic_layer_test.cpp rigid_test.cpp metrics_test.cpp checkpoint_test.cpp
-  active_set_test.cpp wall_condition_test.cpp wall_pressure_test.cpp dormant_walls_test.cpp)
-target_link_libraries(physics_tests PRIVATE isph_metrics isph_scene isph_core fmt::fmt GTest::gtest_main)
-target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
-  ISPH_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+  elastic_layer_test.cpp rigid_test.cpp wall_condition_test.cpp dormant_walls_test.cpp)
+target_link_libraries(physics_tests PRIVATE isph_core fmt::fmt GTest::gtest_main)
+target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 gtest_discover_tests(physics_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(physics_tests TEST_FILTER "*Validation*" TEST_PREFIX "validation." PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
+
+# The shipped scenes run (assets/scenes, read by the scene reader): published cases, checkpoints,
+# the wall's active set, the structures' metrics.
+add_executable(scene_case_tests louvain_test.cpp checkpoint_test.cpp active_set_test.cpp
+  wall_pressure_test.cpp metrics_test.cpp)
+target_link_libraries(scene_case_tests PRIVATE isph_metrics isph_scene isph_core fmt::fmt GTest::gtest_main)
+target_compile_definitions(scene_case_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  ISPH_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")
+gtest_discover_tests(scene_case_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(scene_case_tests TEST_FILTER "*Validation*" TEST_PREFIX "validation." PROPERTIES LABELS validation DISCOVERY_TIMEOUT 60)
 
 # The command line: exit codes and outputs of `isph run` on a short scene.
 add_test(NAME cli.run_writes_outputs

@@ -8,7 +8,7 @@
 // side of the reservoir every step in the same scene at its default step: 150 walls released, then
 // held again at -30 kPa, and 80 J/m of kinetic energy appeared at t = 0.17 s.) The water's energy
 // in the same scene: the validation test at the end.
-#include "support.hpp"
+#include "scene_support.hpp"
 #include <cstdio>
 #include <gtest/gtest.h>
 

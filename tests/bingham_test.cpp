@@ -66,24 +66,21 @@ BinghamResult bingham_poiseuille(double Bn, int per_half_width = 60) {
   // mu_p = 10 Pa s, rho = 1000: viscous time rho h^2 / mu_p = 0.25 s, steady by 1.5 s.
   const double h = 0.05, dx = h / per_half_width, rho = 1000, mu_p = 10, G = 400, L = 8 * dx;
   const double tau_y = Bn * G * h, u_plug = bingham_u_star(Bn, 0.0) * G * h * h / mu_p;
-  const auto yaml = fmt::format(
-      R"(
-dimension: 2
-dx: {dx}
-gravity: [{g}, 0]
-domain: {{lo: [0, {ylo}], hi: [{L}, {yhi}], periodic: [true, false]}}
-materials: {{soil: {{model: bingham, density: {rho}, viscosity: {mu}, viscosity_max: {mu_max},
-                     cohesion: {tau}, friction_angle: 0}}}}
-bodies:
-  - {{kind: wall, box: {{lo: [0, {ylo}], hi: [{L}, 0]}}}}
-  - {{kind: wall, box: {{lo: [0, {H}], hi: [{L}, {yhi}]}}}}
-  - {{kind: soil, box: {{lo: [0, 0], hi: [{L}, {H}]}}}}
-time: {{end: 1.5, output_interval: 1.5}}
-)",
-      fmt::arg("dx", dx), fmt::arg("g", G / rho), fmt::arg("L", L), fmt::arg("ylo", -4 * dx),
-      fmt::arg("yhi", 2 * h + 4 * dx), fmt::arg("H", 2 * h), fmt::arg("rho", rho),
-      fmt::arg("mu", mu_p), fmt::arg("mu_max", 1e4 * mu_p), fmt::arg("tau", tau_y));
-  auto sim = testing_support::make_simulation<2>(yaml);
+  isph::LatticeCase<2> lattice(dx);
+  auto& c = lattice.config();
+  c.gravity = {G / rho, 0, 0};
+  c.periodic = {true, false, false};
+  c.soil.model = isph::SoilModel::Bingham;
+  c.soil.density = rho;
+  c.soil.viscosity = mu_p;
+  c.soil.viscosity_max = 1e4 * mu_p;
+  c.soil.cohesion = tau_y;
+  c.soil.friction_angle = 0;
+  lattice.domain({0, -4 * dx}, {L, 2 * h + 4 * dx});
+  lattice.box(isph::Region::Wall, {{0, -4 * dx}, {L, 0}});
+  lattice.box(isph::Region::Wall, {{0, 2 * h}, {L, 2 * h + 4 * dx}});
+  lattice.box(isph::Region::Soil, {{0, 0}, {L, 2 * h}});
+  auto sim = testing_support::simulation_of(lattice);
   testing_support::run_until(*sim, 1.5);
   const auto& P = sim->particles();
   BinghamResult r;

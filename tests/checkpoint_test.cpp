@@ -4,7 +4,7 @@
 // after the same number of steps. The watch must stop a run on each unphysical state with a
 // diagnosis that says where and what to try.
 #include "isph/core/state_archive.hpp"
-#include "support.hpp"
+#include "scene_support.hpp"
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>

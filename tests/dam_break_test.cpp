@@ -21,17 +21,11 @@ struct Sample {
 
 std::vector<Sample> run_dam_break(int per_a) {
   const double dx = a / per_a;
-  const auto yaml = fmt::format(R"(
-dimension: 2
-dx: {}
-domain: {{lo: [-0.01, -0.01], hi: [{}, 1.0]}}
-bodies:
-  - {{kind: container, inner: {{lo: [0, 0], hi: [{}, {}]}}}}
-  - {{kind: water, box: {{lo: [0, 0], hi: [{}, {}]}}}}
-time: {{end: 0.6, output_interval: 1}}
-)",
-                                dx, 8 * a + 0.01, 8 * a, 16 * a, a, 2 * a);
-  auto sim = testing_support::make_simulation<2>(yaml);
+  isph::LatticeCase<2> lattice(dx);
+  lattice.domain({-0.01, -0.01}, {8 * a + 0.01, 1.0});
+  lattice.container({{0, 0}, {8 * a, 16 * a}});
+  lattice.box(isph::Region::Water, {{0, 0}, {a, 2 * a}});
+  auto sim = testing_support::simulation_of(lattice);
   std::vector<Sample> out;
   auto measure = [&] {
     const auto& P = sim->particles();

@@ -8,14 +8,15 @@
 
 namespace {
 
-const char* kDamBreak = R"(
-dimension: 2
-dx: 0.01
-bodies:
-  - {kind: container, inner: {lo: [0, 0], hi: [1.2, 0.5]}}
-  - {kind: water, box: {lo: [0, 0], hi: [0.2, 0.4]}}
-time: {end: 1, output_interval: 1}
-)";
+// A dam break at dx = 0.01 m: water 0.2 m x 0.4 m in a container 1.2 m x 0.5 m; neighbours
+// reordered every `reorder_every` steps (0: never).
+std::unique_ptr<isph::Simulation<2>> dam_break(int reorder_every) {
+  isph::LatticeCase<2> lattice(0.01);
+  lattice.config().neighbours.reorder_every = reorder_every;
+  lattice.container({{0, 0}, {1.2, 0.5}});
+  lattice.box(isph::Region::Water, {{0, 0}, {0.2, 0.4}});
+  return testing_support::simulation_of(lattice);
+}
 
 double front(const isph::Particles<2>& P) {
   double x = 0.0;
@@ -25,7 +26,7 @@ double front(const isph::Particles<2>& P) {
 }
 
 TEST(DormantWalls, NoFluidEverWithinTheirSupportAndTheSurgeRunsAsWithEveryWall) {
-  auto sim = testing_support::make_simulation<2>(kDamBreak);
+  auto sim = dam_break(isph::NeighbourSettings{}.reorder_every);
   const auto& P = sim->particles();
   const double support = sim->kernel().support();
   std::size_t first_dormant = 0, last_dormant = 0, steps = 0, violations = 0;
@@ -45,7 +46,7 @@ TEST(DormantWalls, NoFluidEverWithinTheirSupportAndTheSurgeRunsAsWithEveryWall) 
   EXPECT_GT(first_dormant, P.size() / 4); // most of the floor and the far wall, at the start
   EXPECT_LT(last_dormant, first_dormant); // woken as the surge reached them
   // The same scene without the partition (no reordering): the front within a particle spacing.
-  auto every_wall = testing_support::make_simulation<2>(kDamBreak, {"neighbours.reorder_every=0"});
+  auto every_wall = dam_break(0);
   testing_support::run_until(*every_wall, 0.4,
                              [&](const isph::StepStats& s) { ASSERT_EQ(s.dormant, 0u); });
   EXPECT_NEAR(front(P), front(every_wall->particles()), 0.01);

@@ -1,4 +1,4 @@
-// The elastic soil in a scene (materials.soil.model: elastic; elastic.hpp, simulation.cpp): a
+// The elastic soil (SoilModel::Elastic; elastic.hpp, simulation.cpp): a
 // layer (Hs = 0.1 m, 1540 kg/m^3, E = 1 MPa, nu = 0.3) on a rigid floor, periodic along x, so that
 // the exact answer is one-dimensional: sigma_yy(y) = -rho_s g (Hs - y), sigma_xx = K0 sigma_yy.
 // The layer starts from the geostatic stress (ElasticSolid::prestress_geostatic); it must stay
@@ -11,17 +11,24 @@
 
 namespace {
 
-const char* layer_scene = R"(
-dimension: 2
-dx: 0.01
-domain: {lo: [0, -0.04], hi: [0.2, 0.3], periodic: [true, false]}
-materials:
-  soil: {model: elastic, density: 1540, youngs_modulus: 1.0e6, poisson_ratio: 0.3}
-bodies:
-  - {kind: wall, box: {lo: [0, -0.04], hi: [0.2, 0]}}
-  - {kind: soil, box: {lo: [0, 0], hi: [0.2, 0.1]}}
-time: {end: 0.3, output_interval: 0.3}
-)";
+// The layer, 0.2 m wide and 0.1 m deep at dx = 0.01 m, on a floor 4 layers thick; with
+// `water`, water 0.2 m deep on it and the soil's start `initial_stress`.
+std::unique_ptr<isph::Simulation<2>>
+layer(bool water, isph::InitialStress initial_stress = isph::InitialStress::Geostatic) {
+  isph::LatticeCase<2> lattice(0.01);
+  auto& soil = lattice.config().soil;
+  soil.model = isph::SoilModel::Elastic;
+  soil.density = 1540;
+  soil.elastic.youngs_modulus = 1.0e6;
+  soil.elastic.poisson_ratio = 0.3;
+  soil.elastic.initial_stress = initial_stress;
+  lattice.config().periodic = {true, false, false};
+  lattice.domain({0, -0.04}, {0.2, water ? 0.5 : 0.3});
+  lattice.box(isph::Region::Wall, {{0, -0.04}, {0.2, 0}});
+  lattice.box(isph::Region::Soil, {{0, 0}, {0.2, 0.1}});
+  if (water) lattice.box(isph::Region::Water, {{0, 0.1}, {0.2, 0.3}});
+  return testing_support::simulation_of(lattice);
+}
 
 // Labelled validation while it fails: measured sigma_yy at mid-depth -758.2 Pa (exact -755.4),
 // sigma_xx / sigma_yy 0.4286 (exact), largest settlement 4.9e-6 m (0.09 of loading from zero),
@@ -30,7 +37,7 @@ time: {end: 0.3, output_interval: 0.3}
 TEST(ElasticSoilValidation, LayerStaysInGeostaticEquilibrium) {
   const double g = 9.81, Hs = 0.1, rho = 1540, dx = 0.01, E = 1.0e6, nu = 0.3;
   const double K = E / (3 * (1 - 2 * nu)), G = E / (2 * (1 + nu)), M = K + 4 * G / 3;
-  auto sim = testing_support::make_simulation<2>(layer_scene);
+  auto sim = layer(false);
   std::vector<double> y0(sim->particles().size());
   for (std::size_t i = 0; i < y0.size(); ++i)
     y0[sim->particles().id[i]] = sim->particles().x[i][1];
@@ -74,23 +81,12 @@ TEST(ElasticSoilValidation, LayerStaysInGeostaticEquilibrium) {
   EXPECT_LT(worst_settlement, 0.1 * settle_from_zero);
 }
 
-// Water 0.2 m deep on the layer (appended to the bodies), the soil's start given by
-// materials.soil.initial_stress.
-std::string with_water(const std::string& initial_stress) {
-  std::string yaml = layer_scene;
-  yaml.insert(yaml.find("time:"), "  - {kind: water, box: {lo: [0, 0.1], hi: [0.2, 0.3]}}\n");
-  yaml.replace(yaml.find("hi: [0.2, 0.3], periodic"), 14, "hi: [0.2, 0.5]");
-  yaml.replace(yaml.find("poisson_ratio: 0.3}"), 19,
-               "poisson_ratio: 0.3, initial_stress: " + initial_stress + "}");
-  return yaml;
-}
-
 // Coupled both ways (couple_to_water): the soil is a moving wall of the water's
 // projection and carries the water's pressure on it. Started in equilibrium with the water at
 // rest on it, nothing may move: the still-water criteria of the tank (hydrostatic_test.cpp).
 TEST(ElasticSoil, StillWaterOnTheLayerStaysStill) {
   const double g = 9.81, Hw = 0.2, dx = 0.01;
-  auto sim = testing_support::make_simulation<2>(with_water("geostatic"));
+  auto sim = layer(true, isph::InitialStress::Geostatic);
   double water_vmax = 0.0, top_drift = 0.0, top0 = 0.0, intercept = 0.0, slope = 0.0;
   int samples = 0;
   const auto top_row = [&] {
@@ -152,7 +148,7 @@ TEST(ElasticSoil, WaterLoadSettlesTheLayerAtTheLoadedPeriod) {
     beta -= f / (std::tan(beta) + beta / std::pow(std::cos(beta), 2));
   }
   const double period = 2 * M_PI * Hs / (beta * c_p), settlement = rho_w * g * Hw * y_top / M;
-  auto sim = testing_support::make_simulation<2>(with_water("self_weight"));
+  auto sim = layer(true, isph::InitialStress::SelfWeight);
   std::vector<double> t, d;
   const auto top_row = [&] {
     const auto& P = sim->particles();

@@ -1,7 +1,7 @@
 // Still water in a tank: after settling, the pressure is hydrostatic p = rho g (H - y) (bottom
 // pressure within 2 % of rho g H), no particle moves faster than 1 % of sqrt(g H), and no
 // particle is inside or through a wall. 2D here; the coarse 3D case carries the label validation.
-#include "package_consumer/still_water_tank.hpp"
+#include "isph/io/probes.hpp"
 #include "support.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -51,25 +51,21 @@ Hydrostatic measure_tank(const isph::Particles<D>& P, double H, double width, do
           outside};
 }
 
+/// The box [0, width) x [0, top) (x [0, width) in 3D, the last axis up).
+template <int D>
+geom::Box tank_box(double width, double top) {
+  return D == 2 ? geom::Box{{0, 0, 0}, {width, top, 0}} : geom::Box{{0, 0, 0}, {width, width, top}};
+}
+
 template <int D>
 Hydrostatic run_tank(double H, double width, double dx, double end, const std::string& solver,
                      const std::string& preconditioner = "jacobi") {
-  const std::string lo = D == 2 ? "[0, 0]" : "[0, 0, 0]";
-  const std::string inner_hi = D == 2 ? fmt::format("[{}, {}]", width, 1.5 * H)
-                                      : fmt::format("[{}, {}, {}]", width, width, 1.5 * H);
-  const std::string water_hi =
-      D == 2 ? fmt::format("[{}, {}]", width, H) : fmt::format("[{}, {}, {}]", width, width, H);
-  const auto yaml = fmt::format(R"(
-dimension: {}
-dx: {}
-bodies:
-  - {{kind: container, inner: {{lo: {}, hi: {}}}}}
-  - {{kind: water, box: {{lo: {}, hi: {}}}}}
-time: {{end: {}, output_interval: 1}}
-pressure: {{solver: {}, preconditioner: {}}}
-)",
-                                D, dx, lo, inner_hi, lo, water_hi, end, solver, preconditioner);
-  auto sim = testing_support::make_simulation<D>(yaml);
+  isph::LatticeCase<D> lattice(dx);
+  lattice.config().pressure.solver = *isph::from_word<isph::LinearSolver>(solver);
+  lattice.config().pressure.preconditioner = *isph::from_word<isph::Preconditioner>(preconditioner);
+  lattice.container(tank_box<D>(width, 1.5 * H));
+  lattice.box(isph::Region::Water, tank_box<D>(width, H));
+  auto sim = testing_support::simulation_of(lattice);
   testing_support::run_until(*sim, end);
   return measure_tank(sim->particles(), H, width, dx);
 }
@@ -100,21 +96,6 @@ TEST(Hydrostatic, Tank2DCholmod) {
   report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod"),
          "hydrostatic_tank_2d_cholmod");
 }
-TEST(Hydrostatic, Tank2DBuiltFromParticlesAlone) {
-  // The same tank built with libisph alone (no scene reader, no seeding from meshes): a lattice of
-  // water 0.5 m x 0.5 m in a container of three wall layers (the quintic kernel's support), so
-  // that the solver is tested without the app layer.
-  const double dx = 0.0125, H = 0.5, width = 0.5;
-  isph::SimulationConfig cfg;
-  cfg.time.end = 1.0;
-  cfg.pressure.preconditioner = isph::Preconditioner::Jacobi;
-  isph::Particles<2> P = tank::still_water(dx, H, width, cfg);
-  isph::validate(cfg);
-  isph::Simulation<2> sim(cfg, std::move(P));
-  testing_support::run_until(sim, cfg.time.end);
-  report("2D tank from particles alone", measure_tank(sim.particles(), H, width, dx),
-         "hydrostatic_tank_2d_particles");
-}
 /// Least-squares slope dp/dy over the particles of `phase` with lo < y < hi.
 template <int D>
 double pressure_slope(const isph::Particles<D>& P, isph::Phase phase, double lo, double hi) {
@@ -141,19 +122,15 @@ TEST(Hydrostatic, TwoLayerColumn2D) {
   // hydrostatic pressure an equilibrium. Slopes are fitted away from the interface, the floor and
   // the surface (3h).
   const double dx = 0.01, g = 9.81, interface = 0.2, top = 0.5, margin = 3 * dx;
-  const auto yaml = fmt::format(R"(
-dimension: 2
-dx: {}
-materials:
-  soil: {{model: newtonian, density: 1540, viscosity: 1.0e-2}}
-bodies:
-  - {{kind: container, inner: {{lo: [0, 0], hi: [0.3, 0.75]}}}}
-  - {{kind: soil, box: {{lo: [0, 0], hi: [0.3, {}]}}}}
-  - {{kind: water, box: {{lo: [0, {}], hi: [0.3, {}]}}}}
-time: {{end: 2.0, output_interval: 2}}
-)",
-                                dx, interface, interface, top);
-  auto sim = testing_support::make_simulation<2>(yaml);
+  isph::LatticeCase<2> lattice(dx);
+  auto& heavy = lattice.config().soil;
+  heavy.model = isph::SoilModel::Newtonian;
+  heavy.density = 1540;
+  heavy.viscosity = 1.0e-2;
+  lattice.container({{0, 0}, {0.3, 0.75}});
+  lattice.box(isph::Region::Soil, {{0, 0}, {0.3, interface}});
+  lattice.box(isph::Region::Water, {{0, interface}, {0.3, top}});
+  auto sim = testing_support::simulation_of(lattice);
   testing_support::run_until(*sim, 2.0);
   const auto& P = sim->particles();
   const double water = -pressure_slope(P, isph::Phase::Water, interface + margin, top - margin);
@@ -187,32 +164,22 @@ TEST(HydrostaticValidation, Tank3DCoarse) {
 
 namespace {
 
-/// The probes (`lists`, the YAML of the block's lists) of still water H deep in a tank W wide
-/// (and W deep in 3D) read at time `end`, by column name (a missing name fails the test).
+/// The probes `probes` of still water H deep in a tank W wide (and W deep in 3D) read at time
+/// `end`, by column name (a missing name fails the test).
 template <int D>
 std::function<double(const std::string&)> probe_values(double H, double W, double dx, double end,
-                                                       const std::string& lists) {
-  const auto box = [&](double top) {
-    return D == 2 ? fmt::format("{{lo: [0, 0], hi: [{}, {}]}}", W, top)
-                  : fmt::format("{{lo: [0, 0, 0], hi: [{}, {}, {}]}}", W, W, top);
-  };
-  const auto yaml = fmt::format(R"(
-dimension: {}
-dx: {}
-bodies:
-  - {{kind: container, inner: {}}}
-  - {{kind: water, box: {}}}
-time: {{end: {}, output_interval: 1}}
-pressure: {{solver: cg, preconditioner: jacobi}}
-probes:
-{})",
-                                D, dx, box(1.5 * H), box(H), end, lists);
-  const scene::Scene sc = scene::parse_scene(yaml, "probe-tank");
-  auto sim = testing_support::simulation_of<D>(sc);
+                                                       const isph::ProbeSettings& probes) {
+  isph::LatticeCase<D> lattice(dx);
+  lattice.config().pressure.solver = isph::LinearSolver::CG;
+  lattice.config().pressure.preconditioner = isph::Preconditioner::Jacobi;
+  lattice.container(tank_box<D>(W, 1.5 * H));
+  lattice.box(isph::Region::Water, tank_box<D>(W, H));
+  auto sim = testing_support::simulation_of(lattice);
+  isph::validate(probes, sim->config(), 2);
   testing_support::run_until(*sim, end);
-  const isph::Probes<D> probes(sc.probes, sim->config());
-  const std::vector<std::string> names = probes.columns();
-  const std::vector<double> v = probes.measure(sim->context());
+  const isph::Probes<D> read(probes, sim->config());
+  const std::vector<std::string> names = read.columns();
+  const std::vector<double> v = read.measure(sim->context());
   EXPECT_EQ(names.size(), v.size());
   return [names, v](const std::string& name) {
     const auto at = std::find(names.begin(), names.end(), name);
@@ -232,19 +199,16 @@ TEST(Probes, ReadTheHydrostaticTankExactly) {
   // (the resultant at H_p / 3) within 1 %; the gauge reads H within dx / 2 and the velocity probe
   // stays still.
   const double H = 0.5, W = 0.5, dx = 0.01, rho = 1000.0, g = 9.81;
-  const auto value = probe_values<2>(H, W, dx, 2.0, R"(  pressure:
-    - {name: side_low, at: [0, 0.05], size: 0.02, normal: [1, 0]}
-    - {name: side_mid, at: [0, 0.25], size: 0.02, normal: [1, 0]}
-    - {name: floor, at: [0.25, 0], size: 0.02, normal: [0, 1]}
-    - {name: floor_point, at: [0.3, 0]}
-  velocity:
-    - {name: u, at: [0.25, 0.25]}
-  gauges:
-    - {name: level, at: [0.25]}
-  loads:
-    - {name: bed, body: 0, region: {lo: [0.01, -0.1], hi: [0.49, 0.0]}}
-    - {name: side, body: 0, region: {lo: [-0.1, 0.0], hi: [0.0, 0.75]}, about: [0, 0]}
-)");
+  isph::ProbeSettings probes;
+  probes.pressure = {{"side_low", {0, 0.05}, {1, 0}, 0.02},
+                     {"side_mid", {0, 0.25}, {1, 0}, 0.02},
+                     {"floor", {0.25, 0}, {0, 1}, 0.02},
+                     {"floor_point", {0.3, 0}}};
+  probes.velocity = {{"u", {0.25, 0.25}}};
+  probes.gauges = {{"level", {0.25}}};
+  probes.loads = {{"bed", 0, true, {0.01, -0.1}, {0.49, 0.0}},
+                  {"side", 0, true, {-0.1, 0.0}, {0.0, 0.75}, {0, 0}}};
+  const auto value = probe_values<2>(H, W, dx, 2.0, probes);
   const double Hp = H - 0.5 * dx;
   const auto hydrostatic = [&](double y) { return rho * g * (Hp - y); };
   for (const auto& [name, y] : std::vector<std::pair<std::string, double>>{
@@ -276,14 +240,12 @@ TEST(ProbesValidation, ReadThe3DTank) {
   // The wall's region takes all of its particles, those along the edges where it meets the
   // floor and the other walls included: the water near an edge loads both walls' particles.
   const double H = 0.3, W = 0.15, dx = 0.01, rho = 1000.0, g = 9.81;
-  const auto value = probe_values<3>(H, W, dx, 0.5, R"(  pressure:
-    - {name: side, at: [0, 0.075, 0.05], size: 0.02, normal: [1, 0, 0]}
-    - {name: floor, at: [0.075, 0.075, 0], size: 0.02, normal: [0, 0, 1]}
-  gauges:
-    - {name: level, at: [0.075, 0.075]}
-  loads:
-    - {name: wall, body: 0, region: {lo: [-0.1, -0.1, -0.1], hi: [0, 0.25, 0.45]}, about: [0, 0, 0]}
-)");
+  isph::ProbeSettings probes;
+  probes.pressure = {{"side", {0, 0.075, 0.05}, {1, 0, 0}, 0.02},
+                     {"floor", {0.075, 0.075, 0}, {0, 0, 1}, 0.02}};
+  probes.gauges = {{"level", {0.075, 0.075}}};
+  probes.loads = {{"wall", 0, true, {-0.1, -0.1, -0.1}, {0, 0.25, 0.45}, {0, 0, 0}}};
+  const auto value = probe_values<3>(H, W, dx, 0.5, probes);
   const double Hp = H - 0.5 * dx;
   const auto hydrostatic = [&](double z) { return rho * g * (Hp - z); };
   const double force = 0.5 * rho * g * Hp * Hp * W, moment = rho * g * Hp * Hp * Hp * W / 6.0;

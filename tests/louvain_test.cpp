@@ -5,7 +5,7 @@
 // erodes the bed behind the gate. The full runs (both variants, to 1 s, at the scene's resolution)
 // are labelled validation and write their fronts and erosion to validation-results/.
 #include "isph/io/profiles.hpp"
-#include "support.hpp"
+#include "scene_support.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 

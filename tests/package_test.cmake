@@ -7,7 +7,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${OUT}/pref
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed with exit code ${rc}")
 endif()
-foreach(f lib/libisph_core.a lib/libisph_geom.a lib/cmake/isph/isphConfig.cmake
+foreach(f lib/libisph_core.a lib/libisph_geom.a lib/libisph_lattice.a lib/cmake/isph/isphConfig.cmake
           include/isph/scheme/simulation.hpp include/geom/mesh.hpp bin/isph)
   if(NOT EXISTS ${OUT}/prefix/${f})
     message(FATAL_ERROR "cmake --install did not install ${f}")

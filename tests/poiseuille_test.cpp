@@ -12,27 +12,20 @@ double poiseuille_error(double h_over_dx, const std::string& kernel,
                         const std::string& solve = "explicit") {
   const double L = 1e-3, nu = 1e-6, F = 1e-4, dx = L / 20;
   const double umax = F * L * L / (8 * nu);
-  const auto yaml =
-      fmt::format(R"(
-dimension: 2
-dx: {dx}
-h_over_dx: {hdx}
-kernel: {kernel}
-gravity: [{F}, 0]
-domain: {{lo: [0, {ylo}], hi: [{L}, {yhi}], periodic: [true, false]}}
-materials: {{water: {{density: 1000, viscosity: {mu}}}}}
-bodies:
-  - {{kind: wall, box: {{lo: [0, {ylo}], hi: [{L}, 0]}}}}
-  - {{kind: wall, box: {{lo: [0, {L}], hi: [{L}, {yhi}]}}}}
-  - {{kind: water, box: {{lo: [0, 0], hi: [{L}, {L}]}}}}
-time: {{end: 1.0, output_interval: 1.0}}
-turbulence: {{enabled: false}}
-viscosity: {{solve: {solve}}}
-)",
-                  fmt::arg("dx", dx), fmt::arg("hdx", h_over_dx), fmt::arg("kernel", kernel),
-                  fmt::arg("F", F), fmt::arg("L", L), fmt::arg("ylo", -4 * dx),
-                  fmt::arg("yhi", L + 4 * dx), fmt::arg("mu", 1000 * nu), fmt::arg("solve", solve));
-  auto sim = testing_support::make_simulation<2>(yaml);
+  isph::LatticeCase<2> lattice(dx);
+  auto& c = lattice.config();
+  c.h_over_dx = h_over_dx;
+  c.kernel = *isph::from_word<isph::KernelType>(kernel);
+  c.gravity = {F, 0, 0};
+  c.periodic = {true, false, false};
+  c.water.viscosity = 1000 * nu;
+  c.turbulence.enabled = false;
+  c.viscosity.solve = *isph::from_word<isph::ViscousSolve>(solve);
+  lattice.domain({0, -4 * dx}, {L, L + 4 * dx});
+  lattice.box(isph::Region::Wall, {{0, -4 * dx}, {L, 0}});
+  lattice.box(isph::Region::Wall, {{0, L}, {L, L + 4 * dx}});
+  lattice.box(isph::Region::Water, {{0, 0}, {L, L}});
+  auto sim = testing_support::simulation_of(lattice);
   testing_support::run_until(*sim, 1.0);
   const auto& P = sim->particles();
   double worst = 0.0;

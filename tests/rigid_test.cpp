@@ -30,22 +30,20 @@ double water_line(const isph::Particles<D>& P, Keep keep) {
   return -a / b;
 }
 
-const char* box_scene = R"(
-dimension: 2
-dx: 0.01
-domain: {lo: [-0.05, -0.05], hi: [0.85, 0.7]}
-materials:
-  structure: {density: 500}
-bodies:
-  - {name: box, kind: structure, box: {lo: [0.3, 0.25], hi: [0.5, 0.35]}, motion: free}
-  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.8, 0.6]}, open_top: true}
-  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.8, 0.3]}}
-time: {end: 1.0, output_interval: 1.0}
-)";
+// A box 0.2 m x 0.1 m of density 500 free in water 0.3 m deep in a tank 0.8 m wide.
+std::unique_ptr<isph::Simulation<2>> light_box() {
+  isph::LatticeCase<2> lattice(0.01);
+  lattice.config().structure.density = 500;
+  lattice.domain({-0.05, -0.05}, {0.85, 0.7});
+  lattice.free_structure({{0.3, 0.25}, {0.5, 0.35}});
+  lattice.container({{0, 0}, {0.8, 0.6}});
+  lattice.box(isph::Region::Water, {{0, 0}, {0.8, 0.3}});
+  return testing_support::simulation_of(lattice);
+}
 
 TEST(RigidBody, LightBoxFloatsAtHalfItsHeight) {
   const double height = 0.1, width = 0.2;
-  auto sim = testing_support::make_simulation<2>(box_scene);
+  auto sim = light_box();
   const auto& body = sim->rigid_bodies();
   ASSERT_EQ(body.count(), 1u);
   EXPECT_NEAR(body.mass(0), 500 * height * width, 1e-9); // 10 kg/m
@@ -78,18 +76,13 @@ TEST(RigidBody, LightBoxFloatsAtHalfItsHeight) {
 // The water's force on a fixed wall of a still tank (the right wall made a structure): the
 // hydrostatic thrust rho g H^2 / 2 per unit width, H from the fitted water line as above.
 TEST(RigidBody, ForceOnAFixedWallIsTheHydrostaticThrust) {
-  const char* scene = R"(
-dimension: 2
-dx: 0.01
-domain: {lo: [-0.05, -0.05], hi: [0.6, 0.7]}
-bodies:
-  - {name: plate, kind: structure, box: {lo: [0.5, -0.03], hi: [0.53, 0.6]}}
-  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.5, 0.6]}, open_top: true}
-  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.5, 0.3]}}
-time: {end: 0.5, output_interval: 0.5}
-)";
+  isph::LatticeCase<2> lattice(0.01);
+  lattice.domain({-0.05, -0.05}, {0.6, 0.7});
+  lattice.box(isph::Region::Structure, {{0.5, -0.03}, {0.53, 0.6}});
+  lattice.container({{0, 0}, {0.5, 0.6}});
+  lattice.box(isph::Region::Water, {{0, 0}, {0.5, 0.3}});
   const double rho_g = 1000 * 9.81;
-  auto sim = testing_support::make_simulation<2>(scene);
+  auto sim = testing_support::simulation_of(lattice);
   double force = 0.0, level = 0.0, weight = 0.0;
   testing_support::run_until(*sim, 0.5, [&](const isph::StepStats& s) {
     if (s.time < 0.2) return; // settled
@@ -116,21 +109,14 @@ time: {end: 0.5, output_interval: 0.5}
 // two versions of the wall active set with nearly the same trajectory to t = 0.8 s measured +1.4
 // and +6.0 %.
 TEST(RigidBodyValidation, LightSlabFloatsAtHalfItsHeight3D) {
-  const char* scene = R"(
-dimension: 3
-dx: 0.02
-domain: {lo: [-0.08, -0.08, -0.08], hi: [0.68, 0.68, 0.6]}
-materials:
-  structure: {density: 500}
-bodies:
-  - {name: slab, kind: structure, box: {lo: [0.2, 0.2, 0.1], hi: [0.4, 0.4, 0.2]}, motion: free}
-  - {name: tank, kind: container, inner: {lo: [0, 0, 0], hi: [0.6, 0.6, 0.5]}, open_top: true}
-  - {name: water, kind: water, box: {lo: [0, 0, 0], hi: [0.6, 0.6, 0.15]}}
-gravity: [0, 0, -9.81]
-time: {end: 1.0, output_interval: 1.0}
-)";
+  isph::LatticeCase<3> lattice(0.02);
+  lattice.config().structure.density = 500;
+  lattice.domain({-0.08, -0.08, -0.08}, {0.68, 0.68, 0.6});
+  lattice.free_structure({{0.2, 0.2, 0.1}, {0.4, 0.4, 0.2}});
+  lattice.container({{0, 0, 0}, {0.6, 0.6, 0.5}});
+  lattice.box(isph::Region::Water, {{0, 0, 0}, {0.6, 0.6, 0.15}});
   const double height = 0.1;
-  auto sim = testing_support::make_simulation<3>(scene);
+  auto sim = testing_support::simulation_of(lattice);
   const auto& body = sim->rigid_bodies();
   ASSERT_EQ(body.count(), 1u);
   EXPECT_NEAR(body.mass(0), 500 * 0.2 * 0.2 * height, 1e-9);
@@ -160,16 +146,16 @@ time: {end: 1.0, output_interval: 1.0}
 namespace {
 
 /// A box of 2800 kg/m^3 (0.1 m square) standing on the floor of a tank under 0.35 m of water.
-const char* heavy_box_scene = R"(
-dimension: 2
-dx: 0.01
-domain: {lo: [-0.05, -0.05], hi: [0.65, 0.6]}
-bodies:
-  - {name: box, kind: structure, box: {lo: [0.25, 0], hi: [0.35, 0.1]}, motion: free}
-  - {name: tank, kind: container, inner: {lo: [0, 0], hi: [0.6, 0.5]}, open_top: true}
-  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.6, 0.35]}}
-time: {end: 0.5, output_interval: 0.5}
-)";
+// A box 0.1 m square of the structures' density (2800) free in water 0.35 m deep in a tank
+// 0.6 m wide, its bottom `bottom` above the floor.
+std::unique_ptr<isph::Simulation<2>> heavy_box(double bottom) {
+  isph::LatticeCase<2> lattice(0.01);
+  lattice.domain({-0.05, -0.05}, {0.65, 0.6});
+  lattice.free_structure({{0.25, bottom}, {0.35, bottom + 0.1}});
+  lattice.container({{0, 0}, {0.6, 0.5}});
+  lattice.box(isph::Region::Water, {{0, 0}, {0.6, 0.35}});
+  return testing_support::simulation_of(lattice);
+}
 
 } // namespace
 
@@ -178,7 +164,7 @@ time: {end: 0.5, output_interval: 0.5}
 // floor is the contact law's, load / (m omega^2), omega = 2 pi / (10 contact steps), the load its
 // weight and the water's pressure on its top face; no jitter.
 TEST(RigidBody, HeavyBoxStandsStillOnTheFloor) {
-  auto sim = testing_support::make_simulation<2>(heavy_box_scene);
+  auto sim = heavy_box(0.0);
   const auto& body = sim->rigid_bodies();
   const double m = body.mass(0), g = 9.81;
   double overlap = 0.0, weight = 0.0, load = 0.0, speed = 0.0;
@@ -207,9 +193,7 @@ TEST(RigidBody, HeavyBoxStandsStillOnTheFloor) {
 // does not rest as still as the box placed on the floor: a few water particles stay trapped under
 // it and rattle (docs/method.md, "Structures": weak points).
 TEST(RigidBody, HeavyBoxSinksAndComesToRestOnTheFloor) {
-  auto sim = testing_support::make_simulation<2>(
-      heavy_box_scene, {"bodies.0.box={lo: [0.25, 0.03], hi: [0.35, 0.13]}",
-                        "time={end: 0.6, output_interval: 0.6}"});
+  auto sim = heavy_box(0.03);
   const auto& body = sim->rigid_bodies();
   ASSERT_EQ(body.count(), 1u);
   EXPECT_NEAR(body.mass(0), 2800 * 0.1 * 0.1, 1e-9);
@@ -238,21 +222,16 @@ TEST(RigidBody, HeavyBoxSinksAndComesToRestOnTheFloor) {
 // momentum-conserving (measured here: 13 % of the momentum drifts in 0.5 s; docs/method.md,
 // "Structures").
 TEST(RigidBody, MomentumOfBoxAndWaterIsConserved) {
-  const char* scene = R"(
-dimension: 2
-dx: 0.01
-gravity: [0, 0]
-domain: {lo: [-0.5, -0.5], hi: [1.0, 0.8]}
-materials:
-  structure: {density: 1000}
-bodies:
-  - {name: box, kind: structure, box: {lo: [0.15, 0.1], hi: [0.25, 0.2]}, motion: free,
-     velocity: [0.2, 0]}
-  - {name: water, kind: water, box: {lo: [0, 0], hi: [0.5, 0.3]}}
-time: {end: 0.5, output_interval: 0.5, dt_max: 2e-3}
-pressure: {gradient: symmetric}
-)";
-  auto sim = testing_support::make_simulation<2>(scene);
+  isph::LatticeCase<2> lattice(0.01);
+  auto& c = lattice.config();
+  c.gravity = {0, 0, 0};
+  c.structure.density = 1000;
+  c.time.dt_max = 2e-3;
+  c.pressure.gradient = isph::PressureGradient::Symmetric;
+  lattice.domain({-0.5, -0.5}, {1.0, 0.8});
+  lattice.free_structure({{0.15, 0.1}, {0.25, 0.2}}, {0.2, 0});
+  lattice.box(isph::Region::Water, {{0, 0}, {0.5, 0.3}});
+  auto sim = testing_support::simulation_of(lattice);
   const auto& body = sim->rigid_bodies();
   ASSERT_EQ(body.count(), 1u);
   const auto momentum = [&] {

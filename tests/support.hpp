@@ -1,8 +1,9 @@
 #pragma once
 /// \file support.hpp
-/// Helpers shared by the tests: build a simulation from scene text, run it, write measured curves.
+/// Helpers shared by the physics tests: build a simulation of a case (libisph alone), run it,
+/// write measured curves.
+#include "isph/core/lattice_case.hpp"
 #include "isph/scheme/time_loop.hpp"
-#include "scene.hpp"
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -12,27 +13,12 @@
 
 namespace testing_support {
 
-/// A simulation of a parsed scene, seeded.
+/// The simulation of a case built on the lattice (isph/core/lattice_case.hpp).
 template <int D>
-std::unique_ptr<isph::Simulation<D>> simulation_of(scene::Scene sc) {
-  auto p = scene::seed_particles<D>(sc);
-  return std::make_unique<isph::Simulation<D>>(sc.config, std::move(p));
+std::unique_ptr<isph::Simulation<D>> simulation_of(const isph::LatticeCase<D>& lattice) {
+  auto seeded = lattice.build();
+  return std::make_unique<isph::Simulation<D>>(seeded.config, std::move(seeded.particles));
 }
-
-template <int D>
-std::unique_ptr<isph::Simulation<D>>
-make_simulation(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
-  return simulation_of<D>(scene::parse_scene(yaml, "test-scene", overrides));
-}
-
-#ifdef ISPH_SCENES_DIR
-/// A simulation of the scene file `name` of assets/scenes, with `--set` style overrides.
-template <int D>
-std::unique_ptr<isph::Simulation<D>> scene_simulation(const std::string& name,
-                                                      const std::vector<std::string>& overrides) {
-  return simulation_of<D>(scene::load_scene(std::string(ISPH_SCENES_DIR) + "/" + name, overrides));
-}
-#endif
 
 /// Steps to time `end` by the run's own time loop, calling `each` after every step.
 template <int D>

@@ -10,27 +10,34 @@
 #include <cstdio>
 #include <gtest/gtest.h>
 
+namespace {
+
+// A case of water of 1e-6 Pa s without turbulence at spacing dx under `gravity`, at a CFL number of
+// 0.2, for the regions the test adds.
+isph::LatticeCase<2> inviscid_tank(double dx, const std::array<double, 3>& gravity) {
+  isph::LatticeCase<2> lattice(dx);
+  auto& c = lattice.config();
+  c.gravity = gravity;
+  c.water.viscosity = 1.0e-6;
+  c.time.cfl = 0.2;
+  c.turbulence.enabled = false;
+  return lattice;
+}
+
+} // namespace
+
 // A film 4 particles thick and 60 long slides at U = 1 m/s over the floor of a tank, without
 // gravity, for 0.06 s (12 spacings): exact, uniform motion at U and p = 0. Measured with the
 // wall's own normal (before boundary_normal): the floor ahead of the front pushed the tip back
 // and up (its normals there at about 45 degrees): |v_y| up to 0.89 m/s, v_x down to 0.61 m/s,
 // 16 kPa.
 TEST(WallCondition, FilmSlidesOverTheFloorUndisturbed) {
-  const char* yaml = R"(
-dimension: 2
-dx: 0.005
-gravity: [0, 0]
-domain: {lo: [-0.02, -0.02], hi: [0.62, 0.2]}
-materials:
-  water: {density: 1000, viscosity: 1.0e-6}
-bodies:
-  - {kind: container, inner: {lo: [0, 0], hi: [0.6, 0.15]}, open_top: true}
-  - {kind: water, box: {lo: [0.1, 0], hi: [0.4, 0.02]}, velocity: [1, 0]}
-time: {end: 0.06, output_interval: 1, cfl: 0.2}
-turbulence: {enabled: false}
-)";
   constexpr double U = 1.0, rho = 1000.0;
-  auto sim = testing_support::make_simulation<2>(yaml);
+  auto lattice = inviscid_tank(0.005, {0, 0});
+  lattice.domain({-0.02, -0.02}, {0.62, 0.2});
+  lattice.container({{0, 0}, {0.6, 0.15}});
+  lattice.box(isph::Region::Water, {{0.1, 0}, {0.4, 0.02}}, {U, 0});
+  auto sim = testing_support::simulation_of(lattice);
   const auto& P = sim->particles();
   double vertical = 0.0, slowest = U, pressure = 0.0;
   testing_support::run_until(*sim, 0.06, [&](const isph::StepStats&) {
@@ -54,21 +61,12 @@ turbulence: {enabled: false}
 // With the wall's own normal the walls at the block's top and bottom corners saw the fall as
 // flow into or out of the wall (measured: |v_x| up to 0.56 m/s, |v_y + g t| 0.30 m/s, 15 kPa).
 TEST(WallCondition, BlockFallsFreelyBesideAWall) {
-  const char* yaml = R"(
-dimension: 2
-dx: 0.005
-gravity: [0, -9.81]
-domain: {lo: [-0.02, -0.02], hi: [0.32, 0.4]}
-materials:
-  water: {density: 1000, viscosity: 1.0e-6}
-bodies:
-  - {kind: container, inner: {lo: [0, 0], hi: [0.3, 0.35]}, open_top: true}
-  - {kind: water, box: {lo: [0, 0.1], hi: [0.1, 0.2]}}
-time: {end: 0.1, output_interval: 1, cfl: 0.2}
-turbulence: {enabled: false}
-)";
   constexpr double g = 9.81, rho = 1000.0, end = 0.1;
-  auto sim = testing_support::make_simulation<2>(yaml);
+  auto lattice = inviscid_tank(0.005, {0, -g});
+  lattice.domain({-0.02, -0.02}, {0.32, 0.4});
+  lattice.container({{0, 0}, {0.3, 0.35}});
+  lattice.box(isph::Region::Water, {{0, 0.1}, {0.1, 0.2}});
+  auto sim = testing_support::simulation_of(lattice);
   const auto& P = sim->particles();
   double sideways = 0.0, vertical_error = 0.0, pressure = 0.0, wall_pressure = 0.0;
   testing_support::run_until(*sim, end, [&](const isph::StepStats& s) {
@@ -102,20 +100,11 @@ namespace {
 // Water at rest 0.1 m deep in a tank 0.2 m wide, after one step (so that the free surface is
 // flagged): the wall condition's pieces (wall_condition.hpp) against exact answers.
 std::unique_ptr<isph::Simulation<2>> still_tank() {
-  const char* yaml = R"(
-dimension: 2
-dx: 0.01
-gravity: [0, -9.81]
-domain: {lo: [-0.05, -0.05], hi: [0.25, 0.3]}
-materials:
-  water: {density: 1000, viscosity: 1.0e-6}
-bodies:
-  - {kind: container, inner: {lo: [0, 0], hi: [0.2, 0.25]}, open_top: true}
-  - {kind: water, box: {lo: [0, 0], hi: [0.2, 0.1]}}
-time: {end: 1, output_interval: 1, cfl: 0.2}
-turbulence: {enabled: false}
-)";
-  auto sim = testing_support::make_simulation<2>(yaml);
+  auto lattice = inviscid_tank(0.01, {0, -9.81});
+  lattice.domain({-0.05, -0.05}, {0.25, 0.3});
+  lattice.container({{0, 0}, {0.2, 0.25}});
+  lattice.box(isph::Region::Water, {{0, 0}, {0.2, 0.1}});
+  auto sim = testing_support::simulation_of(lattice);
   testing_support::run_until(*sim, 1e-4);
   return sim;
 }

@@ -6,7 +6,7 @@
 // and the impact's arrival much less: those are asserted, the peaks reported. The curves go to
 // validation-results/ for the report.
 #include "scene.hpp"
-#include "support.hpp"
+#include "scene_support.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 

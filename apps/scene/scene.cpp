@@ -1,4 +1,5 @@
 #include "geom/mesh_check.hpp"
+#include "isph/core/seeding.hpp"
 #include "reader.hpp"
 #include <fstream>
 #include <map>
@@ -157,8 +158,7 @@ void read_gravity_and_domain(const Reader& r, const YAML::Node& root, Scene& s) 
   if (const auto g = root["gravity"])
     c.gravity = r.vec(g, "gravity", c.dim);
   else
-    c.gravity =
-        c.dim == 2 ? std::array<double, 3>{0, -9.81, 0} : std::array<double, 3>{0, 0, -9.81};
+    c.gravity = isph::standard_gravity(c.dim);
   const auto d = root["domain"];
   if (!d) return;
   r.keys(d, "domain", {"lo", "hi", "periodic"});

@@ -1,21 +1,21 @@
-// Still water 0.5 m deep in a 0.5 m wide tank, built from particles with the installed libisph
-// alone: after 1 s the pressure fitted over the water is hydrostatic, p = rho g (H - y), its value
+// Still water 0.5 m deep in a 0.5 m wide tank, built on the particle lattice with the installed
+// libisph alone (isph::LatticeCase): after 1 s the pressure fitted over the water is hydrostatic, p = rho g (H - y), its value
 // at the floor within 2 % of rho g H and its slope within 2 % of -rho g. Exit code 0 when it is.
+#include "isph/core/lattice_case.hpp"
 #include "isph/scheme/simulation.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include "isph/version.hpp"
-#include "still_water_tank.hpp"
 #include <cmath>
 #include <cstdio>
 
 int main() {
   const double H = 0.5, rho = 1000.0, g = 9.81;
-  isph::SimulationConfig cfg;
-  cfg.time.end = 1.0;
-  isph::Particles<2> P = tank::still_water(0.0125, H, 0.5, cfg);
-  isph::validate(cfg);
+  isph::LatticeCase<2> tank(0.0125);
+  tank.container({{0, 0}, {0.5, 1.5 * H}});
+  tank.box(isph::Region::Water, {{0, 0}, {0.5, H}});
+  auto [cfg, P] = tank.build();
   isph::Simulation<2> sim(cfg, std::move(P));
-  isph::run_until<2>(sim, cfg.time.end, {});
+  isph::run_until<2>(sim, 1.0, {});
   // Least squares p = a + b y over the water off the free surface.
   double n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
   const auto& Q = sim.particles();

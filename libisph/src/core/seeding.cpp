@@ -21,6 +21,10 @@ double seeded_density(Region region, const SimulationConfig& c) {
   return region == Region::Soil ? c.soil.density : c.water.density;
 }
 
+std::array<double, 3> standard_gravity(int dim) {
+  return dim == 2 ? std::array<double, 3>{0, -9.81, 0} : std::array<double, 3>{0, 0, -9.81};
+}
+
 int wall_layers(const SimulationConfig& c) {
   return static_cast<int>(std::ceil(c.support() / c.dx - 1e-9));
 }

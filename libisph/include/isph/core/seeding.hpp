@@ -20,6 +20,9 @@ Phase seeded_phase(Region region, const SimulationConfig& c);
 /// its mass properties only (rigid.hpp).
 double seeded_density(Region region, const SimulationConfig& c);
 
+/// Gravity where a case gives none: 9.81 m/s^2 down the last axis.
+std::array<double, 3> standard_gravity(int dim);
+
 /// The wall layers that cover the kernel support next to the fluid: ceil(support / dx).
 int wall_layers(const SimulationConfig& c);
 

@@ -1,0 +1,108 @@
+#include "isph/core/lattice_case.hpp"
+#include <cmath>
+#include <fmt/format.h>
+
+namespace isph {
+
+template <int D>
+LatticeCase<D>::LatticeCase(double dx) {
+  config_.dim = D;
+  config_.dx = dx;
+  config_.gravity = standard_gravity(D);
+}
+
+template <int D>
+int LatticeCase<D>::region(Region region, std::vector<geom::Point> nodes, const Vec<D>& velocity) {
+  regions_.push_back({region, velocity, std::move(nodes)});
+  return static_cast<int>(regions_.size()) - 1;
+}
+
+template <int D>
+int LatticeCase<D>::box(Region region, const geom::Box& box, const Vec<D>& velocity) {
+  regions_.push_back({region, velocity, {}, Pending::Shape::Box, box});
+  return static_cast<int>(regions_.size()) - 1;
+}
+
+template <int D>
+int LatticeCase<D>::container(const geom::Box& inner, bool open_top) {
+  regions_.push_back(
+      {Region::Wall, Vec<D>::Zero(), {}, Pending::Shape::Container, inner, open_top});
+  return static_cast<int>(regions_.size()) - 1;
+}
+
+template <int D>
+std::vector<geom::Point> LatticeCase<D>::nodes_of(const Pending& r,
+                                                  const SimulationConfig& c) const {
+  switch (r.shape) {
+  case Pending::Shape::Box:
+    return geom::lattice_fill(r.box, c.dx, D);
+  case Pending::Shape::Container: {
+    const geom::OpenSide top{c.vertical_axis(), c.gravity[c.vertical_axis()] <= 0.0};
+    return geom::container_walls(r.box, c.dx, wall_layers(c), D,
+                                 r.open_top ? top : geom::OpenSide{});
+  }
+  default:
+    return r.nodes;
+  }
+}
+
+template <int D>
+int LatticeCase<D>::free_structure(const geom::Box& box, const Vec<D>& velocity) {
+  const int body = this->box(Region::Structure, box, velocity);
+  config_.free_bodies.push_back(body);
+  return body;
+}
+
+template <int D>
+void LatticeCase<D>::domain(const std::array<double, 3>& lo, const std::array<double, 3>& hi) {
+  config_.domain_lo = lo;
+  config_.domain_hi = hi;
+  domain_given_ = true;
+}
+
+template <int D>
+SeededCase<D> LatticeCase<D>::build() const {
+  SeededCase<D> out{config_, {}};
+  const auto& c = out.config;
+  auto& P = out.particles;
+  geom::LatticeOccupancy taken(c.dx, D);
+  for (const Region pass : {Region::Structure, Region::Wall, Region::Soil, Region::Water})
+    for (std::size_t k = 0; k < regions_.size(); ++k) {
+      const Pending& r = regions_[k];
+      if (r.region != pass) continue;
+      const Phase phase = seeded_phase(r.region, c);
+      const double rho = seeded_density(r.region, c);
+      const std::vector<geom::Point> nodes = nodes_of(r, c);
+      taken.reserve(nodes.size());
+      for (const auto& q : nodes) {
+        if (!taken.claim(q)) continue;
+        Vec<D> x;
+        for (int a = 0; a < D; ++a)
+          x[a] = q[a];
+        P.add(x, r.velocity, rho * std::pow(c.dx, D), rho, phase, static_cast<std::uint16_t>(k));
+      }
+    }
+  if (P.size() == 0)
+    throw ConfigError("bodies", fmt::format("hold no particles at dx = {} m", c.dx));
+  if (!domain_given_) {
+    std::array<double, 3> lo{0, 0, 0}, hi{0, 0, 0};
+    for (int a = 0; a < D; ++a) {
+      lo[a] = 1e300, hi[a] = -1e300;
+      for (const auto& x : P.x) {
+        lo[a] = std::min(lo[a], x[a]);
+        hi[a] = std::max(hi[a], x[a]);
+      }
+    }
+    set_default_domain(out.config, lo, hi);
+  }
+  for (const auto& x : P.x)
+    for (int a = 0; a < D; ++a)
+      if (!(x[a] >= c.domain_lo[a] && x[a] <= c.domain_hi[a]))
+        throw ConfigError("domain", "bodies reach outside the domain; enlarge domain.lo/hi");
+  return out;
+}
+
+template class LatticeCase<2>;
+template class LatticeCase<3>;
+
+} // namespace isph
