@@ -6,6 +6,7 @@
 /// of about 50k faces. Not a test: run by hand, figures go to docs/performance.md.
 #include "geom/mesh_seed.hpp"
 #include "isph/core/seconds_since.hpp"
+#include "isph/linear/mpi_session.hpp"
 #include "isph/parallel/distributed_particles.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include "over_ranks.hpp"

@@ -3,6 +3,7 @@
 #include "isph/core/state_archive.hpp"
 #include "isph/io/output.hpp"
 #include "isph/io/profiles.hpp"
+#include "isph/linear/mpi_session.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include "isph/version.hpp"
 #include "metrics.hpp"

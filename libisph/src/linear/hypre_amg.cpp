@@ -1,4 +1,5 @@
 #include "linear/hypre_amg.hpp"
+#include "isph/linear/mpi_session.hpp"
 #include "linear/boomeramg.hpp"
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
@@ -170,6 +171,10 @@ AmgResult pcg_result(HYPRE_Solver pcg, double rel_tol) {
 
 void start_hypre() {
   static MpiSession session;
+}
+
+void start_mpi() {
+  start_hypre();
 }
 
 struct AmgCg::Impl {

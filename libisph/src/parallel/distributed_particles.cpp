@@ -1,13 +1,8 @@
 #include "isph/parallel/distributed_particles.hpp"
-#include "linear/hypre_amg.hpp"
 #include <algorithm>
 #include <numeric>
 
 namespace isph {
-
-void start_mpi() {
-  start_hypre();
-}
 
 template <int D>
 DistributedParticles<D>::DistributedParticles(MPI_Comm comm, double support, double skin,

@@ -74,10 +74,6 @@ Particles<D> on_root(MPI_Comm comm, const Particles<D>& P, std::size_t owned,
   return all.gather(order);
 }
 
-/// Starts MPI (under a launcher, or as a single process) once per process, with hypre, and
-/// finalises both at exit.
-void start_mpi();
-
 template <int D>
 class DistributedParticles : public Ranks {
 public:
