@@ -61,6 +61,9 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
   interface_.present = has(Phase::Water) && has_soil_;
   implicit_viscosity_ = cfg_.viscosity.solve == ViscousSolve::Implicit ||
                         (cfg_.viscosity.solve == ViscousSolve::Auto && has_soil_);
+  scheme_ = {implicit_viscosity_ ? &Simulation::predict_implicit : &Simulation::predict_explicit,
+             coupled_ ? &Simulation::coupled_projection : &Simulation::plain_projection,
+             coupled_ ? &Simulation::commit_coupled_solids : &Simulation::move_solids_alone};
   interface_.water_density = cfg_.water.density;
   if (ranks_) {
     check_distributable();
@@ -377,7 +380,7 @@ StepStats Simulation<D>::step(double dt_cap) {
   const WallVelocities<D> wall_v = viscosities(c);
   const bool log_law = cfg_.turbulence.enabled && cfg_.turbulence.wall_function;
   double dt = 0.0;
-  std::vector<Vec<D>> v_star = predict(c, wall_v, log_law, dt_cap, dt, s);
+  std::vector<Vec<D>> v_star = (this->*scheme_.predict)(c, wall_v, log_law, dt_cap, dt, s);
   const std::vector<Vec<D>> held = held_forces(c, wall_v.no_slip, log_law);
   project(c, v_star, held, dt, s);
   correct_and_move(c, v_star, dt);
@@ -417,30 +420,39 @@ WallVelocities<D> Simulation<D>::viscosities(const SphContext<D>& c) {
 }
 
 template <int D>
-std::vector<Vec<D>> Simulation<D>::predict(const SphContext<D>& c, const WallVelocities<D>& wall_v,
-                                           bool log_law, double dt_cap, double& dt, StepStats& s) {
+std::vector<Vec<D>> Simulation<D>::predict_explicit(const SphContext<D>& c,
+                                                    const WallVelocities<D>& wall_v, bool log_law,
+                                                    double dt_cap, double& dt, StepStats&) {
   auto& P = particles_;
   const std::size_t n = P.size();
   std::vector<Vec<D>> acc(n, Vec<D>::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i]))
+      acc[i] = viscous_acceleration(c, wall_v.no_slip, i, log_law, cfg_.dx) + gravity_;
+  dt = choose_dt(acc, dt_cap);
+  std::vector<Vec<D>> v_star = P.v;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
+  share(v_star);
+  return v_star;
+}
+
+template <int D>
+std::vector<Vec<D>> Simulation<D>::predict_implicit(const SphContext<D>& c,
+                                                    const WallVelocities<D>&, bool log_law,
+                                                    double dt_cap, double& dt, StepStats& s) {
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  std::vector<Vec<D>> acc(n, Vec<D>::Zero());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (is_fluid(P.phase[i])) acc[i] = gravity_;
+  dt = choose_dt(acc, dt_cap);
   std::vector<Vec<D>> v_star;
-  if (implicit_viscosity_) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (is_fluid(P.phase[i])) acc[i] = gravity_;
-    dt = choose_dt(acc, dt_cap);
-    s.viscous =
-        implicit_predictor(c, gravity_, dt, log_law, cfg_.dx, cfg_.viscosity, v_star, ranks_.get());
-  } else {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (is_fluid(P.phase[i]))
-        acc[i] = viscous_acceleration(c, wall_v.no_slip, i, log_law, cfg_.dx) + gravity_;
-    dt = choose_dt(acc, dt_cap);
-    v_star = P.v;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if (is_fluid(P.phase[i])) v_star[i] += dt * acc[i];
-  }
+  s.viscous =
+      implicit_predictor(c, gravity_, dt, log_law, cfg_.dx, cfg_.viscosity, v_star, ranks_.get());
   share(v_star);
   return v_star;
 }
@@ -451,10 +463,13 @@ void Simulation<D>::project(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
   density_and_free_surface(c);
   share(particles_.pressure_condition);
   if (!rigid_.empty()) share(suction_);
-  if (coupled_)
-    coupled_projection(c, v_star, held, dt, s);
-  else
-    s.ppe = ppe_.solve(c, v_star, dt);
+  (this->*scheme_.project)(c, v_star, held, dt, s);
+}
+
+template <int D>
+void Simulation<D>::plain_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
+                                     const std::vector<Vec<D>>&, double dt, StepStats& s) {
+  s.ppe = ppe_.solve(c, v_star, dt);
 }
 
 template <int D>
@@ -479,15 +494,21 @@ void Simulation<D>::correct_and_move(const SphContext<D>& c, const std::vector<V
 
 template <int D>
 void Simulation<D>::move_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s) {
+  (this->*scheme_.move_solids)(held, dt, s);
+  rigid_.commit(particles_);
+}
+
+template <int D>
+void Simulation<D>::move_solids_alone(const std::vector<Vec<D>>& held, double dt, StepStats& s) {
   auto& P = particles_;
-  if (coupled_) {
-    solid_.commit(P);
-  } else {
-    s.solid_substeps = solid_.advance(P, gravity_, dt);
-    rigid_.predict(P, gravity_, dt);
-    rigid_.respond(P, gravity_, held, dt);
-  }
-  rigid_.commit(P);
+  s.solid_substeps = solid_.advance(P, gravity_, dt);
+  rigid_.predict(P, gravity_, dt);
+  rigid_.respond(P, gravity_, held, dt);
+}
+
+template <int D>
+void Simulation<D>::commit_coupled_solids(const std::vector<Vec<D>>&, double, StepStats&) {
+  solid_.commit(particles_);
 }
 
 template <int D>

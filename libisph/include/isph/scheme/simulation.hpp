@@ -98,16 +98,23 @@ private:
   /// the soil's Bingham law (Eq. 19-21), the suspension layers' (Eq. 22-23); the walls' velocities
   /// for the viscous terms.
   WallVelocities<D> viscosities(const SphContext<D>& c);
-  /// The predictor (Eq. 12-13): the step dt chosen from the accelerations, v* = v + dt (viscous +
-  /// body force), explicit or backward Euler (viscosity.solve).
-  std::vector<Vec<D>> predict(const SphContext<D>& c, const WallVelocities<D>& wall_v, bool log_law,
-                              double dt_cap, double& dt, StepStats& s);
-  /// The projection (Eq. 18) at x_n, with the free surface from the kernel sum; with elastic soil
-  /// or free structures, coupled to them (coupled_projection). The projection is done at x_n, not
-  /// at x* = x_n + dt v*: at x* the fluid has moved against the fixed walls by dt^2 g, which puts
-  /// spurious sources along them (docs/method.md, "Choices that differ").
+  /// The predictor (Eq. 12-13), explicit: the step dt chosen from the accelerations, then
+  /// v* = v + dt (viscous + body force).
+  std::vector<Vec<D>> predict_explicit(const SphContext<D>& c, const WallVelocities<D>& wall_v,
+                                       bool log_law, double dt_cap, double& dt, StepStats& s);
+  /// The predictor by backward Euler (implicit_viscosity.hpp): the step dt chosen from the body
+  /// force, then the viscous solve for v*.
+  std::vector<Vec<D>> predict_implicit(const SphContext<D>& c, const WallVelocities<D>& wall_v,
+                                       bool log_law, double dt_cap, double& dt, StepStats& s);
+  /// The projection (Eq. 18) at x_n, with the free surface from the kernel sum, plain or coupled
+  /// (scheme_.project). The projection is done at x_n, not at x* = x_n + dt v*: at x* the fluid
+  /// has moved against the fixed walls by dt^2 g, which puts spurious sources along them
+  /// (docs/method.md, "Choices that differ").
   void project(const SphContext<D>& c, std::vector<Vec<D>>& v_star, const std::vector<Vec<D>>& held,
                double dt, StepStats& s);
+  /// The projection of the water alone: the PPE's solve.
+  void plain_projection(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
+                        const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// The corrector (Eq. 15), v_{n+1} = v* - dt grad p / rho, then x_{n+1} = x_n + dt v_{n+1} with
   /// the particle shift.
   void correct_and_move(const SphContext<D>& c, const std::vector<Vec<D>>& v_star, double dt);
@@ -115,6 +122,11 @@ private:
   /// load; without, the soil's explicit sub-steps over dt and the bodies under gravity and what is
   /// held.
   void move_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s);
+  /// Without water to couple to: the soil's explicit sub-steps over dt, the bodies under gravity
+  /// and the forces `held`.
+  void move_solids_alone(const std::vector<Vec<D>>& held, double dt, StepStats& s);
+  /// After the coupled projection: the soil takes the state it responded with.
+  void commit_coupled_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// The step's diagnostics: particles, kinetic energy, masses, the fastest fluid particle.
   void summarise(StepStats& s) const;
   /// Over several ranks: the owners' values of a per-slot field into the ghosts (nothing on one
@@ -189,6 +201,13 @@ private:
   bool has_soil_ = false;
   bool coupled_ = false;            ///< elastic soil and water: coupled_projection()
   bool implicit_viscosity_ = false; ///< the viscous predictor is solved (ViscousSolve)
+  /// The scheme's variants, chosen once from the case (the constructor): the predictor, the
+  /// projection and how the solids move after it.
+  struct Scheme {
+    decltype(&Simulation::predict_explicit) predict = &Simulation::predict_explicit;
+    decltype(&Simulation::plain_projection) project = &Simulation::plain_projection;
+    decltype(&Simulation::move_solids_alone) move_solids = &Simulation::move_solids_alone;
+  } scheme_;
   HalfSpaceFraction half_space_;
   MaterialInterface<D> interface_;
   ElasticSolid<D> solid_; ///< the elastic soil, empty without one
