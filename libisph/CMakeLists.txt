@@ -14,6 +14,7 @@ add_library(isph_core
   src/io/frame_reader.cpp
   src/io/output.cpp
   src/io/probes.cpp
+  src/io/pressure_history.cpp
   src/io/profiles.cpp
   src/linear/amg_cg_solver.cpp
   src/linear/distributed_amg_cg.cpp

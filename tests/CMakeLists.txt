@@ -7,7 +7,7 @@ add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp
   sparse_solver_test.cpp coupling_test.cpp
   elastic_test.cpp
   suspension_test.cpp
-  scene_test.cpp settings_test.cpp lattice_case_test.cpp)
+  scene_test.cpp settings_test.cpp lattice_case_test.cpp pressure_history_test.cpp)
 target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
 # amg_test.cpp and sparse_solver_test.cpp test libisph's internal linear solvers.
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)

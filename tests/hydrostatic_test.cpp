@@ -164,8 +164,9 @@ TEST(HydrostaticValidation, Tank3DCoarse) {
 
 namespace {
 
-/// The probes `probes` of still water H deep in a tank W wide (and W deep in 3D) read at time
-/// `end`, by column name (a missing name fails the test).
+/// The probes `probes` of still water H deep in a tank W wide (and W deep in 3D), their rows
+/// (ProbeSeries) taken at every step: the last row, at time `end`, by column name (a missing
+/// name fails the test).
 template <int D>
 std::function<double(const std::string&)> probe_values(double H, double W, double dx, double end,
                                                        const isph::ProbeSettings& probes) {
@@ -176,10 +177,12 @@ std::function<double(const std::string&)> probe_values(double H, double W, doubl
   lattice.box(isph::Region::Water, tank_box<D>(W, H));
   auto sim = testing_support::simulation_of(lattice);
   isph::validate(probes, sim->config(), 2);
-  testing_support::run_until(*sim, end);
-  const isph::Probes<D> read(probes, sim->config());
+  // A row every step, as probes.csv with probes.interval = 0.
+  isph::ProbeSeries<D> read(probes, sim->config());
+  std::vector<double> v = read.row(sim->time(), sim->context());
+  testing_support::run_until(
+      *sim, end, [&](const isph::StepStats&) { v = read.row(sim->time(), sim->context()); });
   const std::vector<std::string> names = read.columns();
-  const std::vector<double> v = read.measure(sim->context());
   EXPECT_EQ(names.size(), v.size());
   return [names, v](const std::string& name) {
     const auto at = std::find(names.begin(), names.end(), name);
@@ -200,6 +203,7 @@ TEST(Probes, ReadTheHydrostaticTankExactly) {
   // stays still.
   const double H = 0.5, W = 0.5, dx = 0.01, rho = 1000.0, g = 9.81;
   isph::ProbeSettings probes;
+  probes.response_time = 0.1;
   probes.pressure = {{"side_low", {0, 0.05}, {1, 0}, 0.02},
                      {"side_mid", {0, 0.25}, {1, 0}, 0.02},
                      {"floor", {0.25, 0}, {0, 1}, 0.02},
@@ -213,9 +217,17 @@ TEST(Probes, ReadTheHydrostaticTankExactly) {
   const auto hydrostatic = [&](double y) { return rho * g * (Hp - y); };
   for (const auto& [name, y] : std::vector<std::pair<std::string, double>>{
            {"side_low", 0.05}, {"side_mid", 0.25}, {"floor", 0.0}, {"floor_point", 0.0}}) {
-    fmt::print("{}: {:.1f} Pa against {:.1f} Pa ({:+.2f} %)\n", name, value(name), hydrostatic(y),
-               100 * (value(name) / hydrostatic(y) - 1));
+    fmt::print("{}: {:.1f} Pa against {:.1f} Pa ({:+.2f} %), mean {:.1f} Pa, impulse {:.1f} Pa s "
+               "({:+.2f} % of 2 s of it)\n",
+               name, value(name), hydrostatic(y), 100 * (value(name) / hydrostatic(y) - 1),
+               value(name + "_mean"), value(name + "_impulse"),
+               100 * (value(name + "_impulse") / (2 * hydrostatic(y)) - 1));
     EXPECT_NEAR(value(name), hydrostatic(y), 0.01 * hydrostatic(y)) << name;
+    // Still water: the mean over the response time is the hydrostatic pressure, the impulse
+    // since t = 0 that pressure times the run's 2 s (the first step, at p = 0, takes 1e-4 of it).
+    EXPECT_NEAR(value(name + "_mean"), hydrostatic(y), 0.01 * hydrostatic(y)) << name;
+    EXPECT_NEAR(value(name + "_impulse"), 2.0 * hydrostatic(y), 0.01 * 2.0 * hydrostatic(y))
+        << name;
   }
   fmt::print("level {:.5f} m, |u| {:.2e} m/s, bed {:.1f} N/m, side {:.1f} N/m, side moment "
              "{:.2f} N m/m\n",

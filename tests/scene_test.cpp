@@ -123,6 +123,7 @@ TEST(Scene, TheValidatorsVerdictPointsAtTheKeysLine) {
 TEST(Scene, ProbesAreReadAndEachFaultNamesItsKeyAndLine) {
   const std::string probes = std::string(good) + R"(probes:
   interval: 0.01
+  response_time: 0.005
   pressure:
     - {name: p1, at: [0.5, 0.05], size: 0.02, normal: [-1, 0]}
   velocity:
@@ -139,10 +140,11 @@ TEST(Scene, ProbesAreReadAndEachFaultNamesItsKeyAndLine) {
   EXPECT_DOUBLE_EQ(s.probes.gauges[0].at[0], 0.1);
   EXPECT_TRUE(s.probes.loads[0].region);
   EXPECT_DOUBLE_EQ(s.probes.interval, 0.01);
+  EXPECT_DOUBLE_EQ(s.probes.response_time, 0.005);
   std::string no_normal = probes;
   no_normal.replace(no_normal.find(", normal: [-1, 0]"), 17, "");
   const auto size = error_of(no_normal);
-  EXPECT_NE(size.find("s.yaml:10:7: key"), std::string::npos) << size;
+  EXPECT_NE(size.find("s.yaml:11:7: key"), std::string::npos) << size;
   EXPECT_NE(size.find("probes.pressure.0.normal': a sensor with a size needs the wall's unit "
                       "normal"),
             std::string::npos)
@@ -154,7 +156,8 @@ TEST(Scene, ProbesAreReadAndEachFaultNamesItsKeyAndLine) {
        "probes.loads.0.body': 7 is not a body of the scene (bodies 0 to 1)"},
       {"probes.gauges.0.where=1", "probes.gauges.0.where': unknown key"},
       {"probes.gauges.0.at=[0.1, 0.2]", "probes.gauges.0.at': expected a list of 1 numbers"},
-      {"probes.interval=-1", "probes.interval': must not be negative"}};
+      {"probes.interval=-1", "probes.interval': must not be negative"},
+      {"probes.response_time=-1", "probes.response_time': must not be negative"}};
   for (const auto& [set, message] : faults) {
     const auto e = error_of(probes, {set});
     EXPECT_NE(e.find(message), std::string::npos) << set << ": " << e;

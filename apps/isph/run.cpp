@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// The checkpoint's layout version (the "isph run" section); bump when the layout changes.
-constexpr int checkpoint_version = 4; // 4: the rank and frame counts, the outputs' state as a text
+constexpr int checkpoint_version = 5; // 5: the pressure sensors' histories
 
 volatile std::sig_atomic_t stop_signal = 0;
 extern "C" void on_stop_signal(int sig) {
@@ -290,6 +290,7 @@ public:
       : probes_(s, sim.config()), clock_{s.interval} {
     const std::uint64_t resume_bytes = resume ? resume->value<std::uint64_t>() : 0;
     if (resume) resume->value(clock_.next);
+    if (resume) probes_.restore(*resume);
     if (s.empty()) return;
     if (resume) {
       log_ = std::make_unique<isph::CsvLog>(out / "probes.csv", resume_bytes);
@@ -307,15 +308,16 @@ public:
     units.insert(units.begin(), "s");
     csvs.push_back({"probes.csv",
                     fmt::format("a row at t = 0 and at the first step at or after each multiple "
-                                "of probes.interval: pressure, velocity, gauge elevation, load "
-                                "force and moment{}",
+                                "of probes.interval: pressure (with its mean over "
+                                "probes.response_time and its impulse since t = 0), velocity, "
+                                "gauge elevation, load force and moment{}",
                                 D == 2 ? " (per metre of width)" : ""),
                     logged_columns(), units});
   }
   void step(RunView<D>& sim) {
     if (!log_ || !clock_.due(sim.time())) return;
     std::string row = fmt::format("{:.9g}", sim.time());
-    for (const double v : probes_.measure(sim.context()))
+    for (const double v : probes_.row(sim.time(), sim.context()))
       row += fmt::format(",{:.9g}", v);
     log_->row(row + "\n");
     clock_.advance(sim.time());
@@ -328,6 +330,7 @@ public:
     flush();
     w.value<std::uint64_t>(log_ ? log_->bytes() : 0);
     w.value(clock_.next);
+    probes_.save(w);
   }
 
 private:
@@ -337,7 +340,7 @@ private:
     columns.insert(columns.begin(), "time");
     return columns;
   }
-  isph::Probes<D> probes_;
+  isph::ProbeSeries<D> probes_;
   ProbeClock clock_;
   std::unique_ptr<isph::CsvLog> log_; ///< DIR/probes.csv; null without probes
 };

@@ -14,6 +14,8 @@ void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies) {
     throw ConfigError(key, why);
   };
   if (!(s.interval >= 0.0)) fail("probes.interval", "must not be negative (0: every step)");
+  if (!(s.response_time >= 0.0))
+    fail("probes.response_time", "must not be negative (0: the row's own pressure)");
   std::set<std::string> names;
   const auto check_name = [&](const std::string& key, const std::string& name) {
     if (name.empty()) fail(key + ".name", "missing: every probe has a name (a CSV column)");
@@ -259,7 +261,50 @@ std::vector<double> Probes<D>::measure(const SphContext<D>& c) const {
   return out;
 }
 
+namespace {
+/// `plain` (one entry per column of Probes) with the two entries of `extra(k)` after each
+/// pressure sensor k's.
+template <class T, class Extra>
+std::vector<T> after_each_pressure(const std::vector<T>& plain, std::size_t pressures,
+                                   const Extra& extra) {
+  std::vector<T> out;
+  for (std::size_t k = 0; k < plain.size(); ++k) {
+    out.push_back(plain[k]);
+    if (k >= pressures) continue;
+    const std::array<T, 2> more = extra(k);
+    out.insert(out.end(), more.begin(), more.end());
+  }
+  return out;
+}
+} // namespace
+
+template <int D>
+std::vector<std::string> ProbeSeries<D>::columns() const {
+  const auto plain = probes_.columns();
+  return after_each_pressure(plain, pressures_, [&](std::size_t k) {
+    return std::array<std::string, 2>{plain[k] + "_mean", plain[k] + "_impulse"};
+  });
+}
+
+template <int D>
+std::vector<std::string> ProbeSeries<D>::units() const {
+  return after_each_pressure(probes_.units(), pressures_, [](std::size_t) {
+    return std::array<std::string, 2>{"Pa", "Pa s"};
+  });
+}
+
+template <int D>
+std::vector<double> ProbeSeries<D>::row(double t, const SphContext<D>& c) {
+  const std::vector<double> plain = probes_.measure(c);
+  history_.add(t, std::vector<double>(plain.begin(), plain.begin() + pressures_));
+  return after_each_pressure(plain, pressures_, [&](std::size_t k) {
+    return std::array<double, 2>{history_.mean(k), history_.impulse(k)};
+  });
+}
+
 template class Probes<2>;
 template class Probes<3>;
+template class ProbeSeries<2>;
+template class ProbeSeries<3>;
 
 } // namespace isph

@@ -5,6 +5,7 @@
 /// water's force and moment on a body or a section of wall. One row of values per call.
 #include "isph/core/config.hpp"
 #include "isph/core/sph.hpp"
+#include "isph/io/pressure_history.hpp"
 #include <array>
 #include <string>
 #include <vector>
@@ -45,6 +46,9 @@ struct LoadProbe {
 
 struct ProbeSettings {
   double interval = 0.0; ///< [s] between rows; 0: every step
+  /// [s] the pressure sensors' response time, over which their `_mean` columns average
+  /// (PressureHistory); 0: the row's own pressure
+  double response_time = 1e-3;
   std::vector<PressureProbe> pressure;
   std::vector<VelocityProbe> velocity;
   std::vector<WaveGauge> gauges;
@@ -94,6 +98,30 @@ private:
   ProbeSettings s_;
   double dx_;
   int up_;
+};
+
+/// The probes' rows in time: at each row the probes' values (Probes), each pressure sensor's
+/// followed by its mean over probes.response_time and its impulse since the first row
+/// (PressureHistory, from the rows' pressures: probes.interval is its sampling).
+template <int D>
+class ProbeSeries {
+public:
+  ProbeSeries(const ProbeSettings& s, const SimulationConfig& c)
+      : probes_(s, c), pressures_(s.pressure.size()), history_(s.pressure.size(), s.response_time) {
+  }
+  /// Probes::columns(), with name_mean [Pa] and name_impulse [Pa s] after each pressure name.
+  std::vector<std::string> columns() const;
+  std::vector<std::string> units() const;
+  /// The row at time t (after the last row's), in the order of columns().
+  std::vector<double> row(double t, const SphContext<D>& c);
+
+  void save(StateWriter& w) const { history_.save(w); }
+  void restore(StateReader& r) { history_.restore(r); }
+
+private:
+  Probes<D> probes_;
+  std::size_t pressures_;
+  PressureHistory history_;
 };
 
 } // namespace isph
