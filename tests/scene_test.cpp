@@ -212,7 +212,7 @@ TEST(Scene, SeedingTilesWithoutOverlap) {
 
 } // namespace
 
-// The reader walks the settings' declarations: every key of both tables, given a value of its
+// The reader walks the settings' declarations: every key of the tables, given a value of its
 // own, reaches its member (and reads back as given).
 TEST(Scene, EveryDeclaredKeyIsReadIntoItsMember) {
   const auto other_value = [](const auto& st, const auto& defaults) -> std::string {
@@ -250,7 +250,15 @@ TEST(Scene, EveryDeclaredKeyIsReadIntoItsMember) {
     EXPECT_EQ(st.text(sc), v) << st.key;
     ++read;
   }
-  EXPECT_GE(read, 65);
+  const isph::ProbeSettings p0;
+  for (const auto& st : isph::probe_settings()) {
+    const auto v = other_value(st, p0);
+    const auto sc = scene_with(fmt::format("{}={}", st.key, v));
+    EXPECT_EQ(st.text(sc.probes), v) << st.key;
+    ++read;
+  }
+  EXPECT_EQ(read, isph::simulation_settings().size() - 1 + scene::scene_settings().size() +
+                      isph::probe_settings().size()); // all but dimension
 }
 
 // The messages of a bad value, whole: where, which key, the rule and why.

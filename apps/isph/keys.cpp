@@ -70,6 +70,7 @@ std::string key_reference(const KeysOptions& opt) {
   std::vector<Row> rows;
   add_rows(rows, isph::simulation_settings(), given ? &given->config : nullptr);
   add_rows(rows, scene::scene_settings(), given ? &*given : nullptr);
+  add_rows(rows, isph::probe_settings(), given ? &given->probes : nullptr);
   return opt.markdown ? markdown(rows) : text(rows, given.has_value());
 }
 

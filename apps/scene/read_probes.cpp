@@ -4,9 +4,6 @@ namespace scene {
 
 void read_probes(const Reader& r, const YAML::Node& t, const isph::SimulationConfig& c,
                  isph::ProbeSettings& out) {
-  r.keys(t, "probes", {"interval", "response_time", "pressure", "velocity", "gauges", "loads"});
-  r.number(t, "probes", "interval", out.interval);
-  r.number(t, "probes", "response_time", out.response_time);
   const auto each = [&](const char* kind, std::initializer_list<const char*> allowed,
                         const auto& read_one) {
     const auto list = t[kind];

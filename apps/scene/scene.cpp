@@ -278,6 +278,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
            "density change a step the solve leaves (RMS, default 1e-7; docs/method.md); remove "
            "the key or set density_error instead");
   check_blocks(r, root, settings, {{"materials", {}}});
+  check_blocks(r, root, isph::probe_settings(),
+               {{"probes", {"pressure", "velocity", "gauges", "loads"}}});
   check_blocks(r, root, app_settings,
                {{"render", {"color", "range", "dir", "walls"}},
                 {"render.camera", {"lo", "hi"}},
@@ -287,6 +289,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   s.render.enabled = root["render"].IsDefined();
   s.profiles.enabled = root["profiles"].IsDefined();
   read_settings(r, root, app_settings, s);
+  read_settings(r, root, isph::probe_settings(), s.probes);
   try {
     isph::check_bounds(settings, c); // the dimension before the vectors of that many numbers
     isph::check_bounds(app_settings, s);

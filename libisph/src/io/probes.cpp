@@ -9,13 +9,24 @@
 
 namespace isph {
 
+const std::vector<Setting<ProbeSettings>>& probe_settings() {
+  using S = ProbeSettings;
+  static const std::vector<Setting<S>> table = {
+      setting<S, &S::interval>("probes.interval", "s", "time between the rows of probes.csv",
+                               at_least(0, "0: every step")),
+      setting<S, &S::response_time>(
+          "probes.response_time", "s",
+          "the pressure sensors' response time, over which their _mean columns average",
+          at_least(0, "0: the row's own pressure")),
+  };
+  return table;
+}
+
 void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies) {
   const auto fail = [](const std::string& key, const std::string& why) {
     throw ConfigError(key, why);
   };
-  if (!(s.interval >= 0.0)) fail("probes.interval", "must not be negative (0: every step)");
-  if (!(s.response_time >= 0.0))
-    fail("probes.response_time", "must not be negative (0: the row's own pressure)");
+  check_bounds(probe_settings(), s);
   std::set<std::string> names;
   const auto check_name = [&](const std::string& key, const std::string& name) {
     if (name.empty()) fail(key + ".name", "missing: every probe has a name (a CSV column)");

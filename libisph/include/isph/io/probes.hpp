@@ -4,6 +4,7 @@
 /// on walls and structures averaged over the sensor's face, velocity points, wave gauges, and the
 /// water's force and moment on a body or a section of wall. One row of values per call.
 #include "isph/core/config.hpp"
+#include "isph/core/setting.hpp"
 #include "isph/core/sph.hpp"
 #include "isph/io/pressure_history.hpp"
 #include <array>
@@ -58,9 +59,14 @@ struct ProbeSettings {
   }
 };
 
-/// Checks every probe (names unique and CSV-safe, points inside the domain, sizes not negative,
-/// normals of unit length where a size is given, bodies among the scene's `bodies` ones, regions
-/// with lo < hi); ConfigError with the key (probes.pressure.0.size, ...) otherwise.
+/// The probes' scalar settings (probes.interval, probes.response_time), declared once
+/// (setting.hpp).
+const std::vector<Setting<ProbeSettings>>& probe_settings();
+
+/// Checks the settings' bounds and every probe (names unique and CSV-safe, points inside the
+/// domain, sizes not negative, normals of unit length where a size is given, bodies among the
+/// scene's `bodies` ones, regions with lo < hi); ConfigError with the key (probes.pressure.0.size,
+/// ...) otherwise.
 void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies);
 
 /// The probes' values at the state of a context, in the order of columns().
