@@ -145,14 +145,16 @@ TEST(BlowUpWatch, NaNStopsTheRunNamingTheParticle) {
   EXPECT_NE(m.find("particle id "), std::string::npos) << m;
 }
 
+// Out of a side of the domain (through a wall, or a domain too small) is a blow-up; out of the
+// open top, removal (Removal.*).
 TEST(BlowUpWatch, ParticleLeavingTheDomainIsNamed) {
   auto sim = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
   std::uint32_t id = 0;
   const auto m = blow_up(*sim, [&](isph::Particles<2>& P) {
     const std::size_t i = first_water(P);
     id = P.id[i];
-    P.x[i] = {0.2, 0.9999}; // just under the domain's top, rising: out within the first step
-    P.v[i] = {0.0, 2.0};
+    P.x[i] = {0.4671, 0.6}; // above the tank, just inside the domain's right side, moving out
+    P.v[i] = {2.0, 0.0};
   });
   EXPECT_NE(m.find("left the domain"), std::string::npos) << m;
   EXPECT_NE(m.find(fmt::format("particle id {} ", id)), std::string::npos) << m;

@@ -45,10 +45,20 @@ std::string clock_text(double s) {
 class Progress {
 public:
   /// `begin`: the simulated time this process starts from (a restarted run's checkpoint).
-  Progress(double begin, double end, bool quiet)
-      : begin_(begin), end_(end), quiet_(quiet), tty_(isatty(STDERR_FILENO)) {}
+  /// `removed`: the particles removed before `begin` (told already).
+  Progress(double begin, double end, bool quiet, int dimensions, std::size_t removed)
+      : begin_(begin), end_(end), quiet_(quiet), tty_(isatty(STDERR_FILENO)),
+        dimensions_(dimensions), removed_(removed) {}
 
   void update(const isph::StepStats& s, bool force = false) {
+    if (s.removed_particles > removed_ && !told_removal_) { // once, quiet or not
+      fmt::print(stderr,
+                 "{}isph: t = {:.4f} s: fluid leaves through the domain's open top: removed "
+                 "and counted from here on (diagnostics.csv: removed_particles, "
+                 "removed_mass)\n",
+                 tty_ && !quiet_ ? "\n" : "", s.time);
+      told_removal_ = true;
+    }
     if (quiet_) return;
     const auto now = std::chrono::steady_clock::now();
     const double since = std::chrono::duration<double>(now - last_).count();
@@ -56,10 +66,10 @@ public:
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double rate = (s.step - last_step_) / std::max(since, 1e-9);
     const double eta = s.time > begin_ ? elapsed * (end_ - s.time) / (s.time - begin_) : -1;
-    const auto line =
-        fmt::format("t = {:.4f} / {:.4g} s  step {}  dt {:.2e} s  {:.1f} steps/s  "
-                    "PPE {} it  ETA {}",
-                    s.time, end_, s.step, s.dt, rate, s.ppe.iterations, clock_text(eta));
+    const auto line = fmt::format(
+        "t = {:.4f} / {:.4g} s  step {}  dt {:.2e} s  {:.1f} steps/s  PPE {} it  ETA {}{}", s.time,
+        end_, s.step, s.dt, rate, s.ppe.iterations, clock_text(eta),
+        s.removed_particles > 0 ? fmt::format("  removed {}", s.removed_particles) : "");
     if (tty_)
       fmt::print(stderr, "\r{:<100}", line);
     else
@@ -70,10 +80,21 @@ public:
   void done() {
     if (tty_ && !quiet_) fmt::print(stderr, "\n");
   }
+  /// The removed fluid of the run, `s` its last step's (nothing when none was removed).
+  void removed(const isph::StepStats& s) const {
+    if (s.removed_particles > 0)
+      fmt::print(stderr,
+                 "isph: {} particle(s) ({:.4g} kg{}) left through the domain's open top and were "
+                 "removed\n",
+                 s.removed_particles, s.removed_mass, dimensions_ == 2 ? "/m" : "");
+  }
 
 private:
   double begin_, end_;
   bool quiet_, tty_;
+  int dimensions_;
+  std::size_t removed_; ///< particles removed before this process began
+  bool told_removal_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
   long last_step_ = 0;
 };
@@ -584,7 +605,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, const Resume& fro
                D, view.particles().size(), cfg.dx, cfg.h(), resume ? "from" : "start", sim.time(),
                cfg.time.end, ranks > 1 ? fmt::format("{} ranks x ", ranks) : "",
                omp_get_max_threads(), out.string());
-  Progress progress(sim.time(), cfg.time.end, quiet);
+  Progress progress(sim.time(), cfg.time.end, quiet, D, sim.removed_particles());
   const auto& every = sc.checkpoint;
   const bool probes = !sc.probes.empty();
   isph::StepStats s;
@@ -653,6 +674,7 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, const Resume& fro
   }
   progress.update(s, true);
   progress.done();
+  progress.removed(s);
   if (outputs) outputs->finish();
   write_checkpoint(outputs.get(), sim, ranks); // a finished run can be taken further: --restart
   if (!outputs) return Ok;

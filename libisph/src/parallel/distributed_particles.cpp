@@ -10,6 +10,13 @@ DistributedParticles<D>::DistributedParticles(MPI_Comm comm, double support, dou
     : Ranks(comm), width_(support + skin), skin_(skin), decomposition_(comm, method) {}
 
 template <int D>
+void DistributedParticles<D>::keep_owned(Particles<D>& P, const std::vector<std::uint32_t>& keep) {
+  P = P.gather(keep); // the slots are owned ones: the ghosts go with the rest
+  owned_ = P.size();
+  layered_ = false;
+}
+
+template <int D>
 MigrationStats DistributedParticles<D>::migrate(Particles<D>& P,
                                                 const std::function<void(Particles<D>&)>& reorder,
                                                 const std::function<float(Phase)>& cost) {

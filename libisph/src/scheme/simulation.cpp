@@ -261,6 +261,7 @@ void Simulation<D>::save(StateWriter& w) const {
   w.value<std::uint64_t>(P.size());
   w.value(time_), w.value(steps_), w.value(steps_since_reorder_);
   w.value<std::uint64_t>(dormant_), w.value(travel_);
+  w.value<std::uint64_t>(removed_), w.value(removed_mass_);
   P.for_each_field([&](const auto& field) { w.array(field); });
   w.array(built);
   solid_.save(w);
@@ -272,15 +273,18 @@ template <int D>
 void Simulation<D>::restore(StateReader& r) {
   r.expect("simulation");
   if (r.value<int>() != D) throw StateError(r.fmt("saved from a run of another dimension"));
-  const std::size_t n = ranks_ ? static_cast<std::size_t>(ranks_->total()) : particles_.size();
-  if (r.value<std::uint64_t>() != n)
-    throw StateError(r.fmt(fmt::format("saved with another particle count than the scene's {}: "
-                                       "not a checkpoint of this scene",
-                                       n)));
+  const std::size_t seeded = ranks_ ? static_cast<std::size_t>(ranks_->total()) : particles_.size();
+  const auto n = r.value<std::uint64_t>();
   r.value(time_), r.value(steps_), r.value(steps_since_reorder_);
   dormant_ = ranks_ ? 0 : r.value<std::uint64_t>();
   if (ranks_) r.value<std::uint64_t>();
   r.value(travel_);
+  removed_ = r.value<std::uint64_t>();
+  r.value(removed_mass_);
+  if (n + removed_ != seeded)
+    throw StateError(r.fmt(fmt::format("saved with another particle count than the scene's {}: "
+                                       "not a checkpoint of this scene",
+                                       seeded)));
   Particles<D> saved;
   saved.for_each_field([&](auto& field) { r.array(field, n, "a particle field"); });
   std::vector<Vec<D>> built;
@@ -302,20 +306,17 @@ template <int D>
 void Simulation<D>::restore_owned(const Particles<D>& saved) {
   // Each rank takes the saved state of the particles it owns, which then go to the ranks whose
   // regions hold them (a partition anew, on any rank count).
+  // The scene's particles the run removed (remove_escaped) are not in it.
   const std::vector<std::uint32_t> slot = slots_by_id(saved);
-  std::vector<std::uint32_t> mine(owned());
-  bool lacking = false;
+  std::vector<std::uint32_t> mine, kept;
   for (std::size_t i = 0; i < owned(); ++i) {
     const std::uint32_t id = particles_.id[i];
-    lacking = lacking || id >= slot.size() || slot[id] == kAbsentSlot;
-    mine[i] = lacking ? 0 : slot[id];
+    if (id >= slot.size() || slot[id] == kAbsentSlot) continue;
+    mine.push_back(slot[id]);
+    kept.push_back(static_cast<std::uint32_t>(i));
   }
-  if (ranks_->any(lacking)) // on every rank, or the others would wait in the migration
-    throw StateError("the checkpoint lacks particles of the scene: not a checkpoint of this scene");
-  const Particles<D> own = saved.gather(mine);
-  for_each_field_pair(particles_, own, [&](auto& to, const auto& from) {
-    std::copy(from.begin(), from.end(), to.begin());
-  });
+  ranks_->keep_owned(particles_, kept);
+  particles_ = saved.gather(mine);
   migrate();
   build_neighbours(particles_.x);
 }
@@ -390,9 +391,10 @@ StepStats Simulation<D>::step(double dt_cap) {
   s.step = steps_;
   s.time = time_;
   s.dt = dt;
+  const bool migrated = remove_escaped();
   summarise(s);
   check_health(s);
-  synchronise_ranks(); // timed with the step (the ghosts' refresh or a migration)
+  if (!migrated) synchronise_ranks(); // timed with the step (the ghosts' refresh or a migration)
   s.wall_seconds = seconds_since(t0);
   s.other_seconds = s.wall_seconds - s.neighbour_seconds - s.ppe.assemble_seconds -
                     s.ppe.solve_seconds - s.viscous.seconds;
@@ -533,6 +535,51 @@ void Simulation<D>::summarise(StepStats& s) const {
   s.total_mass = sum_over_ranks(sums[1]);
   s.soil_mass = sum_over_ranks(sums[2]);
   s.soil_particles = static_cast<std::size_t>(sum_over_ranks(sums[3]));
+  s.removed_particles = removed_;
+  s.removed_mass = removed_mass_;
+}
+
+template <int D>
+bool Simulation<D>::left_through_top(std::size_t i) const {
+  const auto& P = particles_;
+  if (!is_fluid(P.phase[i]) || !P.x[i].allFinite()) return false;
+  const int up = cfg_.vertical_axis();
+  if (domain_.periodic[up]) return false;
+  const bool high = cfg_.gravity[up] <= 0.0; // the side gravity points away from
+  for (int a = 0; a < D; ++a) {
+    const double x = P.x[i][a];
+    if (a != up && !(x >= domain_.lo[a] && x <= domain_.hi[a])) return false;
+    if (a == up && !(high ? x > domain_.hi[a] : x < domain_.lo[a])) return false;
+  }
+  return true;
+}
+
+template <int D>
+bool Simulation<D>::remove_escaped() {
+  auto& P = particles_;
+  std::vector<std::uint32_t> keep;
+  double mass = 0.0;
+  keep.reserve(P.size());
+  for (std::size_t i = 0; i < owned(); ++i) {
+    if (!left_through_top(i)) {
+      keep.push_back(static_cast<std::uint32_t>(i));
+      continue;
+    }
+    mass += P.m[i];
+  }
+  const std::size_t here = owned() - keep.size();
+  const auto gone = static_cast<std::size_t>(sum_over_ranks(static_cast<double>(here)));
+  if (gone == 0) return false;
+  removed_ += gone;
+  removed_mass_ += sum_over_ranks(mass);
+  if (ranks_) {
+    ranks_->keep_owned(P, keep);
+    migrate();
+  } else {
+    P = P.gather(keep); // in order: the dormant walls stay the store's tail
+  }
+  build_neighbours(P.x);
+  return true;
 }
 
 template <int D>

@@ -95,6 +95,9 @@ public:
   bool migration_due(const Particles<D>& P) const;
   /// Writes the owners' values of every field into the ghosts of P. Collective.
   void share(Particles<D>& P) const;
+  /// Keeps of P's owned particles those at the slots `keep` (ascending) and drops its ghosts; a
+  /// migrate() must follow before P is read at neighbours.
+  void keep_owned(Particles<D>& P, const std::vector<std::uint32_t>& keep);
   using Ranks::share;
 
 private:

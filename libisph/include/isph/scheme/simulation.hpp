@@ -33,6 +33,8 @@ public:
 
   double time() const { return time_; }
   long steps() const { return steps_; }
+  /// The fluid particles removed as they left through the domain's open top (remove_escaped).
+  std::size_t removed_particles() const { return removed_; }
   const Particles<D>& particles() const { return particles_; }
   /// The particles of particles() this rank owns, its first slots (all of them on one rank).
   std::size_t owned() const { return ranks_ ? ranks_->owned() : particles_.size(); }
@@ -127,6 +129,13 @@ private:
   void move_solids_alone(const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// After the coupled projection: the soil takes the state it responded with.
   void commit_coupled_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s);
+  /// Whether owned particle i is fluid that left the domain through its open top (the side
+  /// gravity points away from), within the domain along the other axes.
+  bool left_through_top(std::size_t i) const;
+  /// Removes the fluid that left through the open top, counted with its mass (as DualSPHysics
+  /// excludes particles): spray that would only fall back; fluid out of any other side is a
+  /// blow-up (check_health). Returns whether any went (over ranks: then the particles migrated).
+  bool remove_escaped();
   /// The step's diagnostics: particles, kinetic energy, masses, the fastest fluid particle.
   void summarise(StepStats& s) const;
   /// Over several ranks: the owners' values of a per-slot field into the ghosts (nothing on one
@@ -196,7 +205,9 @@ private:
   long steps_ = 0;
   long steps_since_reorder_ = 1L << 30;
   std::size_t dormant_ = 0; ///< the last particles of the store, walls far from any fluid
-  double travel_ = 0.0;     ///< the farthest travel of a moving particle since the partition
+  std::size_t removed_ = 0; ///< fluid particles that left through the open top (remove_escaped)
+  double removed_mass_ = 0.0;
+  double travel_ = 0.0; ///< the farthest travel of a moving particle since the partition
   double lattice_sum_ = 1.0;
   bool has_soil_ = false;
   bool coupled_ = false;            ///< elastic soil and water: coupled_projection()

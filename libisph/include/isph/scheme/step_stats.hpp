@@ -23,6 +23,10 @@ struct StepStats {
   int solid_substeps = 0;         ///< explicit sub-steps of the elastic soil in this step
   int coupling_iterations = 0;    ///< projections of water and elastic soil (coupled_projection)
   double coupling_residual = 0.0; ///< the soil's last velocity mismatch [m/s]
+  /// Fluid particles removed since t = 0 as they left the domain through its open top (the side
+  /// gravity points away from), and their mass [kg, or kg/m in 2D] (Simulation::remove_escaped)
+  std::size_t removed_particles = 0;
+  double removed_mass = 0.0;
   double neighbour_seconds = 0.0;
   double other_seconds = 0.0; ///< everything but neighbour search, the PPE and the viscous solve
   double wall_seconds = 0.0;  ///< whole step
