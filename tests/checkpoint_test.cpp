@@ -160,6 +160,21 @@ TEST(BlowUpWatch, ParticleLeavingTheDomainIsNamed) {
   EXPECT_NE(m.find(fmt::format("particle id {} ", id)), std::string::npos) << m;
 }
 
+// A fluid particle faster than time.speed_limit (5) times sqrt(v0^2 + 2 g H), here 1.56 m/s
+// (a fall from the top row of the column, 0.112 m up, to the domain's floor 0.01 m below the
+// tank's).
+TEST(BlowUpWatch, FluidFasterThanAFallCouldMakeIt) {
+  auto sim = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
+  std::uint32_t id = 0;
+  const auto m = blow_up(*sim, [&](isph::Particles<2>& P) {
+    const std::size_t i = first_water(P);
+    id = P.id[i];
+    P.v[i] = {300.0, 0.0};
+  });
+  EXPECT_NE(m.find("faster than time.speed_limit = 5 times 1.56 m/s"), std::string::npos) << m;
+  EXPECT_NE(m.find(fmt::format("particle id {} ", id)), std::string::npos) << m;
+}
+
 TEST(BlowUpWatch, PressureSolverNotConverging) {
   auto sim = testing_support::scene_simulation<2>(
       "dam_break_2d.yaml",

@@ -103,6 +103,11 @@ std::vector<Setting<C>> make_table() {
                                        positive()),
       setting<C, &C::time, &T::dt_min>("time.dt_min", "s", "a step below it is a blow-up",
                                        positive()),
+      setting<C, &C::time, &T::speed_limit>(
+          "time.speed_limit", "",
+          "a fluid particle faster than this many times sqrt(v0^2 + 2 g H) (the fastest start, "
+          "and a fall from the fluid's top to the domain's floor) is a blow-up",
+          at_least(1)),
       setting<C, &C::pressure, &P::solver>(
           "pressure.solver", "",
           "the PPE's solver: cg, bicgstab (iterative), cholmod, umfpack "

@@ -70,6 +70,7 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
     migrate();
     ppe_.distribute(ranks_.get());
   }
+  free_fall_speed_ = free_fall_speed();
   interface_.soil_density = cfg_.soil.density;
   // Over several ranks every rank holds the whole solid, built from every rank's share of it.
   const Particles<D> solid_members =
@@ -85,6 +86,24 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
     solid_.prestress_geostatic(
         particles_, gravity_, cfg_.dx,
         coupled_ && start == InitialStress::Geostatic ? rest_load() : std::vector<Vec<D>>{});
+}
+
+template <int D>
+double Simulation<D>::free_fall_speed() const {
+  const auto& P = particles_;
+  const int up = cfg_.vertical_axis();
+  const double g = gravity_.norm();
+  double v0 = 0.0, fall = 0.0;
+  for (std::size_t i = 0; i < owned(); ++i) {
+    if (!is_fluid(P.phase[i])) continue;
+    v0 = std::max(v0, P.v[i].norm());
+    // The most the fluid at i can fall: to the domain's side gravity points to.
+    fall = std::max(fall, cfg_.gravity[up] <= 0.0 ? P.x[i][up] - domain_.lo[up]
+                                                  : domain_.hi[up] - P.x[i][up]);
+  }
+  v0 = max_over_ranks(v0);
+  fall = max_over_ranks(fall);
+  return std::sqrt(v0 * v0 + 2.0 * g * fall);
 }
 
 template <int D>
@@ -710,12 +729,15 @@ void Simulation<D>::check_health(const StepStats& s) const {
   };
   const auto context = fmt::format("step {}, t = {:.6g} s, dt = {:.3g} s", s.step, s.time, s.dt);
   // The state first: a NaN makes the solvers fail too, and is the cause to report.
-  std::size_t nan = 0, escaped = 0, first_nan = 0, first_escaped = 0;
+  std::size_t nan = 0, escaped = 0, fast = 0, first_nan = 0, first_escaped = 0, first_fast = 0;
+  const double speed_limit = cfg_.time.speed_limit * free_fall_speed_;
   for (std::size_t i = 0; i < owned(); ++i) {
     if (!is_fluid(P.phase[i]) && P.phase[i] != Phase::ElasticSoil && rigid_.body_of(i) < 0)
       continue;
     if (!P.x[i].allFinite() || !P.v[i].allFinite() || !std::isfinite(P.p[i])) {
       if (nan++ == 0) first_nan = i;
+    } else if (is_fluid(P.phase[i]) && speed_limit > 0.0 && P.v[i].norm() > speed_limit) {
+      if (fast++ == 0) first_fast = i;
     } else if (!domain_.contains(P.x[i]) && escaped++ == 0) {
       first_escaped = i;
     }
@@ -729,10 +751,17 @@ void Simulation<D>::check_health(const StepStats& s) const {
   };
   const std::string nan_at = first_over_ranks(nan, first_nan);
   const std::string escaped_at = first_over_ranks(escaped, first_escaped);
+  const std::string fast_at = first_over_ranks(fast, first_fast);
   if (nan > 0)
     throw BlowUp(fmt::format("{}: NaN or Inf in {} particle(s), the first {}; lower time.cfl or "
                              "check the scene",
                              context, nan, nan_at));
+  if (fast > 0)
+    throw BlowUp(fmt::format(
+        "{}: {} fluid particle(s) faster than time.speed_limit = {:g} times {:.3g} m/s (the "
+        "fastest start and a fall from the fluid's top to the domain's floor), the first {}; "
+        "lower time.cfl or refine dx",
+        context, fast, cfg_.time.speed_limit, free_fall_speed_, fast_at));
   if (escaped > 0)
     throw BlowUp(
         fmt::format("{}: {} particle(s) left the domain, the first {}; enlarge `domain` or check "

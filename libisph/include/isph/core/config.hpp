@@ -92,6 +92,9 @@ struct TimeSettings {
                        ///< <= force^2 h (0.25, the WCSPH value, lets still water in a tank drift)
   double dt_max = 1e-2; ///< upper bound [s]
   double dt_min = 1e-8; ///< a step below it is a blow-up [s]
+  /// a fluid particle faster than this many times the fastest that a fall from the fluid's
+  /// initial top to the domain's floor can give, sqrt(v0^2 + 2 g H), is a blow-up
+  double speed_limit = 5.0;
 };
 
 struct NeighbourSettings {

@@ -129,6 +129,9 @@ private:
   void move_solids_alone(const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// After the coupled projection: the soil takes the state it responded with.
   void commit_coupled_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s);
+  /// sqrt(v0^2 + 2 g H) at the start: the fastest fluid particle's speed and the largest fall
+  /// from a fluid particle to the domain's floor (time.speed_limit's scale).
+  double free_fall_speed() const;
   /// Whether owned particle i is fluid that left the domain through its open top (the side
   /// gravity points away from), within the domain along the other axes.
   bool left_through_top(std::size_t i) const;
@@ -207,7 +210,8 @@ private:
   std::size_t dormant_ = 0; ///< the last particles of the store, walls far from any fluid
   std::size_t removed_ = 0; ///< fluid particles that left through the open top (remove_escaped)
   double removed_mass_ = 0.0;
-  double travel_ = 0.0; ///< the farthest travel of a moving particle since the partition
+  double free_fall_speed_ = 0.0; ///< free_fall_speed() of the seeded case [m/s]
+  double travel_ = 0.0;          ///< the farthest travel of a moving particle since the partition
   double lattice_sum_ = 1.0;
   bool has_soil_ = false;
   bool coupled_ = false;            ///< elastic soil and water: coupled_projection()
