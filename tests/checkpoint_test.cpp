@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <optional>
 
 namespace {
 
@@ -145,17 +146,24 @@ TEST(BlowUpWatch, NaNStopsTheRunNamingTheParticle) {
   EXPECT_NE(m.find("particle id "), std::string::npos) << m;
 }
 
-// Out of a side of the domain (through a wall, or a domain too small) is a blow-up; out of the
-// open top, removal (Removal.*).
-TEST(BlowUpWatch, ParticleLeavingTheDomainIsNamed) {
+// The diagnosis of dam_break_2d.yaml (dx = 0.004) with its first water particle moved to x (where
+// given) and set going at v, and that particle's id.
+std::pair<std::string, std::uint32_t> spoil_one(std::optional<isph::Vec<2>> x, isph::Vec<2> v) {
   auto sim = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
   std::uint32_t id = 0;
   const auto m = blow_up(*sim, [&](isph::Particles<2>& P) {
     const std::size_t i = first_water(P);
     id = P.id[i];
-    P.x[i] = {0.4671, 0.6}; // above the tank, just inside the domain's right side, moving out
-    P.v[i] = {2.0, 0.0};
+    if (x) P.x[i] = *x;
+    P.v[i] = v;
   });
+  return {m, id};
+}
+
+// Out of a side of the domain (through a wall, or a domain too small) is a blow-up; out of the
+// open top, removal (Removal.*). Above the tank, just inside the domain's right side, moving out.
+TEST(BlowUpWatch, ParticleLeavingTheDomainIsNamed) {
+  const auto [m, id] = spoil_one(isph::Vec<2>(0.4671, 0.6), {2.0, 0.0});
   EXPECT_NE(m.find("left the domain"), std::string::npos) << m;
   EXPECT_NE(m.find(fmt::format("particle id {} ", id)), std::string::npos) << m;
 }
@@ -164,13 +172,7 @@ TEST(BlowUpWatch, ParticleLeavingTheDomainIsNamed) {
 // (a fall from the top row of the column, 0.112 m up, to the domain's floor 0.01 m below the
 // tank's).
 TEST(BlowUpWatch, FluidFasterThanAFallCouldMakeIt) {
-  auto sim = testing_support::scene_simulation<2>("dam_break_2d.yaml", {"dx=0.004"});
-  std::uint32_t id = 0;
-  const auto m = blow_up(*sim, [&](isph::Particles<2>& P) {
-    const std::size_t i = first_water(P);
-    id = P.id[i];
-    P.v[i] = {300.0, 0.0};
-  });
+  const auto [m, id] = spoil_one(std::nullopt, {300.0, 0.0});
   EXPECT_NE(m.find("faster than time.speed_limit = 5 times 1.56 m/s"), std::string::npos) << m;
   EXPECT_NE(m.find(fmt::format("particle id {} ", id)), std::string::npos) << m;
 }
