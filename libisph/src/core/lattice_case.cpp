@@ -12,38 +12,32 @@ LatticeCase<D>::LatticeCase(double dx) {
 }
 
 template <int D>
-int LatticeCase<D>::region(Region region, std::vector<geom::Point> nodes, const Vec<D>& velocity) {
-  regions_.push_back({region, velocity, std::move(nodes)});
+int LatticeCase<D>::add(Pending region) {
+  regions_.push_back(std::move(region));
   return static_cast<int>(regions_.size()) - 1;
+}
+
+template <int D>
+int LatticeCase<D>::region(Region region, std::vector<geom::Point> nodes, const Vec<D>& velocity) {
+  return add({region, velocity, std::move(nodes)});
 }
 
 template <int D>
 int LatticeCase<D>::box(Region region, const geom::Box& box, const Vec<D>& velocity) {
-  regions_.push_back({region, velocity, {}, Pending::Shape::Box, box});
-  return static_cast<int>(regions_.size()) - 1;
+  return add({region, velocity, {}, Pending::Shape::Box, box});
 }
 
 template <int D>
 int LatticeCase<D>::container(const geom::Box& inner, bool open_top) {
-  regions_.push_back(
-      {Region::Wall, Vec<D>::Zero(), {}, Pending::Shape::Container, inner, open_top});
-  return static_cast<int>(regions_.size()) - 1;
+  return add({Region::Wall, Vec<D>::Zero(), {}, Pending::Shape::Container, inner, open_top});
 }
 
 template <int D>
-std::vector<geom::Point> LatticeCase<D>::nodes_of(const Pending& r,
-                                                  const SimulationConfig& c) const {
-  switch (r.shape) {
-  case Pending::Shape::Box:
-    return geom::lattice_fill(r.box, c.dx, D);
-  case Pending::Shape::Container: {
-    const geom::OpenSide top{c.vertical_axis(), c.gravity[c.vertical_axis()] <= 0.0};
-    return geom::container_walls(r.box, c.dx, wall_layers(c), D,
-                                 r.open_top ? top : geom::OpenSide{});
-  }
-  default:
-    return r.nodes;
-  }
+std::vector<geom::Point> LatticeCase<D>::laid_nodes(const Pending& r,
+                                                    const SimulationConfig& c) const {
+  if (r.shape == Pending::Shape::Box) return geom::lattice_fill(r.box, c.dx, D);
+  const geom::OpenSide top{c.vertical_axis(), c.up_is_high()};
+  return geom::container_walls(r.box, c.dx, wall_layers(c), D, r.open_top ? top : geom::OpenSide{});
 }
 
 template <int D>
@@ -72,7 +66,10 @@ SeededCase<D> LatticeCase<D>::build() const {
       if (r.region != pass) continue;
       const Phase phase = seeded_phase(r.region, c);
       const double rho = seeded_density(r.region, c);
-      const std::vector<geom::Point> nodes = nodes_of(r, c);
+      // A region given by its nodes is read where it lies (a mesh's may be millions).
+      const bool given = r.shape == Pending::Shape::Nodes;
+      const std::vector<geom::Point> laid = given ? std::vector<geom::Point>{} : laid_nodes(r, c);
+      const std::vector<geom::Point>& nodes = given ? r.nodes : laid;
       taken.reserve(nodes.size());
       for (const auto& q : nodes) {
         if (!taken.claim(q)) continue;

@@ -32,7 +32,7 @@ int wall_layers(const SimulationConfig& c) {
 void set_default_domain(SimulationConfig& c, const std::array<double, 3>& lo,
                         const std::array<double, 3>& hi) {
   const int up = c.vertical_axis();
-  const bool splash_high = c.gravity[up] <= 0.0;
+  const bool splash_high = c.up_is_high();
   for (int a = 0; a < c.dim; ++a) {
     const double room = a == up ? hi[a] - lo[a] : 0.0;
     c.domain_lo[a] = lo[a] - c.support() - (splash_high ? 0.0 : room);

@@ -93,13 +93,13 @@ double Simulation<D>::free_fall_speed() const {
   const auto& P = particles_;
   const int up = cfg_.vertical_axis();
   const double g = gravity_.norm();
+  const bool high = cfg_.up_is_high();
   double v0 = 0.0, fall = 0.0;
   for (std::size_t i = 0; i < owned(); ++i) {
     if (!is_fluid(P.phase[i])) continue;
     v0 = std::max(v0, P.v[i].norm());
     // The most the fluid at i can fall: to the domain's side gravity points to.
-    fall = std::max(fall, cfg_.gravity[up] <= 0.0 ? P.x[i][up] - domain_.lo[up]
-                                                  : domain_.hi[up] - P.x[i][up]);
+    fall = std::max(fall, high ? P.x[i][up] - domain_.lo[up] : domain_.hi[up] - P.x[i][up]);
   }
   v0 = max_over_ranks(v0);
   fall = max_over_ranks(fall);
@@ -559,12 +559,9 @@ void Simulation<D>::summarise(StepStats& s) const {
 }
 
 template <int D>
-bool Simulation<D>::left_through_top(std::size_t i) const {
+bool Simulation<D>::left_through_top(std::size_t i, int up, bool high) const {
   const auto& P = particles_;
   if (!is_fluid(P.phase[i]) || !P.x[i].allFinite()) return false;
-  const int up = cfg_.vertical_axis();
-  if (domain_.periodic[up]) return false;
-  const bool high = cfg_.gravity[up] <= 0.0; // the side gravity points away from
   for (int a = 0; a < D; ++a) {
     const double x = P.x[i][a];
     if (a != up && !(x >= domain_.lo[a] && x <= domain_.hi[a])) return false;
@@ -576,26 +573,28 @@ bool Simulation<D>::left_through_top(std::size_t i) const {
 template <int D>
 bool Simulation<D>::remove_escaped() {
   auto& P = particles_;
-  std::vector<std::uint32_t> keep;
+  const int up = cfg_.vertical_axis();
+  if (domain_.periodic[up]) return false;
+  const bool high = cfg_.up_is_high();
   double mass = 0.0;
-  keep.reserve(P.size());
-  for (std::size_t i = 0; i < owned(); ++i) {
-    if (!left_through_top(i)) {
-      keep.push_back(static_cast<std::uint32_t>(i));
-      continue;
-    }
-    mass += P.m[i];
-  }
-  const std::size_t here = owned() - keep.size();
-  const auto gone = static_cast<std::size_t>(sum_over_ranks(static_cast<double>(here)));
-  if (gone == 0) return false;
-  removed_ += gone;
+  std::size_t here = 0;
+  for (std::size_t i = 0; i < owned(); ++i)
+    if (left_through_top(i, up, high)) ++here, mass += P.m[i];
+  const auto count = static_cast<std::size_t>(sum_over_ranks(static_cast<double>(here)));
+  if (count == 0) return false;
+  removed_ += count;
   removed_mass_ += sum_over_ranks(mass);
+  // The owned particles that stay (on one rank every particle is owned; over ranks the ghosts go).
+  std::vector<std::uint32_t> keep;
+  keep.reserve(owned() - here);
+  for (std::size_t i = 0; i < owned(); ++i)
+    if (!left_through_top(i, up, high)) keep.push_back(static_cast<std::uint32_t>(i));
   if (ranks_) {
     ranks_->keep_owned(P, keep);
     migrate();
   } else {
-    P = P.gather(keep); // in order: the dormant walls stay the store's tail
+    travel_ += travel_since_build(); // by slot, before the slots move (update_neighbours)
+    P = P.gather(keep);              // in order: the dormant walls stay the store's tail
   }
   build_neighbours(P.x);
   return true;

@@ -199,6 +199,9 @@ struct SimulationConfig {
       if (std::abs(gravity[a]) > std::abs(gravity[up])) up = a;
     return up;
   }
+  /// Whether up, the side gravity points away from, is the high end of vertical_axis() (so too
+  /// without gravity): where a container is open, spray goes and the domain is left open.
+  bool up_is_high() const { return gravity[vertical_axis()] <= 0.0; }
 };
 
 /// Throws ConfigError naming the first impossible value.

@@ -62,7 +62,10 @@ private:
     geom::Box box{};
     bool open_top = true;
   };
-  std::vector<geom::Point> nodes_of(const Pending& r, const SimulationConfig& c) const;
+  /// The nodes of a box or a container region r, laid with c's dx, kernel and gravity.
+  std::vector<geom::Point> laid_nodes(const Pending& r, const SimulationConfig& c) const;
+  /// Appends a region; returns its body.
+  int add(Pending region);
   SimulationConfig config_;
   std::vector<Pending> regions_;
   bool domain_given_ = false;

@@ -132,9 +132,10 @@ private:
   /// sqrt(v0^2 + 2 g H) at the start: the fastest fluid particle's speed and the largest fall
   /// from a fluid particle to the domain's floor (time.speed_limit's scale).
   double free_fall_speed() const;
-  /// Whether owned particle i is fluid that left the domain through its open top (the side
-  /// gravity points away from), within the domain along the other axes.
-  bool left_through_top(std::size_t i) const;
+  /// Whether owned particle i is fluid that left the domain through its open top, the side
+  /// `high` or low of the vertical axis `up` (the side gravity points away from), within the
+  /// domain along the other axes.
+  bool left_through_top(std::size_t i, int up, bool high) const;
   /// Removes the fluid that left through the open top, counted with its mass (as DualSPHysics
   /// excludes particles): spray that would only fall back; fluid out of any other side is a
   /// blow-up (check_health). Returns whether any went (over ranks: then the particles migrated).
