@@ -34,7 +34,7 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 # libisph alone (isph/core/lattice_case.hpp).
 add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp bingham_test.cpp dam_break_test.cpp
   elastic_layer_test.cpp rigid_test.cpp wall_condition_test.cpp dormant_walls_test.cpp
-  removal_test.cpp)
+  removal_test.cpp wall_function_test.cpp)
 target_link_libraries(physics_tests PRIVATE isph_core fmt::fmt GTest::gtest_main)
 target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 gtest_discover_tests(physics_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
