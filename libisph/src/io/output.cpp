@@ -353,7 +353,8 @@ const std::vector<std::string>& DiagnosticsLog::columns() {
                                               "coupling_iterations",
                                               "coupling_residual",
                                               "removed_particles",
-                                              "removed_mass"};
+                                              "removed_mass",
+                                              "ppe_solves"};
   return names;
 }
 
@@ -382,7 +383,8 @@ std::vector<std::string> DiagnosticsLog::units(int dimensions) {
           "",
           "m/s",
           "",
-          "kg" + per_width};
+          "kg" + per_width,
+          ""};
 }
 
 DiagnosticsLog::DiagnosticsLog(const fs::path& file)
@@ -392,12 +394,12 @@ void DiagnosticsLog::row(const StepStats& s) {
   log_.row(fmt::format(
       "{},{:.9g},{:.6g},{},{},{},{:.3e},{:.6g},{:.6g},{:.12g},{:.4g},{:.4g},{:.4g},{:.4g},{:"
       ".4g},{},"
-      "{:.4g},{:.12g},{},{},{},{:.3e},{},{:.12g}\n",
+      "{:.4g},{:.12g},{},{},{},{:.3e},{},{:.12g},{}\n",
       s.step, s.time, s.dt, s.particles, s.ppe.unknowns, s.ppe.iterations, s.ppe.residual,
       s.max_speed, s.kinetic_energy, s.total_mass, s.wall_seconds, s.neighbour_seconds,
       s.ppe.assemble_seconds, s.ppe.solve_seconds, s.other_seconds, s.viscous.iterations,
       s.viscous.seconds, s.soil_mass, s.soil_particles, s.solid_substeps, s.coupling_iterations,
-      s.coupling_residual, s.removed_particles, s.removed_mass));
+      s.coupling_residual, s.removed_particles, s.removed_mass, s.ppe.solves));
 }
 
 } // namespace isph

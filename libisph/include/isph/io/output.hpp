@@ -100,7 +100,8 @@ private:
 };
 
 /// diagnostics.csv: time, dt, particles, PPE iterations, PPE residual, max |v|, kinetic energy,
-/// total mass, wall seconds, and the step's time split.
+/// total mass, wall seconds, the step's time split, the fluid removed, and the PPE systems solved
+/// (more than one where the walls' active set changed).
 class DiagnosticsLog {
 public:
   explicit DiagnosticsLog(const std::filesystem::path& file);
