@@ -1,6 +1,7 @@
 add_library(isph_core
   src/bodies/contact.cpp
   src/bodies/coupling.cpp
+  src/bodies/prescribed_bodies.cpp
   src/bodies/rigid.cpp
   src/core/config.cpp
   src/core/ranks.cpp
@@ -10,6 +11,7 @@ add_library(isph_core
   src/core/material_interface.cpp
   src/core/neighbours.cpp
   src/core/particles.cpp
+  src/core/prescribed_motion.cpp
   src/core/state_archive.cpp
   src/io/frame_reader.cpp
   src/io/output.cpp
@@ -32,6 +34,8 @@ add_library(isph_core
   src/soil/suspension.cpp
   src/viscosity/implicit_viscosity.cpp
   src/viscosity/viscosity.cpp
+  src/waves/damping_zone.cpp
+  src/waves/wave_theory.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(isph_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>

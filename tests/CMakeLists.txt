@@ -7,7 +7,8 @@ add_executable(unit_tests kernel_test.cpp operators_test.cpp neighbours_test.cpp
   sparse_solver_test.cpp coupling_test.cpp
   elastic_test.cpp
   suspension_test.cpp
-  scene_test.cpp settings_test.cpp lattice_case_test.cpp pressure_history_test.cpp)
+  scene_test.cpp settings_test.cpp lattice_case_test.cpp pressure_history_test.cpp
+  prescribed_motion_test.cpp wave_theory_test.cpp damping_zone_test.cpp)
 target_link_libraries(unit_tests PRIVATE isph_scene isph_core GTest::gtest_main)
 # amg_test.cpp and sparse_solver_test.cpp test libisph's internal linear solvers.
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/libisph/src)
@@ -34,7 +35,7 @@ gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
 # libisph alone (isph/core/lattice_case.hpp).
 add_executable(physics_tests hydrostatic_test.cpp poiseuille_test.cpp bingham_test.cpp dam_break_test.cpp
   elastic_layer_test.cpp rigid_test.cpp wall_condition_test.cpp dormant_walls_test.cpp
-  removal_test.cpp wall_function_test.cpp)
+  removal_test.cpp wall_function_test.cpp moving_walls_test.cpp)
 target_link_libraries(physics_tests PRIVATE isph_core fmt::fmt GTest::gtest_main)
 target_compile_definitions(physics_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
 gtest_discover_tests(physics_tests TEST_FILTER "-*Validation*" DISCOVERY_TIMEOUT 60)
@@ -43,7 +44,7 @@ gtest_discover_tests(physics_tests TEST_FILTER "*Validation*" TEST_PREFIX "valid
 # The shipped scenes run (assets/scenes, read by the scene reader): published cases, checkpoints,
 # the wall's active set, the structures' metrics.
 add_executable(scene_case_tests louvain_test.cpp checkpoint_test.cpp active_set_test.cpp
-  wall_pressure_test.cpp metrics_test.cpp)
+  wall_pressure_test.cpp metrics_test.cpp waves_test.cpp)
 target_link_libraries(scene_case_tests PRIVATE isph_metrics isph_scene isph_core fmt::fmt GTest::gtest_main)
 target_compile_definitions(scene_case_tests PRIVATE ISPH_VALIDATION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   ISPH_SCENES_DIR="${PROJECT_SOURCE_DIR}/assets/scenes")

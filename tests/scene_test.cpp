@@ -300,3 +300,210 @@ TEST(Scene, RenderBlockChoosesSurfacesAndWalls) {
   EXPECT_NE(e.find("s.yaml:7"), std::string::npos) << e;
   EXPECT_NE(e.find("render.walls"), std::string::npos) << e;
 }
+
+namespace {
+
+const char* paddle = R"(dimension: 2
+dx: 0.01
+bodies:
+  - {kind: container, inner: {lo: [0, 0], hi: [1.0, 0.3]}}
+  - name: paddle
+    kind: wall
+    box: {lo: [0.05, 0], hi: [0.09, 0.25]}
+    motion: prescribed
+    prescribed:
+      x: {sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}
+  - {kind: water, box: {lo: [0.09, 0], hi: [1.0, 0.2]}}
+time: {end: 0.5}
+)";
+
+TEST(Scene, PrescribedMotionIsRead) {
+  const auto s = scene::parse_scene(paddle, "s.yaml");
+  ASSERT_EQ(s.config.prescribed.size(), 1u);
+  const auto& m = s.config.prescribed[0];
+  EXPECT_EQ(m.body, 1);
+  EXPECT_NEAR(m.position[0].at(3.25).value, 0.02, 1e-12); // past the ramp, at a crest
+  EXPECT_FALSE(m.position[1].moves());
+  EXPECT_FALSE(m.angle.moves());
+}
+
+TEST(Scene, PrescribedMotionFaultsNameTheirKey) {
+  const std::string motion = "    motion: prescribed\n", block = "    prescribed:\n";
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string y = paddle;
+    const auto at = y.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return y.replace(at, from.size(), to);
+  };
+  const std::vector<std::pair<std::string, std::string>> faults{
+      {with("period: 1.0", "period: 0"), "s.yaml:10:43: key 'bodies.1.prescribed.x.sine.period': "
+                                         "must be > 0"},
+      {with("ramp: 2.0", "ramp: -1"), "key 'bodies.1.prescribed.x.sine.ramp': must be >= 0"},
+      {with("{sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}", "{sine: {period: 1.0}}"),
+       "'bodies.1.prescribed.x.sine': a sine needs 'amplitude' and 'period'"},
+      {with("{sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}", "{table: [[0, 0], [0, 1]]}"),
+       "'bodies.1.prescribed.x.table': row 2: the times must increase strictly"},
+      {with("{sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}",
+            "{sine: {amplitude: 1, period: 1}, table: [[0, 0], [1, 1]]}"),
+       "'bodies.1.prescribed.x': give one of 'sine', 'table' or 'file'"},
+      {with("{sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}",
+            "{file: {path: none.csv, value: 2}}"),
+       "'bodies.1.prescribed.x.file.path': cannot read"},
+      {with("      x: {sine", "      z: {sine"), "'bodies.1.prescribed.z': unknown key"},
+      {with("      x: {sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}",
+            "      angle: {sine: "
+            "{amplitude: 0.1, period: 1}}"),
+       "'bodies.1.prescribed.about': a rotation needs 'about'"},
+      {with(motion, ""), "'bodies.1.prescribed': given without 'motion: prescribed'"},
+      {with(block + "      x: {sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}\n", ""),
+       "'bodies.1.prescribed': missing: 'motion: prescribed' needs its 'prescribed:' block"},
+      {with("motion: prescribed", "motion: free"), "'bodies.1.motion': a structure is fixed, free "
+                                                   "or prescribed; a wall or a container fixed or "
+                                                   "prescribed"},
+      {with("kind: wall", "kind: water"), "'bodies.1.motion': a structure is fixed, free"}};
+  for (const auto& [yaml, message] : faults) {
+    const auto e = error_of(yaml);
+    EXPECT_NE(e.find(message), std::string::npos) << message << "\n got: " << e;
+  }
+}
+
+// A measured paddle trajectory as laboratories write them: lines of text, a header whose names
+// have spaces, columns separated by spaces, CR LF line ends; the run's t = 0 at the file's
+// `start`, the values in cm. And the same as a CSV, its columns by name.
+TEST(Scene, PrescribedMotionFromAFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "isph-scene-motion";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "paddle.txt") << "\t\tFdbk.txt\r\nWave-Paddle Trajectories\r\n\r\n"
+                                       "Time       Case A     Case B\r\n"
+                                       "258.00     -14.51     -14.48\r\n"
+                                       "258.50     -14.51     -14.48\r\n"
+                                       "259.00     -10.00     -12.00\r\n"
+                                       "259.50      -4.00     -10.00\r\n";
+  std::ofstream(dir / "paddle.csv") << "# a comment\nt,x_m\n0,0\n0.5,0.01\n1.0,0.03\n";
+  const auto scene_with = [&](const std::string& signal) {
+    std::string y = paddle;
+    const std::string sine = "{sine: {amplitude: 0.02, period: 1.0, ramp: 2.0}}";
+    y.replace(y.find(sine), sine.size(), signal);
+    std::ofstream(dir / "s.yaml") << y;
+    return scene::load_scene(dir / "s.yaml");
+  };
+  auto s = scene_with("{file: {path: paddle.txt, time: 1, value: 2, start: 258, scale: 0.01}}");
+  const auto& x = s.config.prescribed.at(0).position[0];
+  EXPECT_NEAR(x.at(1.0).value, -0.10, 1e-12);
+  EXPECT_NEAR(x.at(1.5).value, -0.04, 1e-12);
+  EXPECT_EQ(x.end(), 1.5);
+  EXPECT_TRUE(s.warnings.empty()); // the file outlasts time.end = 0.5
+  s = scene_with("{file: {path: paddle.csv, time: t, value: x_m}}");
+  EXPECT_NEAR(s.config.prescribed.at(0).position[0].at(0.5).value, 0.01, 1e-12);
+  try {
+    scene_with("{file: {path: paddle.csv, time: t, value: x}}");
+    ADD_FAILURE() << "a missing column was taken";
+  } catch (const scene::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no column 'x' (its header: 't', 'x_m')"),
+              std::string::npos)
+        << e.what();
+  }
+  s = scene_with("{table: [[0, 0], [0.2, 0.01]]}");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_NE(s.warnings[0].find("a table ends at t = 0.2 s, before time.end = 0.5 s"),
+            std::string::npos)
+      << s.warnings[0];
+  std::filesystem::remove_all(dir);
+}
+
+} // namespace
+
+namespace {
+
+const char* flume = R"(dimension: 2
+dx: 0.01
+bodies:
+  - {kind: container, inner: {lo: [0, 0], hi: [6.0, 0.6]}}
+  - {kind: water, box: {lo: [0.2, 0], hi: [6.0, 0.3]}}
+wavemaker:
+  paddle: {lo: [0.16, 0], hi: [0.2, 0.5]}
+  wave: regular
+  height: 0.05
+  period: 1.2
+damping:
+  - {from: 4.0, to: 6.0, strength: 20}
+time: {end: 0.5}
+)";
+
+std::string flume_with(const std::string& from, const std::string& to) {
+  std::string y = flume;
+  const auto at = y.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return y.replace(at, from.size(), to);
+}
+
+// The wavemaker makes its paddle (a wall body after the scene's) and its motion from the wave:
+// Biesel's piston stroke for H = 0.05 m, T = 1.2 s over the water's 0.3 m (kd = 1.0647,
+// H / S = 1.0404: S = 0.04806 m), and says so.
+TEST(Scene, WavemakerMakesItsPaddleFromTheWave) {
+  const auto s = scene::parse_scene(flume, "s.yaml");
+  ASSERT_EQ(s.bodies.size(), 3u);
+  EXPECT_EQ(s.bodies[2].name, "wavemaker");
+  EXPECT_EQ(s.bodies[2].kind, scene::Body::Kind::Wall);
+  ASSERT_EQ(s.config.prescribed.size(), 1u);
+  const auto& m = s.config.prescribed[0];
+  EXPECT_EQ(m.body, 2);
+  const double crest = m.position[0].at(2.4 + 0.3).value; // after the ramp, a quarter period on
+  EXPECT_NEAR(crest, 0.5 * 0.05 / 1.04045, 2e-5);
+  ASSERT_EQ(s.notes.size(), 1u);
+  EXPECT_NE(s.notes[0].find("L = 1.77 m"), std::string::npos) << s.notes[0];
+  EXPECT_NE(s.notes[0].find("stroke of 0.04806 m"), std::string::npos) << s.notes[0];
+  EXPECT_TRUE(s.warnings.empty());
+  ASSERT_EQ(s.config.damping.size(), 1u);
+  EXPECT_EQ(s.config.damping[0].to, 6.0);
+}
+
+TEST(Scene, SolitaryWavemakerFollowsGoring) {
+  const auto s = scene::parse_scene(flume_with("  wave: regular\n  height: 0.05\n  period: 1.2\n",
+                                               "  wave: solitary\n  height: 0.06\n"),
+                                    "s.yaml");
+  const auto& x = s.config.prescribed.at(0).position[0];
+  EXPECT_NEAR(x.at(x.end()).value, std::sqrt(16 * 0.06 * 0.3 / 3), 1e-3);
+  EXPECT_NE(s.notes.at(0).find("c = 1.879 m/s"), std::string::npos) << s.notes[0];
+}
+
+TEST(Scene, WavemakerWarnsWhereItsWavesBreakOrLeaveTheTheory) {
+  auto s = scene::parse_scene(flume_with("height: 0.05", "height: 0.2"), "s.yaml");
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_NE(s.warnings[0].find("above Miche's limit"), std::string::npos) << s.warnings[0];
+  s = scene::parse_scene(flume_with("period: 1.2", "period: 6"), "s.yaml");
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_NE(s.warnings[0].find("Ursell number"), std::string::npos) << s.warnings[0];
+  s = scene::parse_scene(flume_with("period: 1.2", "period: 1.2\n  depth: 0.4"), "s.yaml");
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_NE(s.warnings[0].find("the water in front of the paddle is 0.3 m deep"), std::string::npos)
+      << s.warnings[0];
+}
+
+TEST(Scene, WavemakerRefusesImpossibleSetUps) {
+  const std::vector<std::pair<std::string, std::string>> faults{
+      {flume_with("height: 0.05", "height: 0"), "key 'wavemaker.height': must be > 0 (m)"},
+      {flume_with("  period: 1.2\n", ""), "'wavemaker.period': missing: a regular wave needs it"},
+      {flume_with("  wave: regular", "  kind: flap\n  wave: solitary"),
+       "'wavemaker.wave': a flap makes regular waves"},
+      {flume_with("period: 1.2", "period: 1.2\n  file: {path: x.csv, value: 2}"),
+       "'wavemaker.file': not a key of a regular wave"},
+      {flume_with("hi: [6.0, 0.3]", "hi: [0.23, 0.3]"),
+       "'wavemaker': the paddle's stroke 0.04806 m is longer than the water in front of it (0.03 "
+       "m)"},
+      {flume_with("paddle: {lo: [0.16, 0]", "paddle: {lo: [0.02, 0]"),
+       "'wavemaker.paddle': the paddle goes 0.02403 m back, but its container's wall is 0.02 m "
+       "behind it"},
+      {flume_with("  wave: regular\n  height: 0.05\n  period: 1.2\n", "  wave: file\n"),
+       "'wavemaker.file': missing"},
+      {flume_with("strength: 20", "strength: 0"), "key 'damping.0.strength': must be > 0"},
+      {flume_with("to: 6.0", "to: 4.0"), "key 'damping.0.to': must differ from 'from'"},
+      {flume_with("{from: 4.0", "{axis: z, from: 4.0"),
+       "'damping.0.axis': 'z' is not one of: x, y"}};
+  for (const auto& [yaml, message] : faults) {
+    const auto e = error_of(yaml);
+    EXPECT_NE(e.find(message), std::string::npos) << message << "\n got: " << e;
+  }
+}
+
+} // namespace

@@ -23,23 +23,16 @@ struct Curves {
 
 template <int D>
 Curves run_probes(const std::string& scene_file, const std::vector<std::string>& sets, double H) {
-  const scene::Scene sc = scene::load_scene(std::string(ISPH_SCENES_DIR) + "/" + scene_file, sets);
-  auto sim = testing_support::simulation_of<D>(sc);
-  const isph::Probes<D> probes(sc.probes, sim->config());
+  const auto r = testing_support::record_probes<D>(scene_file, sets);
   Curves c;
-  c.names = probes.columns();
-  c.p.resize(c.names.size());
-  double next = 0.0;
-  const auto read = [&] {
-    if (sim->time() < next * (1 - 1e-12)) return;
-    next = sim->time() + sc.probes.interval;
-    c.t.push_back(sim->time() * std::sqrt(g / H));
-    const std::vector<double> v = probes.measure(sim->context());
-    for (std::size_t k = 0; k < v.size(); ++k)
-      c.p[k].push_back(v[k] / (rho * g * H));
-  };
-  read();
-  testing_support::run_until(*sim, sc.config.time.end, [&](const isph::StepStats&) { read(); });
+  c.names = r.names;
+  for (const double t : r.t)
+    c.t.push_back(t * std::sqrt(g / H));
+  for (const auto& column : r.values) {
+    c.p.emplace_back();
+    for (const double p : column)
+      c.p.back().push_back(p / (rho * g * H));
+  }
   return c;
 }
 

@@ -564,6 +564,8 @@ int run_dim(scene::Scene& sc, const fs::path& out, bool quiet, const Resume& fro
   auto particles = scene::seed_particles<D>(sc);
   // Each rank seeds the whole scene alike and keeps its share; the Simulation partitions them.
   if (ranks > 1) particles = isph::share_of_seeded(particles, comm);
+  for (const auto& note : sc.notes)
+    if (!quiet && !resume) fmt::print(stderr, "isph: {}\n", note);
   for (const auto& w : sc.warnings)
     if (!quiet && !resume) fmt::print(stderr, "isph: warning: {}\n", w);
   isph::Simulation<D> sim(sc.config, std::move(particles), ranks > 1 ? comm : MPI_COMM_NULL);

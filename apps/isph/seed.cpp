@@ -91,6 +91,8 @@ std::string seed_dim(scene::Scene& sc, const fs::path& out) {
   std::string s =
       fmt::format("{}: {}D, dx = {} m, {} particles seeded in {:.3f} s ({:.3g} per s)\n",
                   sc.file.string(), D, c.dx, P.size(), seconds, P.size() / seconds);
+  for (const auto& note : sc.notes)
+    s += fmt::format("{}\n", note);
   for (const auto& w : sc.warnings)
     s += fmt::format("warning: {}\n", w);
   s += "regions (priority structure > wall, container > soil > water):\n";

@@ -6,18 +6,33 @@ Body read_body(const Reader& r, const YAML::Node& b, std::size_t k,
                const std::filesystem::path& base, Scene& s) {
   auto& c = s.config;
   const auto path = fmt::format("bodies.{}", k);
-  r.keys(b, path, {"name", "kind", "box", "inner", "mesh", "velocity", "open_top", "motion"});
+  r.keys(b, path,
+         {"name", "kind", "box", "inner", "mesh", "velocity", "open_top", "motion", "prescribed"});
   Body body;
   body.name = b["name"] ? b["name"].as<std::string>() : fmt::format("body{}", k);
   if (!b["kind"]) r.fail(b, path + ".kind", "missing (water, soil, wall, container or structure)");
   body.kind = r.choice<Body::Kind>(b["kind"], path + ".kind");
   const char* kind = isph::word_of(body.kind);
   if (b["motion"]) {
-    if (body.kind != Body::Kind::Structure)
-      r.fail(b["motion"], path + ".motion", "only a structure moves (fixed or free)");
-    if (r.word(b["motion"], path + ".motion", {"fixed", "free"}) == "free")
-      c.free_bodies.push_back(static_cast<int>(k));
+    const auto motion = r.word(b["motion"], path + ".motion", {"fixed", "free", "prescribed"});
+    const bool boundary = body.kind == Body::Kind::Structure || body.kind == Body::Kind::Wall ||
+                          body.kind == Body::Kind::Container;
+    if (!boundary || (motion == "free" && body.kind != Body::Kind::Structure))
+      r.fail(b["motion"], path + ".motion",
+             "a structure is fixed, free or prescribed; a wall or a container fixed or "
+             "prescribed; water and soil move by themselves");
+    if (motion == "free") c.free_bodies.push_back(static_cast<int>(k));
+    if (motion == "prescribed") {
+      if (!b["prescribed"])
+        r.fail(b, path + ".prescribed",
+               "missing: 'motion: prescribed' needs its 'prescribed:' "
+               "block (x, y, z, angle, ...)");
+      c.prescribed.push_back(read_prescribed(r, b["prescribed"], path + ".prescribed",
+                                             static_cast<int>(k), base, c, s.warnings));
+    }
   }
+  if (b["prescribed"] && (c.prescribed.empty() || c.prescribed.back().body != static_cast<int>(k)))
+    r.fail(b["prescribed"], path + ".prescribed", "given without 'motion: prescribed'");
   const char* box_key = body.kind == Body::Kind::Container ? "inner" : "box";
   if (b["mesh"] && body.kind == Body::Kind::Container)
     r.fail(b["mesh"], path + ".mesh", "a container is a box ('inner'); give a mesh as a wall");

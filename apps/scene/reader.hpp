@@ -143,6 +143,33 @@ void read_mesh(const Reader& r, const YAML::Node& m, const std::string& path,
 Body read_body(const Reader& r, const YAML::Node& b, std::size_t k,
                const std::filesystem::path& base, Scene& s);
 
+/// A signal read from two columns of a table file, `{path, time, value, start, scale}` at `key`
+/// (CSV or whitespace-separated, any lines of text before the numbers; a column by its number
+/// from 1 or its header's name): the run's t = 0 is the file's time `start`, the values are
+/// multiplied by `scale`; the path is relative to `base`.
+isph::MotionSignal read_motion_file(const Reader& r, const YAML::Node& n, const std::string& key,
+                                    const std::filesystem::path& base);
+
+/// The `wavemaker:` block: a paddle (a wall body appended to s.bodies, with its prescribed
+/// motion) set from the wave it is to make (regular: Biesel's piston or flap; solitary: Goring's
+/// piston; file: a piston trajectory), the wave aimed at in s.notes, breaking and validity in
+/// s.warnings; an impossible set-up is an error naming its key.
+void read_wavemaker(const Reader& r, const YAML::Node& n, const std::filesystem::path& base,
+                    Scene& s);
+
+/// The `damping:` list of zones (isph::DampingZone: axis x, y or z, from, to, strength); their
+/// values are checked by isph::validate.
+void read_damping(const Reader& r, const YAML::Node& n, Scene& s);
+
+/// The `prescribed:` block of body `body` at `path` (x, y, z: positions [m]; angle [rad] about
+/// `axis` (3D) through `about`; each a signal: sine, table or file, files relative to `base`); a
+/// warning when a table ends before time.end.
+isph::PrescribedMotion read_prescribed(const Reader& r, const YAML::Node& n,
+                                       const std::string& path, int body,
+                                       const std::filesystem::path& base,
+                                       const isph::SimulationConfig& c,
+                                       std::vector<std::string>& warnings);
+
 /// The `probes:` block (isph::ProbeSettings); its values are checked by isph::validate.
 void read_probes(const Reader& r, const YAML::Node& t, const isph::SimulationConfig& c,
                  isph::ProbeSettings& out);

@@ -264,7 +264,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
     r.fail(reach(root, e.key()).node, e.key(), e.why());
   };
   if (!root.IsMap()) r.fail(root, "(top)", "a scene is a mapping of keys to values");
-  auto top = keys_under(settings, "", {"gravity", "domain", "bodies"});
+  auto top = keys_under(settings, "", {"gravity", "domain", "bodies", "wavemaker", "damping"});
   for (auto& k : keys_under(app_settings, "", {"metrics", "probes"}))
     top.push_back(std::move(k));
   r.keys(root, "", top);
@@ -309,6 +309,8 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
   if (bodies.size() > 65535) r.fail(bodies, "bodies", "at most 65535 bodies");
   for (std::size_t k = 0; k < bodies.size(); ++k)
     s.bodies.push_back(read_body(r, bodies[k], k, base, s));
+  if (const auto w = root["wavemaker"]) read_wavemaker(r, w, base, s);
+  if (const auto d = root["damping"]) read_damping(r, d, s);
   if (!s.metrics.structure.empty() &&
       std::none_of(s.bodies.begin(), s.bodies.end(), [&](const Body& b) {
         return b.kind == Body::Kind::Structure && b.name == s.metrics.structure;

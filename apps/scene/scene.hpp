@@ -97,6 +97,7 @@ struct Scene {
   bool domain_given = false;
   std::string resolved_yaml;         ///< the scene as run, overrides applied
   std::vector<std::string> warnings; ///< repairs made to meshes, for the log
+  std::vector<std::string> notes;    ///< what the scene made for the user (a wavemaker's wave)
 };
 
 /// Reads and validates a scene. `overrides` are "key.path=value" strings (YAML values), applied

@@ -55,6 +55,16 @@ void validate(const SimulationConfig& c) {
          fmt::format("{:.3g} s is less than two steps of time.dt_min ({:.3g} s): the steps that "
                      "land on the output times would stop the run",
                      t.output_interval, t.dt_min));
+  for (std::size_t k = 0; k < c.damping.size(); ++k) {
+    const auto& z = c.damping[k];
+    const auto key = [&](const char* m) { return fmt::format("damping.{}.{}", k, m); };
+    if (z.axis < 0 || z.axis >= c.dim)
+      fail(key("axis"), fmt::format("must be one of the {} axes", c.dim));
+    if (!std::isfinite(z.from) || !std::isfinite(z.to) || z.from == z.to)
+      fail(key("to"), "must differ from 'from': the zone runs from 'from' (no damping) to 'to'");
+    if (!(z.strength > 0) || !std::isfinite(z.strength))
+      fail(key("strength"), "must be > 0 (the relaxation rate at the zone's end, 1/s)");
+  }
 }
 
 } // namespace isph

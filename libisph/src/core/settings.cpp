@@ -106,7 +106,8 @@ std::vector<Setting<C>> make_table() {
       setting<C, &C::time, &T::speed_limit>(
           "time.speed_limit", "",
           "a fluid particle faster than this many times sqrt(v0^2 + 2 g H) (the fastest start, "
-          "and a fall from the fluid's top to the domain's floor) is a blow-up",
+          "and a fall from the fluid's top to the domain's floor) plus the fastest moving wall's "
+          "speed is a blow-up",
           at_least(1)),
       setting<C, &C::pressure, &P::solver>(
           "pressure.solver", "",

@@ -32,7 +32,9 @@ double wall_target(const SphContext<D>& c, const std::vector<Vec<D>>& v_star,
   const double rn = n.dot(q.rij);
   const Vec<D> r_tangential = q.rij - rn * n;
   return pair_density(c, w, q) *
-         ((v_star[f] - v_star[w]).dot(n) * rn + (v_star[f] - P.v[f]).dot(r_tangential)) / dt;
+         ((v_star[f] - v_star[w]).dot(n) * rn +
+          ((v_star[f] - P.v[f]) - (v_star[w] - P.v[w])).dot(r_tangential)) /
+         dt;
 }
 
 template <int D>

@@ -9,6 +9,7 @@
 #include "isph/soil/suspension.hpp"
 #include "isph/viscosity/implicit_viscosity.hpp"
 #include "isph/viscosity/viscosity.hpp"
+#include "isph/waves/damping_zone.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -53,6 +54,8 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
   rigid_ = RigidBodies<D>(ranks_ ? everyones(comm, free_body_particles()) : particles_,
                           cfg_.free_bodies, cfg_.structure.density, cfg_.dx);
   rigid_.distribute(ranks_.get());
+  prescribed_ = PrescribedBodies<D>(particles_, cfg_.prescribed);
+  check_prescribed();
   coupled_ = has(Phase::Water) && (has(Phase::ElasticSoil) || !rigid_.empty());
   // A free body or the elastic soil moves by the pressure integrated over its surface, which the
   // density criterion does not bound: their projection is solved ten times tighter (docs/method.md,
@@ -103,7 +106,8 @@ double Simulation<D>::free_fall_speed() const {
   }
   v0 = max_over_ranks(v0);
   fall = max_over_ranks(fall);
-  return std::sqrt(v0 * v0 + 2.0 * g * fall);
+  // A moving wall drives the water as fast as it moves.
+  return std::sqrt(v0 * v0 + 2.0 * g * fall) + prescribed_.fastest(cfg_.time.end);
 }
 
 template <int D>
@@ -193,7 +197,8 @@ std::vector<std::uint8_t> Simulation<D>::movers() const {
   std::vector<std::uint8_t> m(P.size());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < P.size(); ++i)
-    m[i] = is_fluid(P.phase[i]) || P.phase[i] == Phase::ElasticSoil || on_free_body(i);
+    m[i] = is_fluid(P.phase[i]) || P.phase[i] == Phase::ElasticSoil || on_free_body(i) ||
+           prescribed_.carries(P.body[i]);
   return m;
 }
 
@@ -425,6 +430,7 @@ void Simulation<D>::find_neighbours() {
   if (!ranks_) reorder_if_due(); // over ranks, at each migration
   update_neighbours();
   rigid_.locate(particles_);
+  prescribed_.locate(particles_);
 }
 
 template <int D>
@@ -481,6 +487,9 @@ std::vector<Vec<D>> Simulation<D>::predict_implicit(const SphContext<D>& c,
 template <int D>
 void Simulation<D>::project(const SphContext<D>& c, std::vector<Vec<D>>& v_star,
                             const std::vector<Vec<D>>& held, double dt, StepStats& s) {
+  // The moving walls at the step's end: the wall rows stop the water relative to them as they
+  // will be, which carries their acceleration (docs/method.md, "Walls that move").
+  prescribed_.velocity(time_ + dt, v_star);
   density_and_free_surface(c);
   share(particles_.pressure_condition);
   if (!rigid_.empty()) share(suction_);
@@ -501,6 +510,7 @@ void Simulation<D>::correct_and_move(const SphContext<D>& c, const std::vector<V
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if (is_fluid(P.phase[i])) P.v[i] = v_star[i] + pressure_step(c, i, dt);
+  damp(cfg_.damping, P, n, dt); // the sponges at a flume's end
   // Shifting (from the distribution at x_n, with this step's free surface) rides on the move.
   const std::vector<Vec<D>> shift = cfg_.shifting.enabled
                                         ? particle_shift(c, cfg_.shifting, cfg_.dx, dt)
@@ -517,6 +527,7 @@ template <int D>
 void Simulation<D>::move_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s) {
   (this->*scheme_.move_solids)(held, dt, s);
   rigid_.commit(particles_);
+  prescribed_.place(particles_, time_ + dt);
 }
 
 template <int D>
@@ -626,10 +637,43 @@ void Simulation<D>::migrate() {
 }
 
 template <int D>
+void Simulation<D>::check_prescribed() const {
+  const auto& P = particles_;
+  for (std::size_t k = 0; k < cfg_.prescribed.size(); ++k) {
+    const int body = cfg_.prescribed[k].body;
+    const auto on_it = [&](std::size_t i) { return P.body[i] == body; };
+    bool any = false, fluid = false;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (on_it(i)) any = true, fluid = fluid || is_fluid(P.phase[i]);
+    if (ranks_) any = ranks_->any(any), fluid = ranks_->any(fluid);
+    const bool free =
+        std::find(cfg_.free_bodies.begin(), cfg_.free_bodies.end(), body) != cfg_.free_bodies.end();
+    if (!any || fluid || free)
+      throw ConfigError(fmt::format("bodies.{}.motion", body),
+                        fmt::format("a prescribed motion moves a wall or a structure that is not "
+                                    "free; this body is {}",
+                                    !any    ? "not in the scene"
+                                    : fluid ? "fluid"
+                                            : "free"));
+  }
+  if (const auto exit = prescribed_.first_exit(domain_, cfg_.time.end)) {
+    std::string at;
+    for (int a = 0; a < D; ++a)
+      at += fmt::format("{}{:.4g}", a ? ", " : "", exit->where[a]);
+    throw ConfigError(fmt::format("bodies.{}.motion", cfg_.prescribed[exit->body].body),
+                      fmt::format("the prescribed motion takes the body out of the domain at t = "
+                                  "{:.4g} s (to [{}]); give a 'domain' that holds its whole path "
+                                  "to time.end",
+                                  exit->time, at));
+  }
+}
+
+template <int D>
 void Simulation<D>::check_distributable() const {
   std::vector<std::string> missing;
   for (int a = 0; a < D; ++a)
     if (domain_.periodic[a]) missing.push_back("periodic boundaries");
+  if (!cfg_.prescribed.empty()) missing.push_back("walls with a prescribed motion");
   const auto& ps = cfg_.pressure;
   if (ps.solver != LinearSolver::CG ||
       (ps.preconditioner != Preconditioner::AMG && ps.preconditioner != Preconditioner::Jacobi))
@@ -758,7 +802,8 @@ void Simulation<D>::check_health(const StepStats& s) const {
   if (fast > 0)
     throw BlowUp(fmt::format(
         "{}: {} fluid particle(s) faster than time.speed_limit = {:g} times {:.3g} m/s (the "
-        "fastest start and a fall from the fluid's top to the domain's floor), the first {}; "
+        "fastest start and a fall from the fluid's top to the domain's floor, and the fastest "
+        "moving wall), the first {}; "
         "lower time.cfl or refine dx",
         context, fast, cfg_.time.speed_limit, free_fall_speed_, fast_at));
   if (escaped > 0)

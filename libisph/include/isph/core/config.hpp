@@ -3,6 +3,7 @@
 /// Every physical and numerical setting of a run, in SI units: the single source of truth that the
 /// scene file fills and the solver reads. Defaults are the ones documented in README.md ("Scenes").
 #include "isph/core/kernel.hpp"
+#include "isph/core/prescribed_motion.hpp"
 #include "isph/core/words.hpp"
 #include <array>
 #include <cmath>
@@ -163,6 +164,14 @@ struct ViscositySettings {
   int max_iterations = 500;
 };
 
+/// A sponge at a flume's end (waves/damping_zone.hpp): along axis `axis`, from the coordinate
+/// `from` (no damping) to `to` (full), either way.
+struct DampingZone {
+  int axis = 0;
+  double from = 0.0, to = 1.0; ///< [m]
+  double strength = 10.0;      ///< the relaxation rate at the zone's end [1/s]
+};
+
 struct SimulationConfig {
   int dim = 2;
   double dx = 0.01;       ///< initial particle spacing [m]
@@ -179,6 +188,11 @@ struct SimulationConfig {
   /// The scene bodies (indices as in Particles::body) of structures free to move (rigid.hpp);
   /// the other structures are fixed boundaries.
   std::vector<int> free_bodies;
+  /// The walls and structures that move as they are told (prescribed_motion.hpp), one motion a
+  /// scene body.
+  std::vector<PrescribedMotion> prescribed;
+  /// Sponges that absorb the waves at a flume's end (damping_zone.hpp).
+  std::vector<DampingZone> damping;
   PressureSettings pressure;
   TurbulenceSettings turbulence;
   ViscositySettings viscosity;

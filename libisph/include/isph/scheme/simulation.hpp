@@ -1,6 +1,7 @@
 #pragma once
 /// \file simulation.hpp
 /// The ISPH time step (Section 2.1.1, Fig. 1) over the shared particle store.
+#include "isph/bodies/prescribed_bodies.hpp"
 #include "isph/bodies/rigid.hpp"
 #include "isph/core/config.hpp"
 #include "isph/core/material_interface.hpp"
@@ -129,8 +130,9 @@ private:
   void move_solids_alone(const std::vector<Vec<D>>& held, double dt, StepStats& s);
   /// After the coupled projection: the soil takes the state it responded with.
   void commit_coupled_solids(const std::vector<Vec<D>>& held, double dt, StepStats& s);
-  /// sqrt(v0^2 + 2 g H) at the start: the fastest fluid particle's speed and the largest fall
-  /// from a fluid particle to the domain's floor (time.speed_limit's scale).
+  /// sqrt(v0^2 + 2 g H) at the start (the fastest fluid particle's speed and the largest fall
+  /// from a fluid particle to the domain's floor) plus the fastest a prescribed wall moves before
+  /// time.end: time.speed_limit's scale.
   double free_fall_speed() const;
   /// Whether owned particle i is fluid that left the domain through its open top, the side
   /// `high` or low of the vertical axis `up` (the side gravity points away from), within the
@@ -165,6 +167,9 @@ private:
   void restore_owned(const Particles<D>& saved);
   /// Refuses, over several ranks, what is not distributed yet (docs/parallel.md).
   void check_distributable() const;
+  /// Refuses a prescribed motion of a body that is fluid, free or absent, or that leaves the
+  /// domain before time.end (ConfigError of its body's key).
+  void check_prescribed() const;
   void check_health(const StepStats& s) const;
   /// The corrector's velocity change -dt (grad p / rho)_i (Eq. 15).
   Vec<D> pressure_step(const SphContext<D>& c, std::size_t i, double dt) const;
@@ -228,6 +233,7 @@ private:
   MaterialInterface<D> interface_;
   ElasticSolid<D> solid_; ///< the elastic soil, empty without one
   RigidBodies<D> rigid_;  ///< the structures free to move, empty without one
+  PrescribedBodies<D> prescribed_; ///< the walls and structures moved as told, empty without one
   std::vector<std::uint8_t>
       suction_; ///< fluid beside a free body: p < 0 kept (density_and_free_surface)
 };

@@ -1,0 +1,118 @@
+// Waves from the wavemaker (`wavemaker:`, waves/wave_theory.hpp) against theory, read by the
+// scenes' gauges: a regular wave's height and period two and three wavelengths from the paddle
+// (assets/scenes/regular_waves_2d.yaml) and what the damping zone reflects; a solitary wave's
+// height, shape and speed after it has run 10 depths (assets/scenes/solitary_wave_2d.yaml).
+#include "scene_support.hpp"
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <numbers>
+
+namespace {
+
+constexpr double g = 9.81;
+
+/// A regular wave at a gauge over [from, to]: the period of the sinusoid that fits eta best (its
+/// least squares amplitude largest, periods searched from 0.9 to 1.1 `near` in steps of 0.1 %) and
+/// the energy's height 2 sqrt(2) std(eta), a sine's crest-to-trough height; the gauge's readings
+/// (the highest particle within dx, plus dx / 2) jump by particles, which zero crossings count as
+/// waves and the fit and the variance average out.
+struct WaveStats {
+  double period = 0, height = 0;
+};
+
+WaveStats fit_wave(const std::vector<double>& t, const std::vector<double>& eta, double from,
+                   double to, double near) {
+  std::vector<double> tt, ee;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= from && t[k] <= to) tt.push_back(t[k]), ee.push_back(eta[k]);
+  const double n = static_cast<double>(ee.size());
+  double mean = 0, var = 0;
+  for (const double e : ee)
+    mean += e / n;
+  for (double& e : ee)
+    e -= mean, var += e * e / n;
+  WaveStats s;
+  s.height = 2 * std::sqrt(2 * var);
+  double best = -1;
+  for (double T = 0.9 * near; T <= 1.1 * near; T += 0.001 * near) {
+    const double w = 2 * std::numbers::pi / T;
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < tt.size(); ++k) {
+      const Eigen::Vector3d r(1, std::cos(w * tt[k]), std::sin(w * tt[k]));
+      A += r * r.transpose(), b += ee[k] * r;
+    }
+    const Eigen::Vector3d c = A.ldlt().solve(b);
+    if (std::hypot(c[1], c[2]) > best) best = std::hypot(c[1], c[2]), s.period = T;
+  }
+  return s;
+}
+
+// H = 0.05 m, T = 1.2 s over 0.3 m (L = 1.77 m): the height at two and three wavelengths within
+// 5 % of the target and the period within 0.5 %, over t = 8-14 s (after the ramp and the
+// front); the gauges a quarter wavelength apart in front of the sponge bound what it reflects: a
+// partial standing wave's height swings between (1 - Kr) H and (1 + Kr) H over half a wavelength.
+TEST(WavesValidation, RegularWaveHasItsHeightAndPeriod) {
+  const double H = 0.05, T = 1.2;
+  const auto G = testing_support::record_probes<2>("regular_waves_2d.yaml", {}, 14.0);
+  for (const auto* name : {"eta_2L", "eta_3L"}) {
+    const WaveStats s = fit_wave(G.t, G.column(name), 8.0, 14.0, T);
+    fmt::print("{}: height {:.4f} m ({:+.1f} %), period {:.4f} s ({:+.2f} %)\n", name, s.height,
+               100 * (s.height / H - 1), s.period, 100 * (s.period / T - 1));
+    EXPECT_NEAR(s.height, H, 0.05 * H) << name;
+    EXPECT_NEAR(s.period, T, 0.005 * T) << name;
+  }
+  double most = 0, least = 1e9;
+  for (const auto* name : {"eta_3L", "eta_3L_q1", "eta_3L_q2", "eta_3L_q3"}) {
+    const WaveStats s = fit_wave(G.t, G.column(name), 8.0, 14.0, T);
+    most = std::max(most, s.height), least = std::min(least, s.height);
+  }
+  const double reflection = (most - least) / (most + least);
+  fmt::print("heights over half a wavelength before the sponge: {:.4f}-{:.4f} m: reflection "
+             "{:.3f} at most\n",
+             least, most, reflection);
+  EXPECT_LT(reflection, 0.1);
+}
+
+// H / d = 0.2 over 0.3 m: at the gauge 10 depths from the paddle the crest within 5 % of H, the
+// shape within 5 % of H of H sech^2(kappa c (t - t_crest)) over the crest's half-height width
+// twice over, and the crest's speed between the 5- and 15-depth gauges within 2 % of
+// sqrt(g (d + H)).
+TEST(WavesValidation, SolitaryWaveKeepsItsHeightShapeAndSpeed) {
+  const double d = 0.3, H = 0.06, c = std::sqrt(g * (d + H)),
+               kappa = std::sqrt(3 * H / (4 * d * d * d));
+  const auto G = testing_support::record_probes<2>("solitary_wave_2d.yaml", {}, 5.0);
+  const auto crest = [&](const std::string& name) {
+    const auto& e = G.column(name);
+    std::size_t top = 0;
+    for (std::size_t k = 0; k < e.size(); ++k)
+      if (e[k] > e[top]) top = k;
+    // The crest's time by a parabola through the three samples around the highest.
+    const double a = e[top - 1], b = e[top], cc = e[top + 1], dt = G.t[top + 1] - G.t[top];
+    const double shift = 0.5 * (a - cc) / (a - 2 * b + cc);
+    return std::pair{G.t[top] + shift * dt, b - d};
+  };
+  const auto [t5, h5] = crest("eta_5d");
+  const auto [t10, h10] = crest("eta_10d");
+  const auto [t15, h15] = crest("eta_15d");
+  const double speed = (4.7 - 1.7) / (t15 - t5);
+  const auto& e = G.column("eta_10d");
+  double worst = 0;
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    const double phase = kappa * c * (G.t[k] - t10);
+    if (std::abs(phase) > 1.8) continue; // twice the half-height half-width (0.88)
+    const double s = 1 / std::cosh(phase);
+    worst = std::max(worst, std::abs(e[k] - d - H * s * s));
+  }
+  fmt::print("solitary wave: crest {:.4f} / {:.4f} / {:.4f} m at 5 / 10 / 15 depths ({:+.1f} % at "
+             "10), speed {:.4f} m/s ({:+.2f} % of sqrt(g (d + H)) = {:.4f}), shape within {:.1f} % "
+             "of H\n",
+             h5, h10, h15, 100 * (h10 / H - 1), speed, 100 * (speed / c - 1), c, 100 * worst / H);
+  EXPECT_NEAR(h10, H, 0.05 * H);
+  EXPECT_NEAR(speed, c, 0.02 * c);
+  EXPECT_LT(worst, 0.05 * H);
+}
+
+} // namespace
