@@ -56,6 +56,7 @@ void read_wavemaker(const Reader& r, const YAML::Node& n, const std::filesystem:
   const std::string wave = r.word(n["wave"], path + ".wave", {"regular", "solitary", "file"});
   const int up = c.vertical_axis();
   const double g = std::abs(c.gravity[up]);
+  if (!(g > 0)) r.fail(n, path, "a wavemaker needs gravity, the waves' restoring force");
   const auto positive = [&](const char* key, const char* unit) {
     if (!n[key])
       r.fail(n, path + "." + key, fmt::format("missing: a {} wave needs it ({})", wave, unit));
@@ -98,6 +99,11 @@ void read_wavemaker(const Reader& r, const YAML::Node& n, const std::filesystem:
     const double k = isph::wavenumber(T, depth, g), kd = k * depth, L = 2 * std::numbers::pi / k;
     const double transfer = kind == "piston" ? isph::piston_transfer(kd) : isph::flap_transfer(kd);
     stroke = H / transfer;
+    if (!std::isfinite(stroke) || !(stroke > 0))
+      r.fail(n, path,
+             fmt::format("linear theory gives no finite stroke for H = {:g} m, T = {:g} "
+                         "s, d = {:g} m: check their values and units",
+                         H, T, depth));
     back = 0.5 * stroke;
     if (kind == "piston") {
       m.position[0] = isph::MotionSignal::sine(0.5 * stroke, T, 0.0, ramp);
@@ -135,7 +141,14 @@ void read_wavemaker(const Reader& r, const YAML::Node& n, const std::filesystem:
     unused({"period", "ramp", "file"});
     const double H = positive("height", "m");
     const auto p = isph::goring_solitary_path(H, depth, g);
-    m.position[0] = isph::MotionSignal::table(p.t, p.x);
+    try {
+      m.position[0] = isph::MotionSignal::table(p.t, p.x);
+    } catch (const std::invalid_argument&) {
+      r.fail(n, path,
+             fmt::format("Goring's path has no finite stroke for H = {:g} m, d = {:g} m: "
+                         "check their values and units",
+                         H, depth));
+    }
     stroke = p.x.back();
     aim = fmt::format("a solitary wave H = {:g} m over d = {:g} m (H/d = {:.3g}): "
                       "c = {:.4g} m/s; Goring's piston stroke {:.4g} m over {:.3g} s",
