@@ -233,6 +233,16 @@ TEST(Geom, BadFilesGiveTheirOwnMessage) {
   EXPECT_NE(load_error(d / "orphan_property.ply").find("orphan_property.ply:3: a PLY 'property'"),
             std::string::npos)
       << load_error(d / "orphan_property.ply");
+  // Also found by fuzzing: an integer vertex coordinate made CGAL's reader call through a null
+  // pointer.
+  write_text(d / "int_coordinate.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                       "property float x\nproperty float y\nproperty int32 z\n"
+                                       "element face 1\nproperty list uchar int vertex_indices\n"
+                                       "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NE(load_error(d / "int_coordinate.ply")
+                .find("int_coordinate.ply:6: the vertex coordinate 'z' is of type 'int32'"),
+            std::string::npos)
+      << load_error(d / "int_coordinate.ply");
   write_text(d / "points.obj", "v 0 0 0\nv 1 0 0\n");
   EXPECT_NE(load_error(d / "points.obj"), "");
 }

@@ -11,21 +11,29 @@ namespace geom {
 
 namespace {
 
-/// Checks the header's structure that CGAL 5.5's reader takes for granted: a `property` line
-/// before any `element` line makes it index an empty list (found by fuzzing, tests/fuzz). Leaves
-/// `in` where it was.
+/// Checks the header's structure that CGAL 5.5's reader takes for granted (both found by fuzzing,
+/// tests/fuzz): a `property` line before any `element` line makes it index an empty list, and a
+/// vertex coordinate of an integer type makes it call through a null pointer. Leaves `in` where
+/// it was.
 void check_ply_header(std::istream& in, const std::string& name) {
   const auto start = in.tellg();
-  std::string line;
-  bool element = false;
+  std::string line, element;
   for (int n = 1; std::getline(in, line) && n <= 10000; ++n) {
-    std::istringstream words(line); // the first word, as CGAL reads it
-    std::string word;
+    std::istringstream words(line); // the words, as CGAL reads them
+    std::string word, type, property;
     words >> word;
     if (word == "end_header") break;
-    if (word == "element") element = true;
-    if (word == "property" && !element)
+    if (word == "element") words >> element;
+    if (word != "property") continue;
+    if (element.empty())
       throw MeshError(fmt::format("{}:{}: a PLY 'property' before any 'element' line", name, n));
+    words >> type >> property;
+    const bool coordinate = property == "x" || property == "y" || property == "z";
+    const bool real = type == "float" || type == "float32" || type == "double" || type == "float64";
+    if (element == "vertex" && coordinate && !real)
+      throw MeshError(fmt::format("{}:{}: the vertex coordinate '{}' is of type '{}'; PLY "
+                                  "coordinates must be float or double",
+                                  name, n, property, type));
   }
   in.clear();
   in.seekg(start);
