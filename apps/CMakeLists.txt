@@ -1,5 +1,5 @@
 add_library(isph_scene scene/scene.cpp scene/scene_settings.cpp scene/read_mesh.cpp
-                       scene/read_probes.cpp scene/read_body.cpp scene/read_motion.cpp scene/read_wavemaker.cpp scene/seed_particles.cpp)
+                       scene/read_probes.cpp scene/read_body.cpp scene/read_bed.cpp scene/read_motion.cpp scene/read_wavemaker.cpp scene/seed_particles.cpp)
 target_include_directories(isph_scene PUBLIC scene)
 target_link_libraries(isph_scene PUBLIC isph_core isph_geom PRIVATE yaml-cpp fmt::fmt)
 

@@ -5,7 +5,7 @@ target_include_directories(isph_lattice PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT
 set_target_properties(isph_lattice PROPERTIES EXPORT_NAME lattice)
 install(TARGETS isph_lattice EXPORT isphTargets ARCHIVE DESTINATION lib)
 
-add_library(isph_geom src/mesh_io.cpp src/mass_properties.cpp src/mesh_check.cpp src/mesh_seed.cpp src/mesh_ply.cpp src/wall_coverage.cpp)
+add_library(isph_geom src/extruded_profile.cpp src/mesh_io.cpp src/mass_properties.cpp src/mesh_check.cpp src/mesh_seed.cpp src/mesh_ply.cpp src/wall_coverage.cpp)
 target_include_directories(isph_geom PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>)
 target_link_libraries(isph_geom PUBLIC isph_lattice PRIVATE CGAL::CGAL assimp::assimp fmt::fmt OpenMP::OpenMP_CXX)

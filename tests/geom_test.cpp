@@ -1,5 +1,6 @@
 /// \file geom_test.cpp
 /// libgeom: mesh import and its faults, checks and repairs, seeding from meshes, mass properties.
+#include "geom/extruded_profile.hpp"
 #include "geom/mass_properties.hpp"
 #include "geom/mesh_check.hpp"
 #include "geom/mesh_seed.hpp"
@@ -291,6 +292,48 @@ TEST(Geom, FaultyMeshesAreReportedWithCounts) {
   // A flat (zero-volume) closed surface: two triangles back to back.
   geom::TriangleMesh flat{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 2, 1}}};
   EXPECT_FALSE(geom::check_mesh(flat, "flat.obj").ok());
+}
+
+TEST(Geom, ExtrudedProfileIsAClosedSolidOfTheProfilesArea) {
+  // A composite beach (flat, steep, gentle: one concave and one convex corner), x along, z up,
+  // extruded over y in [-0.5, 1.5]: the area under it above the base, trapezium by trapezium.
+  const std::vector<geom::ProfilePoint> bed{{0.0, 0.1}, {1.0, 0.1}, {1.5, 0.63}, {3.0, 0.7}};
+  const double base = -0.2;
+  auto m = geom::extruded_profile(bed, base, 0, 2, -0.5, 1.5);
+  double area = 0.0;
+  for (std::size_t i = 0; i + 1 < bed.size(); ++i)
+    area += (bed[i + 1][0] - bed[i][0]) * (0.5 * (bed[i][1] + bed[i + 1][1]) - base);
+  const auto r = geom::check_mesh(m, "bed");
+  EXPECT_TRUE(r.ok());
+  EXPECT_FALSE(r.inverted);
+  EXPECT_EQ(r.misoriented_faces, 0u);
+  EXPECT_EQ(r.border_edges, 0u);
+  EXPECT_NEAR(r.volume, 2.0 * area, 1e-12);
+  const auto box = geom::bounding_box(m);
+  EXPECT_EQ(box.lo[1], -0.5);
+  EXPECT_EQ(box.hi[2], 0.7);
+
+  // In 2D (x along, y up, extruded over z) its section seeds the lattice nodes under the line.
+  const double dx = 0.05;
+  const auto m2 = geom::extruded_profile(bed, base, 0, 1, -1.0, 1.0);
+  const auto nodes = geom::mesh_nodes(m2, dx, 2);
+  std::size_t under = 0;
+  for (long i = 0; (i + 0.5) * dx < 3.0; ++i)
+    for (long j = -10; j < 20; ++j) {
+      const double x = (i + 0.5) * dx, y = (j + 0.5) * dx;
+      std::size_t k = 0;
+      while (bed[k + 1][0] < x)
+        ++k;
+      const double t = (x - bed[k][0]) / (bed[k + 1][0] - bed[k][0]);
+      under += y > base && y < bed[k][1] + t * (bed[k + 1][1] - bed[k][1]);
+    }
+  EXPECT_EQ(nodes.size(), under);
+
+  EXPECT_THROW(geom::extruded_profile({{0, 1}}, 0, 0, 1, -1, 1), geom::MeshError);
+  EXPECT_THROW(geom::extruded_profile({{0, 1}, {0, 2}}, 0, 0, 1, -1, 1), geom::MeshError);
+  EXPECT_THROW(geom::extruded_profile({{0, 1}, {1, -1}}, 0, 0, 1, -1, 1), geom::MeshError);
+  EXPECT_THROW(geom::extruded_profile(bed, base, 1, 1, -1, 1), geom::MeshError);
+  EXPECT_THROW(geom::extruded_profile(bed, base, 0, 1, 1, 1), geom::MeshError);
 }
 
 } // namespace

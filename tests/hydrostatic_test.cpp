@@ -199,8 +199,8 @@ TEST(Probes, ReadTheHydrostaticTankExactly) {
   // tank test above bounds the same offset). Against that field: pressure sensors on the side
   // wall and the floor within 1 %, the water's force on the floor and on the side wall
   // rho g H_p W and rho g H_p^2 / 2 (per metre) within 1 %, its moment about the wall's foot
-  // (the resultant at H_p / 3) within 1 %; the gauge reads H within dx / 2 and the velocity probe
-  // stays still.
+  // (the resultant at H_p / 3) within 1 %; the gauge and the run-up on the side wall read H
+  // within dx / 2 and the velocity probe stays still.
   const double H = 0.5, W = 0.5, dx = 0.01, rho = 1000.0, g = 9.81;
   isph::ProbeSettings probes;
   probes.response_time = 0.1;
@@ -210,6 +210,9 @@ TEST(Probes, ReadTheHydrostaticTankExactly) {
                      {"floor_point", {0.3, 0}}};
   probes.velocity = {{"u", {0.25, 0.25}}};
   probes.gauges = {{"level", {0.25}}};
+  // The water's edge on the side wall is its level; in open water, away from any wall, there is
+  // no edge on a solid to read.
+  probes.runup = {{"wall_edge", {-0.1, 0.0}, {0.05, 1.0}}, {"open_water", {0.2, 0.1}, {0.3, 1.0}}};
   probes.loads = {{"bed", 0, true, {0.01, -0.1}, {0.49, 0.0}},
                   {"side", 0, true, {-0.1, 0.0}, {0.0, 0.75}, {0, 0}}};
   const auto value = probe_values<2>(H, W, dx, 2.0, probes);
@@ -234,6 +237,8 @@ TEST(Probes, ReadTheHydrostaticTankExactly) {
              value("level"), std::hypot(value("u_x"), value("u_y")), value("bed_fy"),
              value("side_fx"), value("side_m"));
   EXPECT_NEAR(value("level"), H, 0.5 * dx);
+  EXPECT_NEAR(value("wall_edge"), H, 0.5 * dx);
+  EXPECT_TRUE(std::isnan(value("open_water")));
   EXPECT_LT(std::hypot(value("u_x"), value("u_y")), 0.01 * std::sqrt(g * H));
   // The bed's region leaves out the corners' columns (0.48 of the 0.5 m width).
   EXPECT_NEAR(value("bed_fy"), -rho * g * Hp * 0.48, 0.01 * rho * g * Hp * 0.48);

@@ -6,6 +6,7 @@
 // pressure too. d_s = d - dx / 2 is where the projection holds p = 0: the top layer's centres (the
 // still tank reads its pressures within 0.1 % of that field). The tank's path is a table of the
 // exact motion (the spline's velocity and acceleration: the prescribed motion's own).
+#include "isph/io/probes.hpp"
 #include "support.hpp"
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -91,6 +92,11 @@ Fit accelerated_tank(double a) {
   motion.position[0] = isph::MotionSignal::table(times, x);
   c.prescribed.push_back(motion);
   auto sim = testing_support::simulation_of(lattice);
+  // A `bodies` probe follows the tank: its centre moves by the path's displacement.
+  isph::ProbeSettings where;
+  where.bodies = {{"tank", tank}};
+  const isph::Probes<2> probe(where, sim->config());
+  const double start = probe.measure(sim->context())[0];
   Fit mean{};
   int samples = 0;
   testing_support::run_until(*sim, end, [&](const isph::StepStats& s) {
@@ -100,6 +106,7 @@ Fit accelerated_tank(double a) {
     mean.slope += f.slope, mean.rear += f.rear, mean.floor += f.floor, mean.front += f.front;
     ++samples;
   });
+  EXPECT_NEAR(probe.measure(sim->context())[0] - start, tank_position(sim->time(), a, ramp), 1e-9);
   for (double* v :
        {&mean.p_floor, &mean.dp_dx, &mean.dp_dy, &mean.slope, &mean.rear, &mean.floor, &mean.front})
     *v /= samples;

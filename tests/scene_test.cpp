@@ -430,11 +430,15 @@ damping:
 time: {end: 0.5}
 )";
 
-std::string flume_with(const std::string& from, const std::string& to) {
-  std::string y = flume;
-  const auto at = y.find(from);
+/// Scene text `yaml` with its first `from` replaced by `to` (a test fails where there is none).
+std::string edited(std::string yaml, const std::string& from, const std::string& to) {
+  const auto at = yaml.find(from);
   EXPECT_NE(at, std::string::npos) << from;
-  return y.replace(at, from.size(), to);
+  return yaml.replace(at, from.size(), to);
+}
+
+std::string flume_with(const std::string& from, const std::string& to) {
+  return edited(flume, from, to);
 }
 
 // The wavemaker makes its paddle (a wall body after the scene's) and its motion from the wave:
@@ -507,6 +511,111 @@ TEST(Scene, WavemakerRefusesImpossibleSetUps) {
       {flume_with("to: 6.0", "to: 4.0"), "key 'damping.0.to': must differ from 'from'"},
       {flume_with("{from: 4.0", "{axis: z, from: 4.0"),
        "'damping.0.axis': 'z' is not one of: x, y"}};
+  for (const auto& [yaml, message] : faults) {
+    const auto e = error_of(yaml);
+    EXPECT_NE(e.find(message), std::string::npos) << message << "\n got: " << e;
+  }
+}
+
+const char* beach_scene = R"(dimension: 2
+dx: 0.02
+bodies:
+  - {kind: container, inner: {lo: [0, 0], hi: [3.0, 0.5]}}
+  - {name: beach, kind: wall, beach: {start: 1.0, slope: "1:5"}}
+  - {kind: water, box: {lo: [0, 0], hi: [3.0, 0.2]}}
+time: {end: 0.5}
+)";
+
+std::string beach_with(const std::string& from, const std::string& to) {
+  return edited(beach_scene, from, to);
+}
+
+// "A beach of slope s starting at x0" in the scene's words: the wall under the line rising from
+// the floor at x0 to the container's end wall, and the water seeded over it only above the line
+// (the solid under the wall's layers left empty); the same as its profile given point by point.
+TEST(Scene, BeachIsAWallUnderASlopeFromItsStart) {
+  auto s = scene::parse_scene(beach_scene, "s.yaml");
+  ASSERT_TRUE(s.bodies[1].mesh.has_value());
+  const auto box = geom::bounding_box(*s.bodies[1].mesh);
+  EXPECT_DOUBLE_EQ(box.lo[0], 1.0);
+  EXPECT_DOUBLE_EQ(box.hi[0], 3.06);  // into the container's end wall, three layers thick
+  EXPECT_DOUBLE_EQ(box.hi[1], 0.412); // 2.06 m at 1:5
+  const auto P = scene::seed_particles<2>(s);
+  std::size_t water = 0, under = 0, beach = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const double x = P.x[i][0], y = P.x[i][1], bed = std::max(0.0, (x - 1.0) / 5.0);
+    if (P.body[i] == 2) {
+      ++water;
+      under += y < bed;
+    }
+    if (P.body[i] == 1) {
+      ++beach;
+      EXPECT_LE(y, bed + 1e-12) << x;
+      EXPECT_GT(y, bed - 3 * 0.02 / std::cos(std::atan(0.2)) - 1e-9) << x; // three layers deep
+    }
+  }
+  EXPECT_EQ(under, 0u);
+  std::size_t expected = 0; // the lattice's nodes under 0.2 m and above the bed
+  for (int i = 0; i < 150; ++i)
+    for (int j = 0; j < 10; ++j)
+      expected += (j + 0.5) * 0.02 > std::max(0.0, ((i + 0.5) * 0.02 - 1.0) / 5.0);
+  EXPECT_EQ(water, expected);
+  EXPECT_GT(beach, 0u);
+
+  auto points = scene::parse_scene(
+      beach_with("beach: {start: 1.0, slope: \"1:5\"}", "bed: [[1.0, 0], [3.06, 0.412]]"),
+      "s.yaml");
+  EXPECT_EQ(scene::seed_particles<2>(points).size(), P.size());
+  auto number = scene::parse_scene(beach_with("\"1:5\"", "0.2"), "s.yaml");
+  EXPECT_EQ(scene::seed_particles<2>(number).size(), P.size());
+  // Steeper than the container is high: flat at its top from x = 2.25 on.
+  auto steep = scene::parse_scene(beach_with("\"1:5\"", "\"2:5\""), "s.yaml");
+  const auto top = geom::bounding_box(*steep.bodies[1].mesh);
+  EXPECT_DOUBLE_EQ(top.hi[1], 0.5);
+  EXPECT_DOUBLE_EQ(top.hi[0], 3.06);
+}
+
+// In 3D the profile runs along x, rises along z (against gravity) and spans the container across.
+TEST(Scene, BedProfileSpansTheFlumeIn3D) {
+  const auto s = scene::parse_scene(R"(dimension: 3
+dx: 0.05
+bodies:
+  - {kind: container, inner: {lo: [0, 0, 0], hi: [2.0, 0.4, 0.6]}}
+  - {name: bed, kind: wall, bed: [[0.5, 0], [1.5, 0.2], [2.0, 0.25]]}
+  - {kind: water, box: {lo: [0, 0, 0], hi: [2.0, 0.4, 0.3]}}
+time: {end: 0.5}
+)",
+                                    "s.yaml");
+  const auto box = geom::bounding_box(*s.bodies[1].mesh);
+  EXPECT_DOUBLE_EQ(box.hi[2], 0.25);
+  EXPECT_LT(box.lo[1], 0.0);
+  EXPECT_GT(box.hi[1], 0.4);
+}
+
+TEST(Scene, BedAndBeachFaultsNameTheirKeys) {
+  const std::vector<std::pair<std::string, std::string>> faults{
+      {beach_with("\"1:5\"", "\"1:0\""), "key 'bodies.1.beach.slope': must be a positive rise"},
+      {beach_with("\"1:5\"", "steep"), "key 'bodies.1.beach.slope': expected a number"},
+      {beach_with("\"1:5\"", "\"a:b\""), "'a:b' is not a slope"},
+      {beach_with("\"1:5\"", "-0.1"), "key 'bodies.1.beach.slope': must be a positive rise"},
+      {beach_with("start: 1.0, ", ""), "key 'bodies.1.beach.start': missing"},
+      {beach_with("slope: \"1:5\"", "slope: 0.2, end: 0.5"),
+       "key 'bodies.1.beach.end': the beach ends (x = 0.5) before it starts (1)"},
+      {beach_with("slope: \"1:5\"", "slope: 0.2, toe: 1"), "'bodies.1.beach.toe': unknown key"},
+      {beach_with("beach: {start: 1.0, slope: \"1:5\"}", "bed: [[1.0, 0], [0.5, 0.4]]"),
+       "key 'bodies.1.bed.1': x must increase"},
+      {beach_with("beach: {start: 1.0, slope: \"1:5\"}", "bed: [[1.0, 0]]"),
+       "key 'bodies.1.bed': expected a list of two or more points"},
+      {beach_with("kind: wall, beach", "kind: water, beach"),
+       "key 'bodies.1.beach': a bed profile makes a wall or a soil body"},
+      {beach_with("beach: {", "box: {lo: [0, 0], hi: [1, 1]}, beach: {"),
+       "key 'bodies.1': give one of 'box', 'mesh', 'bed' or 'beach'"},
+      {beach_with("  - {kind: container, inner: {lo: [0, 0], hi: [3.0, 0.5]}}\n", ""),
+       "key 'bodies.0.beach.level': missing: without a container or a domain"},
+      {beach_with("time:", "probes: {runup: [{name: R}]}\ntime:"),
+       "key 'probes.runup.0.region': missing: the box {lo, hi}"},
+      {beach_with("time:", "probes: {runup: [{name: R, region: {lo: [3, 0], hi: [2, 1]}}]}\ntime:"),
+       "key 'probes.runup.0.region.hi': hi must exceed lo"}};
   for (const auto& [yaml, message] : faults) {
     const auto e = error_of(yaml);
     EXPECT_NE(e.find(message), std::string::npos) << message << "\n got: " << e;

@@ -1,7 +1,8 @@
 // Waves from the wavemaker (`wavemaker:`, waves/wave_theory.hpp) against theory, read by the
 // scenes' gauges: a regular wave's height and period two and three wavelengths from the paddle
 // (assets/scenes/regular_waves_2d.yaml) and what the damping zone reflects; a solitary wave's
-// height, shape and speed after it has run 10 depths (assets/scenes/solitary_wave_2d.yaml).
+// height, shape and speed after it has run 10 depths (assets/scenes/solitary_wave_2d.yaml); a
+// solitary wave's run-up on a plane beach (assets/scenes/solitary_runup_beach_2d.yaml).
 #include "scene_support.hpp"
 #include <Eigen/Cholesky>
 #include <cmath>
@@ -113,6 +114,29 @@ TEST(WavesValidation, SolitaryWaveKeepsItsHeightShapeAndSpeed) {
   EXPECT_NEAR(h10, H, 0.05 * H);
   EXPECT_NEAR(speed, c, 0.02 * c);
   EXPECT_LT(worst, 0.05 * H);
+}
+
+// Synolakis (1987): a solitary wave of height H over depth d that does not break runs up a plane
+// beach of angle beta to R / d = 2.831 sqrt(cot beta) (H / d)^(5/4) (his laboratory data on
+// 1:19.85 lie on it); the wave stays unbroken on the way up while H / d < 0.818
+// (cot beta)^(-10/9). The scene (assets/scenes/solitary_runup_beach_2d.yaml): H / d = 0.1 over
+// 0.2 m, a beach of 1:5 (unbroken below 0.137) from 10 depths in front of Goring's piston,
+// R / d = 0.356 (71 mm, 18 dx at dx = 4 mm). The run-up probe reads the water's edge on the beach:
+// its highest within 10 % of the law, and the still shoreline before the wave arrives.
+TEST(WavesValidation, SolitaryWaveRunsUpAPlaneBeachAsSynolakisFound) {
+  const double d = 0.2, H = 0.02, cot_beta = 5.0;
+  const double law = 2.831 * std::sqrt(cot_beta) * std::pow(H / d, 1.25);
+  const auto G = testing_support::record_probes<2>("solitary_runup_beach_2d.yaml", {});
+  const auto& edge = G.column("runup");
+  double highest = -1, at = 0;
+  for (std::size_t k = 0; k < edge.size(); ++k)
+    if (edge[k] > highest) highest = edge[k], at = G.t[k];
+  const double R = (highest - d) / d;
+  fmt::print("run-up R / d = {:.4f} at t = {:.2f} s against Synolakis's {:.4f} ({:+.1f} %); the "
+             "still shoreline read {:.4f} m\n",
+             R, at, law, 100 * (R / law - 1), edge.front());
+  EXPECT_NEAR(edge.front(), d, 1e-9);
+  EXPECT_NEAR(R, law, 0.1 * law);
 }
 
 } // namespace

@@ -100,7 +100,9 @@ std::string seed_dim(scene::Scene& sc, const fs::path& out) {
     const auto& b = sc.bodies[k];
     s += fmt::format("  {:>3} {:<20} {:<10} {:>10} particles  {}\n", k, b.name,
                      isph::word_of(b.kind), at[k].size(),
-                     b.mesh ? b.mesh_file.string() : std::string("box"));
+                     !b.mesh               ? std::string("box")
+                     : b.mesh_file.empty() ? std::string("bed profile")
+                                           : b.mesh_file.string());
   }
   s += "materials:\n";
   using K = scene::Body::Kind;

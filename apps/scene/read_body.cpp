@@ -7,7 +7,8 @@ Body read_body(const Reader& r, const YAML::Node& b, std::size_t k,
   auto& c = s.config;
   const auto path = fmt::format("bodies.{}", k);
   r.keys(b, path,
-         {"name", "kind", "box", "inner", "mesh", "velocity", "open_top", "motion", "prescribed"});
+         {"name", "kind", "box", "inner", "mesh", "bed", "beach", "velocity", "open_top", "motion",
+          "prescribed"});
   Body body;
   body.name = b["name"] ? b["name"].as<std::string>() : fmt::format("body{}", k);
   if (!b["kind"]) r.fail(b, path + ".kind", "missing (water, soil, wall, container or structure)");
@@ -36,9 +37,14 @@ Body read_body(const Reader& r, const YAML::Node& b, std::size_t k,
   const char* box_key = body.kind == Body::Kind::Container ? "inner" : "box";
   if (b["mesh"] && body.kind == Body::Kind::Container)
     r.fail(b["mesh"], path + ".mesh", "a container is a box ('inner'); give a mesh as a wall");
-  if (b["mesh"] && b[box_key])
-    r.fail(b["mesh"], path + ".mesh", "give either 'box' or 'mesh', not both");
-  if (b["mesh"]) {
+  int shapes = 0;
+  for (const char* shape : {box_key, "mesh", "bed", "beach"})
+    shapes += static_cast<bool>(b[shape]);
+  if (shapes > 1)
+    r.fail(b, path, fmt::format("give one of '{}', 'mesh', 'bed' or 'beach'", box_key));
+  if (b["bed"] || b["beach"]) {
+    read_bed(r, b, path, s, body);
+  } else if (b["mesh"]) {
     double domain_extent = 0.0; // the domain's largest side, when the scene gives one
     for (int a = 0; a < c.dim && s.domain_given; ++a)
       domain_extent = std::max(domain_extent, c.domain_hi[a] - c.domain_lo[a]);
@@ -47,7 +53,7 @@ Body read_body(const Reader& r, const YAML::Node& b, std::size_t k,
     if (!b[box_key])
       r.fail(b, path + "." + box_key,
              fmt::format("missing: a {} needs '{}'{}", kind, box_key,
-                         body.kind == Body::Kind::Container ? "" : " or 'mesh'"));
+                         body.kind == Body::Kind::Container ? "" : ", 'mesh', 'bed' or 'beach'"));
     body.box = r.box(b[box_key], path + "." + box_key, c.dim);
   }
   if (b["velocity"]) {

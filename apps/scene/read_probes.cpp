@@ -13,7 +13,9 @@ void read_probes(const Reader& r, const YAML::Node& t, const isph::SimulationCon
     for (std::size_t k = 0; k < list.size(); ++k) {
       const std::string key = fmt::format("{}.{}", path, k);
       r.keys(list[k], key, allowed);
-      if (!list[k]["at"] && std::string(kind) != "loads") r.fail(list[k], key + ".at", "missing");
+      const bool at = std::string(kind) == "pressure" || std::string(kind) == "velocity" ||
+                      std::string(kind) == "gauges";
+      if (at && !list[k]["at"]) r.fail(list[k], key + ".at", "missing");
       const auto name = list[k]["name"];
       if (name && !name.IsScalar()) r.fail(name, key + ".name", "expected a name");
       read_one(list[k], key, name ? name.Scalar() : std::string());
@@ -38,6 +40,20 @@ void read_probes(const Reader& r, const YAML::Node& t, const isph::SimulationCon
          for (int a = 0, k = 0; a < c.dim; ++a)
            if (a != c.vertical_axis()) g.at[a] = h[k++];
          out.gauges.push_back(g);
+       });
+  each("runup", {"name", "region"},
+       [&](const YAML::Node& n, const std::string& key, const std::string& name) {
+         const auto g = n["region"];
+         if (!g) r.fail(n, key + ".region", "missing: the box {lo, hi} over the slope or wall");
+         const auto box = r.box(g, key + ".region", c.dim);
+         out.runup.push_back({name, box.lo, box.hi});
+       });
+  each("bodies", {"name", "body"},
+       [&](const YAML::Node& n, const std::string& key, const std::string& name) {
+         isph::BodyProbe b{name};
+         if (!n["body"]) r.fail(n, key + ".body", "missing (the index of a scene body)");
+         r.integer(n, key, "body", b.body);
+         out.bodies.push_back(b);
        });
   each("loads", {"name", "body", "region", "about"},
        [&](const YAML::Node& n, const std::string& key, const std::string& name) {

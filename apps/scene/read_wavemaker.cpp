@@ -161,7 +161,7 @@ void read_wavemaker(const Reader& r, const YAML::Node& n, const std::filesystem:
     unused({"height", "period", "ramp", "depth"});
     if (!n["file"]) r.fail(n, path + ".file", "missing: a file wave needs the paddle's trajectory");
     m.position[0] = read_motion_file(r, n["file"], path + ".file", base);
-    aim = fmt::format("the piston trajectory of {}", n["file"]["path"].as<std::string>());
+    aim = fmt::format("waves from the trajectory in {}", n["file"]["path"].as<std::string>());
   }
   if (stroke > ahead)
     r.fail(n, path,

@@ -138,6 +138,15 @@ void read_mesh(const Reader& r, const YAML::Node& m, const std::string& path,
                const std::filesystem::path& base, int dim, double dx, double domain_extent,
                Body& body, std::vector<std::string>& warnings);
 
+/// The mesh of a body given by its bed profile (`bed:` a list of points [x, elevation], or
+/// {points, across}; `beach:` {start, slope, level, end, across}: a plane beach rising along +x
+/// from (start, level) at `slope`, flat where it reaches the top), the solid under the profile
+/// extruded across the flume. The floor, far end, top and sides default to the first container's
+/// inside, else the domain's. A wall reaches wall_layers() below the profile's lowest point, soil
+/// down to the floor.
+void read_bed(const Reader& r, const YAML::Node& b, const std::string& path, const Scene& s,
+              Body& body);
+
 /// Body k of the scene (`bodies.k`: name, kind, box or mesh, velocity, open_top, motion); a free
 /// structure joins s.config.free_bodies. Meshes are read relative to `base`.
 Body read_body(const Reader& r, const YAML::Node& b, std::size_t k,

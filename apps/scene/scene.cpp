@@ -279,7 +279,7 @@ Scene read(const YAML::Node& root, const std::string& name, const std::set<std::
            "the key or set density_error instead");
   check_blocks(r, root, settings, {{"materials", {}}});
   check_blocks(r, root, isph::probe_settings(),
-               {{"probes", {"pressure", "velocity", "gauges", "loads"}}});
+               {{"probes", {"pressure", "velocity", "gauges", "runup", "bodies", "loads"}}});
   check_blocks(r, root, app_settings,
                {{"render", {"color", "range", "dir", "walls"}},
                 {"render.camera", {"lo", "hi"}},

@@ -48,11 +48,12 @@ isph::Particles<D> seed_particles(Scene& s) {
       lattice.container(b.box, b.open_top);
     else if (!b.mesh)
       lattice.box(region, b.box, v);
+    else if (b.kind != K::Wall)
+      lattice.region(region, geom::mesh_nodes(*b.mesh, c.dx, D, b.section), v);
     else // a wall mesh: only the layers on its solid side that cover the kernel support
       lattice.region(region,
-                     geom::mesh_nodes(*b.mesh, c.dx, D, b.section,
-                                      b.kind == K::Wall ? isph::wall_layers(c) * c.dx : 0.0),
-                     v);
+                     geom::mesh_nodes(*b.mesh, c.dx, D, b.section, isph::wall_layers(c) * c.dx), v,
+                     geom::mesh_nodes(*b.mesh, c.dx, D, b.section));
   }
   isph::SeededCase<D> seeded;
   try {

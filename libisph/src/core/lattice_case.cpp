@@ -18,18 +18,19 @@ int LatticeCase<D>::add(Pending region) {
 }
 
 template <int D>
-int LatticeCase<D>::region(Region region, std::vector<geom::Point> nodes, const Vec<D>& velocity) {
-  return add({region, velocity, std::move(nodes)});
+int LatticeCase<D>::region(Region region, std::vector<geom::Point> nodes, const Vec<D>& velocity,
+                           std::vector<geom::Point> inside) {
+  return add({region, velocity, std::move(nodes), std::move(inside)});
 }
 
 template <int D>
 int LatticeCase<D>::box(Region region, const geom::Box& box, const Vec<D>& velocity) {
-  return add({region, velocity, {}, Pending::Shape::Box, box});
+  return add({region, velocity, {}, {}, Pending::Shape::Box, box});
 }
 
 template <int D>
 int LatticeCase<D>::container(const geom::Box& inner, bool open_top) {
-  return add({Region::Wall, Vec<D>::Zero(), {}, Pending::Shape::Container, inner, open_top});
+  return add({Region::Wall, Vec<D>::Zero(), {}, {}, Pending::Shape::Container, inner, open_top});
 }
 
 template <int D>
@@ -78,6 +79,8 @@ SeededCase<D> LatticeCase<D>::build() const {
           x[a] = q[a];
         P.add(x, r.velocity, rho * std::pow(c.dx, D), rho, phase, static_cast<std::uint16_t>(k));
       }
+      for (const auto& q : r.inside)
+        taken.claim(q);
     }
   if (P.size() == 0)
     throw ConfigError("bodies", fmt::format("hold no particles at dx = {} m", c.dx));

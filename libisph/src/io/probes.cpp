@@ -67,13 +67,28 @@ void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies) {
     at[up] = 0.5 * (c.domain_lo[up] + c.domain_hi[up]); // only the horizontal position counts
     check_point(key + ".at", at);
   }
+  for (std::size_t k = 0; k < s.runup.size(); ++k) {
+    const auto& u = s.runup[k];
+    const std::string key = fmt::format("probes.runup.{}", k);
+    check_name(key, u.name);
+    for (int a = 0; a < c.dim; ++a)
+      if (!(u.lo[a] < u.hi[a])) fail(key, "needs lo < hi on every axis");
+  }
+  const auto check_body = [&](const std::string& key, int body) {
+    if (body < 0 || body >= bodies)
+      fail(key + ".body",
+           fmt::format("{} is not a body of the scene (bodies 0 to {})", body, bodies - 1));
+  };
+  for (std::size_t k = 0; k < s.bodies.size(); ++k) {
+    const std::string key = fmt::format("probes.bodies.{}", k);
+    check_name(key, s.bodies[k].name);
+    check_body(key, s.bodies[k].body);
+  }
   for (std::size_t k = 0; k < s.loads.size(); ++k) {
     const auto& l = s.loads[k];
     const std::string key = fmt::format("probes.loads.{}", k);
     check_name(key, l.name);
-    if (l.body < 0 || l.body >= bodies)
-      fail(key + ".body",
-           fmt::format("{} is not a body of the scene (bodies 0 to {})", l.body, bodies - 1));
+    check_body(key, l.body);
     if (l.region)
       for (int a = 0; a < c.dim; ++a)
         if (!(l.lo[a] < l.hi[a])) fail(key + ".region", "needs lo < hi on every axis");
@@ -88,6 +103,23 @@ Vec<D> vec(const std::array<double, 3>& a) {
   for (int k = 0; k < D; ++k)
     v[k] = a[k];
   return v;
+}
+
+/// Whether fluid particle i is the water's edge on a solid: a boundary particle (a wall's or a
+/// structure's) and at least two fluid particles within `reach` (a lone particle or a pair
+/// sliding on a wall is not the edge of the water).
+template <int D>
+bool edge_on_solid(const SphContext<D>& c, std::size_t i, double reach) {
+  bool solid = false;
+  int fluid = 0;
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    if (q.r >= reach) return;
+    if (is_fluid(c.particles.phase[q.j]))
+      ++fluid;
+    else
+      solid = true;
+  });
+  return solid && fluid >= 2;
 }
 
 /// The fluid particles within radius of x (brute force: a probe reads a few points a step).
@@ -186,6 +218,11 @@ std::vector<std::string> Probes<D>::columns() const {
       out.push_back(v.name + "_" + axis[a]);
   for (const auto& g : s_.gauges)
     out.push_back(g.name);
+  for (const auto& u : s_.runup)
+    out.push_back(u.name);
+  for (const auto& b : s_.bodies)
+    for (int a = 0; a < D; ++a)
+      out.push_back(b.name + "_" + axis[a]);
   for (const auto& l : s_.loads) {
     for (int a = 0; a < D; ++a)
       out.push_back(l.name + "_f" + axis[a]);
@@ -202,7 +239,7 @@ template <int D>
 std::vector<std::string> Probes<D>::units() const {
   std::vector<std::string> out(s_.pressure.size(), "Pa");
   out.insert(out.end(), D * s_.velocity.size(), "m/s");
-  out.insert(out.end(), s_.gauges.size(), "m");
+  out.insert(out.end(), s_.gauges.size() + s_.runup.size() + D * s_.bodies.size(), "m");
   const std::string per_width = D == 2 ? "/m" : "";
   for (std::size_t l = 0; l < s_.loads.size(); ++l) {
     out.insert(out.end(), D, "N" + per_width);
@@ -245,6 +282,24 @@ std::vector<double> Probes<D>::measure(const SphContext<D>& c) const {
       if (d.norm() < dx_ && kernel_sum(c, j) >= 0.5) top = P.x[j][up_];
     }
     out.push_back(std::isfinite(top) ? top + 0.5 * dx_ : nan);
+  }
+  for (const auto& u : s_.runup) {
+    const Vec<D> lo = vec<D>(u.lo), hi = vec<D>(u.hi);
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < P.size(); ++j) {
+      if (!is_fluid(P.phase[j]) || P.x[j][up_] <= top) continue;
+      if ((P.x[j] - lo).minCoeff() < 0.0 || (hi - P.x[j]).minCoeff() < 0.0) continue;
+      if (edge_on_solid(c, j, 1.5 * dx_)) top = P.x[j][up_];
+    }
+    out.push_back(std::isfinite(top) ? top + 0.5 * dx_ : nan);
+  }
+  for (const auto& b : s_.bodies) {
+    Vec<D> centre = Vec<D>::Zero();
+    double n = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.body[i] == b.body) centre += P.x[i], n += 1.0;
+    for (int a = 0; a < D; ++a)
+      out.push_back(n > 0 ? centre[a] / n : nan);
   }
   for (const auto& l : s_.loads) {
     const Vec<D> about = vec<D>(l.about), lo = vec<D>(l.lo), hi = vec<D>(l.hi);

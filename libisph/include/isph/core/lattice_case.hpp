@@ -35,8 +35,10 @@ public:
   SimulationConfig& config() { return config_; }
 
   /// The region `region` over `nodes`, its particles starting at `velocity`; returns its body.
-  int region(Region region, std::vector<geom::Point> nodes,
-             const Vec<D>& velocity = Vec<D>::Zero());
+  /// The nodes `inside` hold no particle, and no later region takes them: the solid beyond a
+  /// wall's layers, which water seeded over it must leave empty.
+  int region(Region region, std::vector<geom::Point> nodes, const Vec<D>& velocity = Vec<D>::Zero(),
+             std::vector<geom::Point> inside = {});
   /// The lattice nodes of `box` as a region.
   int box(Region region, const geom::Box& box, const Vec<D>& velocity = Vec<D>::Zero());
   /// Walls around the inside `inner`, wall_layers() thick, open on the side gravity points away
@@ -58,6 +60,7 @@ private:
     Region region;
     Vec<D> velocity;
     std::vector<geom::Point> nodes;
+    std::vector<geom::Point> inside;
     enum class Shape { Nodes, Box, Container } shape = Shape::Nodes;
     geom::Box box{};
     bool open_top = true;

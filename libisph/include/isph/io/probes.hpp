@@ -35,6 +35,19 @@ struct WaveGauge {
   std::array<double, 3> at{};
 };
 
+/// The run-up: the highest the water reaches on the walls and structures within the box [lo, hi]
+/// (a beach's slope, the face of a wall).
+struct RunupProbe {
+  std::string name;
+  std::array<double, 3> lo{}, hi{};
+};
+
+/// Where a body is: the centre of scene body `body`'s particles (a paddle, a free structure).
+struct BodyProbe {
+  std::string name;
+  int body = -1;
+};
+
 /// The water's pressure force on the boundary particles of scene body `body` (a structure, fixed
 /// or free, or a wall) and its moment about `about`; with a region, only those within the box
 /// [lo, hi] (a section of wall).
@@ -53,9 +66,12 @@ struct ProbeSettings {
   std::vector<PressureProbe> pressure;
   std::vector<VelocityProbe> velocity;
   std::vector<WaveGauge> gauges;
+  std::vector<RunupProbe> runup;
+  std::vector<BodyProbe> bodies;
   std::vector<LoadProbe> loads;
   bool empty() const {
-    return pressure.empty() && velocity.empty() && gauges.empty() && loads.empty();
+    return pressure.empty() && velocity.empty() && gauges.empty() && runup.empty() &&
+           bodies.empty() && loads.empty();
   }
 };
 
@@ -65,7 +81,8 @@ const std::vector<Setting<ProbeSettings>>& probe_settings();
 
 /// Checks the settings' bounds and every probe (names unique and CSV-safe, points inside the
 /// domain, sizes not negative, normals of unit length where a size is given, bodies among the
-/// scene's `bodies` ones, regions with lo < hi); ConfigError with the key (probes.pressure.0.size,
+/// scene's `bodies` ones, regions and run-up boxes with lo < hi); ConfigError with the key
+/// (probes.pressure.0.size,
 /// ...) otherwise.
 void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies);
 
@@ -83,6 +100,15 @@ void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies);
 /// least half the full support's (spray and lone drops are left out), plus dx / 2 (the top of its
 /// cell: a still surface seeded on the lattice reads its height exactly); NaN where there is none.
 ///
+/// Run-up: the top of the cell (+ dx / 2, as the gauge) of the highest fluid particle within
+/// the box that lies on a wall or structure (a boundary particle within 1.5 dx) with at least two
+/// fluid particles within 1.5 dx: the water's edge on the solid, not spray above it nor a lone
+/// particle or pair left on the wall. A still surface reads its level; on a slope the edge lies
+/// within dx of the value. NaN where the box holds no such particle.
+///
+/// Bodies: the mean position of the body's particles (its centre; a moving wall's, a free
+/// structure's).
+///
 /// Loads: the sum of water_load() over the body's (or region's) particles, and the moment
 /// sum (x_i - about) x f_i (2D: its z component).
 template <int D>
@@ -91,9 +117,9 @@ public:
   /// dx and the vertical axis (the gauges') from the run's configuration.
   Probes(const ProbeSettings& s, const SimulationConfig& c)
       : s_(s), dx_(c.dx), up_(c.vertical_axis()) {}
-  /// The column names: name for a pressure [Pa] or gauge [m]; name_x, name_y (name_z) for a
-  /// velocity [m/s]; name_fx ... and name_m (2D) or name_mx ... (3D) for a load [N, N m; per m in
-  /// 2D].
+  /// The column names: name for a pressure [Pa], gauge [m] or run-up [m]; name_x, name_y
+  /// (name_z) for a velocity [m/s] or a body's centre [m]; name_fx ... and name_m (2D) or
+  /// name_mx ... (3D) for a load [N, N m; per m in 2D].
   std::vector<std::string> columns() const;
   /// The SI unit of each column, in the order of columns() ("Pa", "m/s", "m", "N", "N m"; in 2D
   /// per metre of width: "N/m", "N m/m").
