@@ -5,10 +5,13 @@
 // solitary wave's run-up on a plane beach (assets/scenes/solitary_runup_beach_2d.yaml).
 #include "scene_support.hpp"
 #include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <sstream>
 
 namespace {
 
@@ -135,8 +138,98 @@ TEST(WavesValidation, SolitaryWaveRunsUpAPlaneBeachAsSynolakisFound) {
   fmt::print("run-up R / d = {:.4f} at t = {:.2f} s against Synolakis's {:.4f} ({:+.1f} %); the "
              "still shoreline read {:.4f} m\n",
              R, at, law, 100 * (R / law - 1), edge.front());
+  testing_support::write_checks(
+      "runup_plane_beach",
+      "solitary wave H/d = 0.1 up a plane beach of 1:5, against Synolakis (1987), R/d = 2.831 "
+      "sqrt(cot beta) (H/d)^(5/4)",
+      {{"run-up R/d", law, R}});
   EXPECT_NEAR(edge.front(), d, 1e-9);
   EXPECT_NEAR(R, law, 0.1 * law);
+}
+
+/// The laboratory's gauge records (tests/reference/usace_bp05/ts3X.txt: a header, then rows of
+/// the time and gauges 4-10 [m]).
+struct GaugeRecord {
+  std::vector<double> t;
+  std::array<std::vector<double>, 7> eta;
+};
+
+GaugeRecord read_usace_gauges(const std::string& file) {
+  std::ifstream in(std::string(ISPH_VALIDATION_DIR) + "/usace_bp05/" + file);
+  EXPECT_TRUE(in.good()) << file;
+  GaugeRecord r;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    double t = 0;
+    std::array<double, 7> e{};
+    if (!(row >> t)) continue; // the header's lines
+    bool full = true;
+    for (double& v : e)
+      full = full && static_cast<bool>(row >> v);
+    if (!full) continue;
+    r.t.push_back(t);
+    for (std::size_t k = 0; k < 7; ++k)
+      r.eta[k].push_back(e[k]);
+  }
+  return r;
+}
+
+/// The largest value of `v` and its time.
+std::pair<double, double> crest_of(const std::vector<double>& t, const std::vector<double>& v) {
+  std::size_t top = 0;
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (v[k] > v[top]) top = k;
+  return {t[top], v[top]};
+}
+
+/// The USACE benchmark (Briggs et al. 1995) run from the laboratory's paddle trajectory: the
+/// crest at gauges 4-10 against the measured ones (the clocks aligned on gauge 4's crest), within
+/// 10 % and 0.2 s, and the highest run-up on the wall against the measured R / d0, within 15 %.
+void check_usace(const std::string& scene, const std::string& record, double measured_runup,
+                 const std::string& name) {
+  std::vector<testing_support::Check> checks;
+  const double d0 = 0.218;
+  const auto G = testing_support::record_probes<2>(scene, {});
+  const GaugeRecord lab = read_usace_gauges(record);
+  const char* names[] = {"g4", "g5", "g6", "g7", "g8", "g9", "g10"};
+  // The still level the gauges read (the lattice fills the depth to a whole number of layers).
+  const double still = G.column("g4").front();
+  const double shift = crest_of(lab.t, lab.eta[0]).first - crest_of(G.t, G.column("g4")).first;
+  for (std::size_t k = 0; k < 7; ++k) {
+    std::vector<double> eta = G.column(names[k]);
+    for (double& e : eta)
+      e -= G.column(names[k]).front();
+    const auto [t_sim, h_sim] = crest_of(G.t, eta);
+    const auto [t_lab, h_lab] = crest_of(lab.t, lab.eta[k]);
+    fmt::print("{}: crest {:.4f} m at {:.2f} s, measured {:.4f} m at {:.2f} s ({:+.1f} %, {:+.2f} "
+               "s)\n",
+               names[k], h_sim, t_sim + shift, h_lab, t_lab, 100 * (h_sim / h_lab - 1),
+               t_sim + shift - t_lab);
+    checks.push_back({fmt::format("{} crest [m]", names[k]), h_lab, h_sim});
+    EXPECT_NEAR(h_sim, h_lab, 0.1 * h_lab) << names[k];
+    EXPECT_NEAR(t_sim + shift, t_lab, 0.2) << names[k];
+  }
+  const double R = (crest_of(G.t, G.column("wall")).second - still) / d0;
+  fmt::print("run-up on the wall R / d0 = {:.3f}, measured {:.2f} ({:+.1f} %)\n", R, measured_runup,
+             100 * (R / measured_runup - 1));
+  checks.push_back({"run-up on the wall R/d0", measured_runup, R});
+  testing_support::write_checks(name,
+                                "USACE solitary wave on a composite beach and a vertical wall "
+                                "(Briggs et al. 1995), the laboratory's gauges and run-up",
+                                checks);
+  EXPECT_NEAR(R, measured_runup, 0.15 * measured_runup);
+}
+
+// Case A (H / d0 = 0.039, not breaking): R / d0 = 0.13 measured. H is 8.5 mm: the scene's
+// dx = 3 mm (H = 2.8 dx), some 280 k particles, hours on a workstation.
+TEST(WavesValidation, UsaceCaseAGaugesAndRunUp) {
+  check_usace("usace_wall_runup_case_a_2d.yaml", "ts3a.txt", 0.13, "usace_case_a");
+}
+
+// Case B (H / d0 = 0.264, breaking before the wall): R / d0 = 2.10 measured.
+TEST(WavesValidation, UsaceCaseBGaugesAndRunUp) {
+  check_usace("usace_wall_runup_case_b_2d.yaml", "ts3b.txt", 2.10, "usace_case_b");
 }
 
 } // namespace

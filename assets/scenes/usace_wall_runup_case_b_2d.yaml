@@ -1,9 +1,9 @@
 # The USACE benchmark (Briggs et al. 1995; NTHMP benchmark 5), case B: a solitary wave of
 # H / d0 = 0.264 over d0 = 0.218 m, driven by the laboratory's measured paddle trajectory, shoals
 # over a composite beach (1:53, 1:150, 1:13) and breaks before it runs up the vertical wall at
-# x = 23.23 m (measured R / d0 = 2.10). Coordinates are the laboratory's (x from the paddle's
-# rest position); the flume's first 9 m of constant depth are left out and the piston stands at
-# x = 9 m (docs/validation.md: the shortened flume checked against the full one).
+# x = 23.23 m (measured R / d0 = 2.10). Coordinates are the laboratory's (x from the paddle's rest
+# position); the flume's first 9 m of constant depth are left out, the piston stands at x = 9 m
+# (not yet checked against the full flume; docs/validation.md).
 dimension: 2
 dx: 0.01
 gravity: [0, -9.81]
