@@ -124,7 +124,7 @@ TEST(WavesValidation, SolitaryWaveKeepsItsHeightShapeAndSpeed) {
 // 1:19.85 lie on it); the wave stays unbroken on the way up while H / d < 0.818
 // (cot beta)^(-10/9). The scene (assets/scenes/solitary_runup_beach_2d.yaml): H / d = 0.1 over
 // 0.2 m, a beach of 1:5 (unbroken below 0.137) from 10 depths in front of Goring's piston,
-// R / d = 0.356 (71 mm, 18 dx at dx = 4 mm). The run-up probe reads the water's edge on the beach:
+// R / d = 0.356 (71 mm, 14 dx at dx = 5 mm). The run-up probe reads the water's edge on the beach:
 // its highest within 10 % of the law, and the still shoreline before the wave arrives.
 TEST(WavesValidation, SolitaryWaveRunsUpAPlaneBeachAsSynolakisFound) {
   const double d = 0.2, H = 0.02, cot_beta = 5.0;

@@ -4,7 +4,7 @@
 # (R = 71 mm), and the wave does not break on the way up while H / d < 0.818 (cot beta)^(-10/9)
 # = 0.137. The run-up probe reads the water's edge on the beach (its elevation; R is it less d).
 dimension: 2
-dx: 0.004
+dx: 0.005
 gravity: [0, -9.81]
 bodies:
   - {name: flume, kind: container, inner: {lo: [0, 0], hi: [4.0, 0.5]}, open_top: true}
