@@ -159,7 +159,19 @@ void read_bed(const Reader& r, const YAML::Node& b, const std::string& path, con
              "give the extent [lo, hi] across the flume");
     }
   }
-  body.mesh = geom::extruded_profile(points, base, 0, up, lo, hi);
+  const double extent =
+      std::max({points.back()[0] - points.front()[0], hi - lo, std::abs(points.front()[1] - base)});
+  for (const auto& p : points)
+    if (std::max(extent, std::abs(p[1] - base)) > 1e5 * c.dx)
+      r.fail(n, key,
+             fmt::format("the profile spans {:.4g} m, over 1e5 particle spacings (dx = {} m): a "
+                         "unit mistake?",
+                         std::max(extent, std::abs(p[1] - base)), c.dx));
+  try {
+    body.mesh = geom::extruded_profile(points, base, 0, up, lo, hi);
+  } catch (const geom::MeshError& e) {
+    r.fail(n, key, e.what());
+  }
 }
 
 } // namespace scene
