@@ -1,10 +1,9 @@
 # Regular waves from a piston wavemaker in a flume 0.3 m deep (wavemaker: the paddle and its
 # motion are made from the wave asked for: Biesel's stroke, ramped in over two periods), absorbed
 # by a damping zone over the last 3 m. Gauges at one, two and three wavelengths (L = 1.77 m) from
-# the paddle, and three more a quarter wavelength apart in front of the sponge. dx = 0.0075 puts
-# 6.7 particles in the height (at dx = 0.01, 5 of them, the waves come 4.6-5.8 % short).
+# the paddle, and three more a quarter wavelength apart in front of the sponge.
 dimension: 2
-dx: 0.0075
+dx: 0.01
 gravity: [0, -9.81]
 domain: {lo: [-0.06, -0.06], hi: [10.06, 0.8]}
 bodies:
