@@ -20,8 +20,7 @@ double read_slope(const Reader& r, const YAML::Node& n, const std::string& key) 
     const auto text = n.Scalar();
     const auto colon = text.find(':');
     try {
-      std::size_t used = 0;
-      const double rise = std::stod(text.substr(0, colon), &used);
+      const double rise = std::stod(text.substr(0, colon));
       const double run = std::stod(text.substr(colon + 1));
       slope = rise / run;
     } catch (const std::exception&) {
@@ -159,14 +158,14 @@ void read_bed(const Reader& r, const YAML::Node& b, const std::string& path, con
              "give the extent [lo, hi] across the flume");
     }
   }
-  const double extent =
-      std::max({points.back()[0] - points.front()[0], hi - lo, std::abs(points.front()[1] - base)});
+  double extent = std::max(points.back()[0] - points.front()[0], hi - lo);
   for (const auto& p : points)
-    if (std::max(extent, std::abs(p[1] - base)) > 1e5 * c.dx)
-      r.fail(n, key,
-             fmt::format("the profile spans {:.4g} m, over 1e5 particle spacings (dx = {} m): a "
-                         "unit mistake?",
-                         std::max(extent, std::abs(p[1] - base)), c.dx));
+    extent = std::max(extent, std::abs(p[1] - base));
+  if (extent > 1e5 * c.dx)
+    r.fail(n, key,
+           fmt::format("the profile spans {:.4g} m, over 1e5 particle spacings (dx = {} m): a "
+                       "unit mistake?",
+                       extent, c.dx));
   try {
     body.mesh = geom::extruded_profile(points, base, 0, up, lo, hi);
   } catch (const geom::MeshError& e) {

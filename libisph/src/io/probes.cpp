@@ -67,12 +67,15 @@ void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies) {
     at[up] = 0.5 * (c.domain_lo[up] + c.domain_hi[up]); // only the horizontal position counts
     check_point(key + ".at", at);
   }
-  for (std::size_t k = 0; k < s.runup.size(); ++k) {
-    const auto& u = s.runup[k];
-    const std::string key = fmt::format("probes.runup.{}", k);
-    check_name(key, u.name);
+  const auto check_box = [&](const std::string& key, const std::array<double, 3>& lo,
+                             const std::array<double, 3>& hi) {
     for (int a = 0; a < c.dim; ++a)
-      if (!(u.lo[a] < u.hi[a])) fail(key, "needs lo < hi on every axis");
+      if (!(lo[a] < hi[a])) fail(key, "needs lo < hi on every axis");
+  };
+  for (std::size_t k = 0; k < s.runup.size(); ++k) {
+    const std::string key = fmt::format("probes.runup.{}", k);
+    check_name(key, s.runup[k].name);
+    check_box(key, s.runup[k].lo, s.runup[k].hi);
   }
   const auto check_body = [&](const std::string& key, int body) {
     if (body < 0 || body >= bodies)
@@ -89,9 +92,7 @@ void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies) {
     const std::string key = fmt::format("probes.loads.{}", k);
     check_name(key, l.name);
     check_body(key, l.body);
-    if (l.region)
-      for (int a = 0; a < c.dim; ++a)
-        if (!(l.lo[a] < l.hi[a])) fail(key + ".region", "needs lo < hi on every axis");
+    if (l.region) check_box(key + ".region", l.lo, l.hi);
   }
 }
 
@@ -103,6 +104,12 @@ Vec<D> vec(const std::array<double, 3>& a) {
   for (int k = 0; k < D; ++k)
     v[k] = a[k];
   return v;
+}
+
+/// Whether x lies in the box [lo, hi].
+template <int D>
+bool inside(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
+  return (x - lo).minCoeff() >= 0.0 && (hi - x).minCoeff() >= 0.0;
 }
 
 /// Whether fluid particle i is the water's edge on a solid: a boundary particle (a wall's or a
@@ -272,26 +279,25 @@ std::vector<double> Probes<D>::measure(const SphContext<D>& c) const {
     for (int a = 0; a < D; ++a)
       out.push_back(weights.empty() ? nan : u[a]);
   }
+  // The top of the cell (+ dx / 2) of the highest fluid particle that `counts`; NaN if none.
+  const auto highest = [&](const auto& counts) {
+    double top = -std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < P.size(); ++j)
+      if (is_fluid(P.phase[j]) && P.x[j][up_] > top && counts(j)) top = P.x[j][up_];
+    return std::isfinite(top) ? top + 0.5 * dx_ : nan;
+  };
   for (const auto& g : s_.gauges) {
     const Vec<D> x = vec<D>(g.at);
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < P.size(); ++j) {
-      if (!is_fluid(P.phase[j]) || P.x[j][up_] <= top) continue;
+    out.push_back(highest([&](std::size_t j) {
       Vec<D> d = c.domain.separation(P.x[j], x);
       d[up_] = 0.0;
-      if (d.norm() < dx_ && kernel_sum(c, j) >= 0.5) top = P.x[j][up_];
-    }
-    out.push_back(std::isfinite(top) ? top + 0.5 * dx_ : nan);
+      return d.norm() < dx_ && kernel_sum(c, j) >= 0.5;
+    }));
   }
   for (const auto& u : s_.runup) {
     const Vec<D> lo = vec<D>(u.lo), hi = vec<D>(u.hi);
-    double top = -std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < P.size(); ++j) {
-      if (!is_fluid(P.phase[j]) || P.x[j][up_] <= top) continue;
-      if ((P.x[j] - lo).minCoeff() < 0.0 || (hi - P.x[j]).minCoeff() < 0.0) continue;
-      if (edge_on_solid(c, j, 1.5 * dx_)) top = P.x[j][up_];
-    }
-    out.push_back(std::isfinite(top) ? top + 0.5 * dx_ : nan);
+    out.push_back(highest(
+        [&](std::size_t j) { return inside(P.x[j], lo, hi) && edge_on_solid(c, j, 1.5 * dx_); }));
   }
   for (const auto& b : s_.bodies) {
     Vec<D> centre = Vec<D>::Zero();
@@ -307,7 +313,7 @@ std::vector<double> Probes<D>::measure(const SphContext<D>& c) const {
     Eigen::Vector3d moment = Eigen::Vector3d::Zero();
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (is_fluid(P.phase[i]) || P.body[i] != l.body) continue;
-      if (l.region && ((P.x[i] - lo).minCoeff() < 0.0 || (hi - P.x[i]).minCoeff() < 0.0)) continue;
+      if (l.region && !inside(P.x[i], lo, hi)) continue;
       const Vec<D> f = water_load(c, i);
       const Vec<D> r = P.x[i] - about;
       force += f;

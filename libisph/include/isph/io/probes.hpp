@@ -82,8 +82,7 @@ const std::vector<Setting<ProbeSettings>>& probe_settings();
 /// Checks the settings' bounds and every probe (names unique and CSV-safe, points inside the
 /// domain, sizes not negative, normals of unit length where a size is given, bodies among the
 /// scene's `bodies` ones, regions and run-up boxes with lo < hi); ConfigError with the key
-/// (probes.pressure.0.size,
-/// ...) otherwise.
+/// (probes.pressure.0.size, ...) otherwise.
 void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies);
 
 /// The probes' values at the state of a context, in the order of columns().
