@@ -3,10 +3,12 @@
 // (assets/scenes/regular_waves_2d.yaml) and what the damping zone reflects; a solitary wave's
 // height, shape and speed after it has run 10 depths (assets/scenes/solitary_wave_2d.yaml); a
 // solitary wave's run-up on a plane beach (assets/scenes/solitary_runup_beach_2d.yaml).
+#include "isph/waves/wave_theory.hpp"
 #include "scene_support.hpp"
-#include <Eigen/Cholesky>
+#include <Eigen/Dense>
 #include <array>
 #include <cmath>
+#include <complex>
 #include <fmt/format.h>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -17,67 +19,100 @@ namespace {
 
 constexpr double g = 9.81;
 
-/// A regular wave at a gauge over [from, to]: the period of the sinusoid that fits eta best (its
-/// least squares amplitude largest, periods searched from 0.9 to 1.1 `near` in steps of 0.1 %) and
-/// the energy's height 2 sqrt(2) std(eta), a sine's crest-to-trough height; the gauge's readings
-/// (the highest particle within dx, plus dx / 2) jump by particles, which zero crossings count as
-/// waves and the fit and the variance average out.
-struct WaveStats {
-  double period = 0, height = 0;
+/// The samples of a gauge's record within [from, to].
+struct Window {
+  std::vector<double> t, eta;
 };
 
-WaveStats fit_wave(const std::vector<double>& t, const std::vector<double>& eta, double from,
-                   double to, double near) {
-  std::vector<double> tt, ee;
+Window window(const std::vector<double>& t, const std::vector<double>& eta, double from,
+              double to) {
+  Window w;
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (t[k] >= from && t[k] <= to) tt.push_back(t[k]), ee.push_back(eta[k]);
-  const double n = static_cast<double>(ee.size());
-  double mean = 0, var = 0;
-  for (const double e : ee)
-    mean += e / n;
-  for (double& e : ee)
-    e -= mean, var += e * e / n;
-  WaveStats s;
-  s.height = 2 * std::sqrt(2 * var);
-  double best = -1;
-  for (double T = 0.9 * near; T <= 1.1 * near; T += 0.001 * near) {
-    const double w = 2 * std::numbers::pi / T;
-    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d b = Eigen::Vector3d::Zero();
-    for (std::size_t k = 0; k < tt.size(); ++k) {
-      const Eigen::Vector3d r(1, std::cos(w * tt[k]), std::sin(w * tt[k]));
-      A += r * r.transpose(), b += ee[k] * r;
-    }
-    const Eigen::Vector3d c = A.ldlt().solve(b);
-    if (std::hypot(c[1], c[2]) > best) best = std::hypot(c[1], c[2]), s.period = T;
-  }
-  return s;
+    if (t[k] >= from && t[k] <= to) w.t.push_back(t[k]), w.eta.push_back(eta[k]);
+  return w;
 }
 
-// H = 0.05 m, T = 1.2 s over 0.3 m (L = 1.77 m): the height at two and three wavelengths within
-// 5 % of the target and the period within 0.5 %, over t = 8-14 s (after the ramp and the
-// front); the gauges a quarter wavelength apart in front of the sponge bound what it reflects: a
-// partial standing wave's height swings between (1 - Kr) H and (1 + Kr) H over half a wavelength.
+/// The sinusoid of period T that fits a record best by least squares, eta ~ m + Re(z e^(i omega
+/// t)): its complex amplitude z. The gauge's readings (the highest particle within dx, plus dx /
+/// 2) jump by particles, which the fit averages out where zero crossings would count them as
+/// waves.
+std::complex<double> harmonic(const Window& w, double T) {
+  const double omega = 2 * std::numbers::pi / T;
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < w.t.size(); ++k) {
+    const Eigen::Vector3d r(1, std::cos(omega * w.t[k]), std::sin(omega * w.t[k]));
+    A += r * r.transpose(), b += w.eta[k] * r;
+  }
+  const Eigen::Vector3d c = A.ldlt().solve(b);
+  return {c[1], -c[2]};
+}
+
+/// The period of the sinusoid that fits a record best: its amplitude largest, periods searched
+/// from 0.9 to 1.1 `near` in steps of 0.02 %.
+double fitted_period(const Window& w, double near) {
+  double best = -1, period = near;
+  for (double T = 0.9 * near; T <= 1.1 * near; T += 2e-4 * near)
+    if (const double a = std::abs(harmonic(w, T)); a > best) best = a, period = T;
+  return period;
+}
+
+/// The incident and the reflected wave of one frequency from the first harmonics z_n at gauges
+/// x_n along the flume, z_n = a_i e^(-i k x_n) + a_r e^(i k x_n) by least squares (Mansard &
+/// Funke 1980, "The measurement of incident and reflected spectra using a least squares method",
+/// Proc. 17th ICCE): a single gauge reads a partial standing wave, whose height swings between
+/// (1 - Kr) H and (1 + Kr) H over half a wavelength.
+struct SeparatedWave {
+  double incident = 0, reflected = 0; ///< the heights, twice the amplitudes [m]
+};
+
+SeparatedWave separate(const std::vector<double>& x, const std::vector<std::complex<double>>& z,
+                       double k) {
+  const std::complex<double> i(0, 1);
+  Eigen::MatrixXcd A(x.size(), 2);
+  Eigen::VectorXcd b(x.size());
+  for (std::size_t n = 0; n < x.size(); ++n)
+    A(n, 0) = std::exp(-i * k * x[n]), A(n, 1) = std::exp(i * k * x[n]), b(n) = z[n];
+  const Eigen::Vector2cd a = (A.adjoint() * A).ldlt().solve(A.adjoint() * b);
+  return {2 * std::abs(a(0)), 2 * std::abs(a(1))};
+}
+
+/// Where a scene's gauge stands along x.
+double gauge_x(const scene::Scene& sc, const std::string& name) {
+  for (const auto& gauge : sc.probes.gauges)
+    if (gauge.name == name) return gauge.at[0];
+  ADD_FAILURE() << "no gauge " << name;
+  return 0;
+}
+
+// H = 0.05 m, T = 1.2 s over 0.3 m (L = 1.77 m) in a flume of 20 m, over t = 10-26 s (13
+// periods: from the wave train's whole height at the farthest gauge to the first return from the
+// sponge at the nearest): the incident wave's height at two and three wavelengths within 5 % of
+// the target, separated from what comes back by four gauges over three quarters of a wavelength
+// from each, and the period at both within 0.5 %; the reflected wave under 10 % of the incident.
 TEST(WavesValidation, RegularWaveHasItsHeightAndPeriod) {
-  const double H = 0.05, T = 1.2;
-  const auto G = testing_support::record_probes<2>("regular_waves_2d.yaml", {}, 14.0);
-  for (const auto* name : {"eta_2L", "eta_3L"}) {
-    const WaveStats s = fit_wave(G.t, G.column(name), 8.0, 14.0, T);
-    fmt::print("{}: height {:.4f} m ({:+.1f} %), period {:.4f} s ({:+.2f} %)\n", name, s.height,
-               100 * (s.height / H - 1), s.period, 100 * (s.period / T - 1));
-    EXPECT_NEAR(s.height, H, 0.05 * H) << name;
-    EXPECT_NEAR(s.period, T, 0.005 * T) << name;
+  const double H = 0.05, T = 1.2, depth = 0.3, from = 10.0, to = 26.0;
+  const scene::Scene sc =
+      scene::load_scene(std::string(ISPH_SCENES_DIR) + "/regular_waves_2d.yaml", {});
+  const double k = isph::wavenumber(T, depth, g);
+  const auto G = testing_support::record_probes<2>("regular_waves_2d.yaml", {}, to);
+  for (const std::string at : {"eta_2L", "eta_3L"}) {
+    std::vector<double> x;
+    std::vector<std::complex<double>> z;
+    for (const std::string quarter : {"", "_q1", "_q2", "_q3"}) {
+      x.push_back(gauge_x(sc, at + quarter));
+      z.push_back(harmonic(window(G.t, G.column(at + quarter), from, to), T));
+    }
+    const SeparatedWave wave = separate(x, z, k);
+    const double period = fitted_period(window(G.t, G.column(at), from, to), T);
+    fmt::print("{}: incident height {:.4f} m ({:+.1f} %), reflected {:.4f} m ({:.1f} % of it); "
+               "period {:.4f} s ({:+.2f} %)\n",
+               at, wave.incident, 100 * (wave.incident / H - 1), wave.reflected,
+               100 * wave.reflected / wave.incident, period, 100 * (period / T - 1));
+    EXPECT_NEAR(wave.incident, H, 0.05 * H) << at;
+    EXPECT_NEAR(period, T, 0.005 * T) << at;
+    EXPECT_LT(wave.reflected, 0.1 * wave.incident) << at;
   }
-  double most = 0, least = 1e9;
-  for (const auto* name : {"eta_3L", "eta_3L_q1", "eta_3L_q2", "eta_3L_q3"}) {
-    const WaveStats s = fit_wave(G.t, G.column(name), 8.0, 14.0, T);
-    most = std::max(most, s.height), least = std::min(least, s.height);
-  }
-  const double reflection = (most - least) / (most + least);
-  fmt::print("heights over half a wavelength before the sponge: {:.4f}-{:.4f} m: reflection "
-             "{:.3f} at most\n",
-             least, most, reflection);
-  EXPECT_LT(reflection, 0.1);
 }
 
 // H / d = 0.2 over 0.3 m: at the gauge 10 depths from the paddle the crest within 5 % of H, the
@@ -222,7 +257,7 @@ void check_usace(const std::string& scene, const std::string& record, double mea
 }
 
 // Case A (H / d0 = 0.039, not breaking): R / d0 = 0.13 measured. H is 8.5 mm: the scene's
-// dx = 3 mm (H = 2.8 dx), some 280 k particles, hours on a workstation.
+// dx = 3 mm (H = 2.8 dx), some 310 k particles, hours on a workstation.
 TEST(WavesValidation, UsaceCaseAGaugesAndRunUp) {
   check_usace("usace_wall_runup_case_a_2d.yaml", "ts3a.txt", 0.13, "usace_case_a");
 }

@@ -3,7 +3,8 @@
 # over a composite beach (1:53, 1:150, 1:13) and breaks before it runs up the vertical wall at
 # x = 23.23 m (measured R / d0 = 2.10). Coordinates are the laboratory's (x from the paddle's rest
 # position); the flume's first 9 m of constant depth are left out, the piston stands at x = 9 m
-# (not yet checked against the full flume; docs/validation.md).
+# (checked against the full flume only at dx = 0.02, where the numerical wave grows as it runs;
+# docs/waves.md).
 dimension: 2
 dx: 0.01
 gravity: [0, -9.81]
