@@ -85,6 +85,35 @@ double gauge_x(const scene::Scene& sc, const std::string& name) {
   return 0;
 }
 
+// The measurement itself, on records made from a known partial standing wave: incident height
+// 0.05 m, reflected 0.01 m at another phase, a period 0.3 % off the one the harmonics are taken at,
+// at the regular-wave scene's four gauges from 2 L, sampled as the probes are (every 0.01 s over
+// 10-26 s); then the same records read as a gauge reads them, in whole millimetres.
+TEST(WaveRecords, SeparationAndFitRecoverAKnownPartialStandingWave) {
+  const double T = 1.2, k = isph::wavenumber(T, 0.3, g), true_T = 1.2036;
+  const double incident = 0.05, reflected = 0.01, omega = 2 * std::numbers::pi / true_T;
+  const std::vector<double> x = {3.74, 4.18, 4.63, 5.07};
+  for (const double step : {0.0, 1e-3}) {
+    std::vector<std::complex<double>> z;
+    Window first;
+    for (const double xn : x) {
+      Window w;
+      for (double t = 10.0; t <= 26.0; t += 0.01) {
+        const double eta = 0.3 + 0.5 * incident * std::cos(omega * t - k * xn + 0.4) +
+                           0.5 * reflected * std::cos(omega * t + k * xn - 1.1);
+        w.t.push_back(t), w.eta.push_back(step > 0 ? step * std::round(eta / step) : eta);
+      }
+      z.push_back(harmonic(w, true_T));
+      if (first.t.empty()) first = w;
+    }
+    const SeparatedWave wave = separate(x, z, k);
+    const double tolerance = step > 0 ? 0.01 : 1e-9;
+    EXPECT_NEAR(wave.incident, incident, tolerance * incident) << step;
+    EXPECT_NEAR(wave.reflected, reflected, 5 * tolerance * reflected) << step;
+    EXPECT_NEAR(fitted_period(first, T), true_T, 2e-4 * T) << step;
+  }
+}
+
 // H = 0.05 m, T = 1.2 s over 0.3 m (L = 1.77 m) in a flume of 20 m, over t = 10-26 s (13
 // periods: from the wave train's whole height at the farthest gauge to the first return from the
 // sponge at the nearest): the incident wave's height at two and three wavelengths within 5 % of
