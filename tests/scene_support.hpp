@@ -26,6 +26,7 @@ std::unique_ptr<isph::Simulation<D>> scene_simulation(const std::string& name,
 /// The probes of a scene of assets/scenes read at t = 0 and at the first step at or after each
 /// probes.interval, to `end` (the scene's time.end when negative).
 struct ProbeRecord {
+  isph::ProbeSettings probes;     ///< the scene's probes, as read
   std::vector<std::string> names; ///< the columns (isph::Probes::columns)
   std::vector<double> t;
   std::vector<std::vector<double>> values; ///< per column
@@ -42,6 +43,7 @@ ProbeRecord record_probes(const std::string& name, const std::vector<std::string
   auto sim = simulation_of<D>(sc);
   const isph::Probes<D> probes(sc.probes, sim->config());
   ProbeRecord r;
+  r.probes = sc.probes;
   r.names = probes.columns();
   r.values.resize(r.names.size());
   double next = 0.0;

@@ -77,9 +77,9 @@ SeparatedWave separate(const std::vector<double>& x, const std::vector<std::comp
   return {2 * std::abs(a(0)), 2 * std::abs(a(1))};
 }
 
-/// Where a scene's gauge stands along x.
-double gauge_x(const scene::Scene& sc, const std::string& name) {
-  for (const auto& gauge : sc.probes.gauges)
+/// Where a recorded gauge stands along x.
+double gauge_x(const testing_support::ProbeRecord& r, const std::string& name) {
+  for (const auto& gauge : r.probes.gauges)
     if (gauge.name == name) return gauge.at[0];
   ADD_FAILURE() << "no gauge " << name;
   return 0;
@@ -121,19 +121,18 @@ TEST(WaveRecords, SeparationAndFitRecoverAKnownPartialStandingWave) {
 // from each, and the period at both within 0.5 %; the reflected wave under 10 % of the incident.
 TEST(WavesValidation, RegularWaveHasItsHeightAndPeriod) {
   const double H = 0.05, T = 1.2, depth = 0.3, from = 10.0, to = 26.0;
-  const scene::Scene sc =
-      scene::load_scene(std::string(ISPH_SCENES_DIR) + "/regular_waves_2d.yaml", {});
   const double k = isph::wavenumber(T, depth, g);
   const auto G = testing_support::record_probes<2>("regular_waves_2d.yaml", {}, to);
   for (const std::string at : {"eta_2L", "eta_3L"}) {
-    std::vector<double> x;
-    std::vector<std::complex<double>> z;
-    for (const std::string quarter : {"", "_q1", "_q2", "_q3"}) {
-      x.push_back(gauge_x(sc, at + quarter));
+    const Window own = window(G.t, G.column(at), from, to);
+    std::vector<double> x = {gauge_x(G, at)};
+    std::vector<std::complex<double>> z = {harmonic(own, T)};
+    for (const std::string quarter : {"_q1", "_q2", "_q3"}) {
+      x.push_back(gauge_x(G, at + quarter));
       z.push_back(harmonic(window(G.t, G.column(at + quarter), from, to), T));
     }
     const SeparatedWave wave = separate(x, z, k);
-    const double period = fitted_period(window(G.t, G.column(at), from, to), T);
+    const double period = fitted_period(own, T);
     fmt::print("{}: incident height {:.4f} m ({:+.1f} %), reflected {:.4f} m ({:.1f} % of it); "
                "period {:.4f} s ({:+.2f} %)\n",
                at, wave.incident, 100 * (wave.incident / H - 1), wave.reflected,
