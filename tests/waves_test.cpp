@@ -143,6 +143,19 @@ TEST(WavesValidation, RegularWaveHasItsHeightAndPeriod) {
   }
 }
 
+/// The highest reading of a gauge above the depth d, and its time by a parabola through the three
+/// samples around it.
+std::pair<double, double> crest_of(const testing_support::ProbeRecord& G, const std::string& name,
+                                   double d) {
+  const auto& e = G.column(name);
+  std::size_t top = 1;
+  for (std::size_t k = 1; k + 1 < e.size(); ++k)
+    if (e[k] > e[top]) top = k;
+  const double a = e[top - 1], b = e[top], c = e[top + 1], dt = G.t[top + 1] - G.t[top];
+  const double shift = 0.5 * (a - c) / (a - 2 * b + c);
+  return {G.t[top] + shift * dt, b - d};
+}
+
 // H / d = 0.2 over 0.3 m: at the gauge 10 depths from the paddle the crest within 5 % of H, the
 // shape within 5 % of H of H sech^2(kappa c (t - t_crest)) over the crest's half-height width
 // twice over, and the crest's speed between the 5- and 15-depth gauges within 2 % of
@@ -151,16 +164,7 @@ TEST(WavesValidation, SolitaryWaveKeepsItsHeightShapeAndSpeed) {
   const double d = 0.3, H = 0.06, c = std::sqrt(g * (d + H)),
                kappa = std::sqrt(3 * H / (4 * d * d * d));
   const auto G = testing_support::record_probes<2>("solitary_wave_2d.yaml", {}, 5.0);
-  const auto crest = [&](const std::string& name) {
-    const auto& e = G.column(name);
-    std::size_t top = 0;
-    for (std::size_t k = 0; k < e.size(); ++k)
-      if (e[k] > e[top]) top = k;
-    // The crest's time by a parabola through the three samples around the highest.
-    const double a = e[top - 1], b = e[top], cc = e[top + 1], dt = G.t[top + 1] - G.t[top];
-    const double shift = 0.5 * (a - cc) / (a - 2 * b + cc);
-    return std::pair{G.t[top] + shift * dt, b - d};
-  };
+  const auto crest = [&](const std::string& name) { return crest_of(G, name, d); };
   const auto [t5, h5] = crest("eta_5d");
   const auto [t10, h10] = crest("eta_10d");
   const auto [t15, h15] = crest("eta_15d");
@@ -180,6 +184,21 @@ TEST(WavesValidation, SolitaryWaveKeepsItsHeightShapeAndSpeed) {
   EXPECT_NEAR(h10, H, 0.05 * H);
   EXPECT_NEAR(speed, c, 0.02 * c);
   EXPECT_LT(worst, 0.05 * H);
+}
+
+// The same wave at a coarse dx = d / 15 over 50 depths: the crest within 5 % of H at 5, 15, 30
+// and 50 depths (a laminar bed boundary layer would take some 1.5 % of H over the 50, Keulegan
+// 1948). The scene sets the PPE's density-invariance gamma = 0.05: with the default 0.02 the free
+// surface's particle noise grew into the wave, 0.073 / 0.084 / 0.102 m at 5 / 15 / 30 depths
+// (docs/method.md, "The density-invariance term at the free surface").
+TEST(WavesValidation, SolitaryWaveKeepsItsHeightOverFiftyDepthsAtFifteenParticlesADepth) {
+  const double d = 0.3, H = 0.06;
+  const auto G = testing_support::record_probes<2>("solitary_wave_long_2d.yaml", {});
+  for (const std::string at : {"eta_5d", "eta_15d", "eta_30d", "eta_50d"}) {
+    const double h = crest_of(G, at, d).second;
+    fmt::print("{}: crest {:.4f} m ({:+.1f} % of H)\n", at, h, 100 * (h / H - 1));
+    EXPECT_NEAR(h, H, 0.05 * H) << at;
+  }
 }
 
 // Synolakis (1987): a solitary wave of height H over depth d that does not break runs up a plane
