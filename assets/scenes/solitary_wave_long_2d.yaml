@@ -1,7 +1,7 @@
 # The solitary wave of solitary_wave_2d.yaml (H / d = 0.2 over d = 0.3 m, Goring's piston) over a
 # flat bed 65 depths long, at a coarse dx = d / 15: the crest should keep its height out to 50
-# depths (a solitary wave over a flat, frictionless bed is permanent; the laboratory's lose about
-# 1 % of H over 50 depths to the bed's boundary layer). Gauges at 5, 15, 30 and 50 depths.
+# depths (a solitary wave over a flat, frictionless bed is permanent; a laminar bed boundary layer
+# takes some 1.5 % of H over 50 depths, Keulegan 1948). Gauges at 5, 15, 30 and 50 depths.
 dimension: 2
 dx: 0.02
 # The PPE's density-invariance gamma 0.05, not the default 0.02: with it the free surface's rows
