@@ -6,6 +6,7 @@
 #include "isph/waves/wave_theory.hpp"
 #include "scene_support.hpp"
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -143,14 +144,23 @@ TEST(WavesValidation, RegularWaveHasItsHeightAndPeriod) {
   }
 }
 
+/// Where `v` is largest (the first such sample).
+std::size_t highest_sample(const std::vector<double>& v) {
+  return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
+}
+
+/// The largest value of `v` and its time.
+std::pair<double, double> crest_of(const std::vector<double>& t, const std::vector<double>& v) {
+  const std::size_t top = highest_sample(v);
+  return {t[top], v[top]};
+}
+
 /// The highest reading of a gauge above the depth d, and its time by a parabola through the three
-/// samples around it.
-std::pair<double, double> crest_of(const testing_support::ProbeRecord& G, const std::string& name,
-                                   double d) {
+/// samples around it (the highest but one sample from either end).
+std::pair<double, double> interpolated_crest(const testing_support::ProbeRecord& G,
+                                             const std::string& name, double d) {
   const auto& e = G.column(name);
-  std::size_t top = 1;
-  for (std::size_t k = 1; k + 1 < e.size(); ++k)
-    if (e[k] > e[top]) top = k;
+  const std::size_t top = std::clamp<std::size_t>(highest_sample(e), 1, e.size() - 2);
   const double a = e[top - 1], b = e[top], c = e[top + 1], dt = G.t[top + 1] - G.t[top];
   const double shift = 0.5 * (a - c) / (a - 2 * b + c);
   return {G.t[top] + shift * dt, b - d};
@@ -164,10 +174,9 @@ TEST(WavesValidation, SolitaryWaveKeepsItsHeightShapeAndSpeed) {
   const double d = 0.3, H = 0.06, c = std::sqrt(g * (d + H)),
                kappa = std::sqrt(3 * H / (4 * d * d * d));
   const auto G = testing_support::record_probes<2>("solitary_wave_2d.yaml", {}, 5.0);
-  const auto crest = [&](const std::string& name) { return crest_of(G, name, d); };
-  const auto [t5, h5] = crest("eta_5d");
-  const auto [t10, h10] = crest("eta_10d");
-  const auto [t15, h15] = crest("eta_15d");
+  const auto [t5, h5] = interpolated_crest(G, "eta_5d", d);
+  const auto [t10, h10] = interpolated_crest(G, "eta_10d", d);
+  const auto [t15, h15] = interpolated_crest(G, "eta_15d", d);
   const double speed = (4.7 - 1.7) / (t15 - t5);
   const auto& e = G.column("eta_10d");
   double worst = 0;
@@ -195,7 +204,7 @@ TEST(WavesValidation, SolitaryWaveKeepsItsHeightOverFiftyDepthsAtFifteenParticle
   const double d = 0.3, H = 0.06;
   const auto G = testing_support::record_probes<2>("solitary_wave_long_2d.yaml", {});
   for (const std::string at : {"eta_5d", "eta_15d", "eta_30d", "eta_50d"}) {
-    const double h = crest_of(G, at, d).second;
+    const double h = interpolated_crest(G, at, d).second;
     fmt::print("{}: crest {:.4f} m ({:+.1f} % of H)\n", at, h, 100 * (h / H - 1));
     EXPECT_NEAR(h, H, 0.05 * H) << at;
   }
@@ -255,14 +264,6 @@ GaugeRecord read_usace_gauges(const std::string& file) {
       r.eta[k].push_back(e[k]);
   }
   return r;
-}
-
-/// The largest value of `v` and its time.
-std::pair<double, double> crest_of(const std::vector<double>& t, const std::vector<double>& v) {
-  std::size_t top = 0;
-  for (std::size_t k = 0; k < v.size(); ++k)
-    if (v[k] > v[top]) top = k;
-  return {t[top], v[top]};
 }
 
 /// The USACE benchmark (Briggs et al. 1995) run from the laboratory's paddle trajectory: the
