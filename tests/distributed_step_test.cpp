@@ -6,8 +6,8 @@
 // equal to the one-rank run's within what the PPE's tolerance leaves (the two solve to a density
 // change of 1e-14 a step, with differently ordered sums) and the neighbour lists' single-precision
 // kernel values amplify (a position that differs by 1e-13 m rounds a pair's W to the other float
-// now and then, 6e-8 of it: up to 1.5e-4 Pa in the dam break, 2.5e-3 Pa in the sealed island,
-// whose pressure hangs on one pinned particle; a missing ghost or pair costs pascals).
+// now and then, 6e-8 of it: up to 1.5e-4 Pa in the dam break; a missing ghost or pair costs
+// pascals).
 #include "isph/scheme/simulation.hpp"
 #include "isph/scheme/time_loop.hpp"
 #include <algorithm>
@@ -219,7 +219,8 @@ TEST(DistributedStep, BoxOnASoilBedAsOnOneRank) {
 TEST(DistributedStep, WaterSealedUnderAStructureAsOnOneRank) {
   // A fixed inverted U (seven layers thick, thicker than the kernel's support) standing on the
   // floor across the ranks' cut seals the water under it from the free surface outside: an island
-  // of the PPE over both ranks, pinned at the same particle (its fluid's smallest id) as on one.
+  // of the PPE over both ranks, pinned at the same particle (its highest fluid, of those as high
+  // the smallest id) as on one.
   const Fill sealed = [](const isph::Vec<2>& x) {
     const bool lid = x[0] > 0.1 && x[0] < 0.9 && x[1] < 0.26;
     const bool under = x[0] > 0.24 && x[0] < 0.76 && x[1] < 0.12;
@@ -227,7 +228,7 @@ TEST(DistributedStep, WaterSealedUnderAStructureAsOnOneRank) {
     return x[1] < 0.3 ? Phase::Water : Phase::Wall;
   };
   compare_with_one_rank("water sealed under a structure", sealed, 0.35, 1.0, 0.05, 1e-9, 1e-7,
-                        1e-2);
+                        1e-3);
 }
 
 TEST(DistributedStep, DamBreakOverAnElasticBedAsOnOneRank) {

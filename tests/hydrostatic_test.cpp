@@ -154,6 +154,49 @@ TEST(Hydrostatic, TwoLayerColumn2D) {
   EXPECT_GT(water_bottom, interface - dx);
 }
 
+TEST(Hydrostatic, WaterSealedUnderAStructureStaysAtRest) {
+  // Water sealed under a fixed inverted U standing on the pool's floor (seven layers thick, more
+  // than the kernel's support) is cut off from every free surface: an island of the PPE, whose
+  // pressure is set only up to a constant, pinned at one particle. It must stay at rest with
+  // dp/dy = -rho g. Pinned at its fluid of the smallest id (the bottom row) and clamped above it,
+  // it blew up by t = 0.16 s (1.9 m/s at t = 0.02 s); a wall at the support's edge (W = 0) read as
+  // a free-surface neighbour also left it unpinned, singular, in some steps.
+  const double dx = 0.02, g = 9.81, rho = 1000.0;
+  const double pocket_lo = 0.24, pocket_hi = 0.76, pocket_top = 0.12;
+  isph::LatticeCase<2> lattice(dx);
+  std::vector<geom::Point> lid;
+  for (double x = 0.1 + dx / 2; x < 0.9; x += dx)
+    for (double y = dx / 2; y < 0.26; y += dx)
+      if (!(x > pocket_lo && x < pocket_hi && y < pocket_top)) lid.push_back({x, y, 0.0});
+  lattice.container({{0, 0}, {1.0, 0.6}});
+  lattice.region(isph::Region::Structure, lid);
+  lattice.box(isph::Region::Water, {{0, 0}, {1.0, 0.3}});
+  auto sim = testing_support::simulation_of(lattice);
+  testing_support::run_until(*sim, 1.0);
+  const auto& P = sim->particles();
+  const auto sealed = [&](std::size_t i) {
+    return P.phase[i] == isph::Phase::Water && P.x[i][0] > pocket_lo && P.x[i][0] < pocket_hi &&
+           P.x[i][1] < pocket_top;
+  };
+  double vmax = 0.0, pmin = 1e300, n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!sealed(i)) continue;
+    vmax = std::max(vmax, P.v[i].norm());
+    pmin = std::min(pmin, P.p[i]);
+    const double y = P.x[i][1];
+    n += 1, sy += y, sp += P.p[i], syy += y * y, syp += y * P.p[i];
+  }
+  const double slope = -(n * syp - sy * sp) / (n * syy - sy * sy);
+  fmt::print("sealed water: {} particles, max |v| {:.2e} m/s, slope {:.1f} (rho g = {:.1f}), "
+             "lowest pressure {:.2f} Pa\n",
+             n, vmax, slope, rho * g, pmin);
+  EXPECT_EQ(n, 156); // none leaked out of the pocket
+  EXPECT_LT(vmax, 1e-3);
+  EXPECT_NEAR(slope / (rho * g), 1.0, 0.02);
+  // Pinned at its top (p = 0 there), sealed water is nowhere in tension.
+  EXPECT_GT(pmin, -0.01 * rho * g * dx);
+}
+
 TEST(HydrostaticValidation, Tank3DCoarse) {
   // H / dx = 30, as in 2D: the free-surface condition sits at the top particles, dx/2 below the
   // water surface, a first-order error of dx / 2H in the bottom pressure (3.3 % at H / dx = 15).

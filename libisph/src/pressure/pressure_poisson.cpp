@@ -23,8 +23,11 @@ struct PressurePoisson<D>::Impl {
   /// pattern of A, fixed for a step.
   std::vector<std::uint8_t> coupled;
   std::vector<std::uint8_t> anchored; ///< unknowns coupled to a p = 0 (free-surface) neighbour
-  std::vector<double> diagonal;       ///< each unknown's diagonal (0 for rows held at p = 0)
-  std::vector<int> diag_at;           ///< where each row's diagonal is stored in A
+  /// Particles of the islands pinned this step (pin_islands): their fluid keeps its negative
+  /// pressure.
+  std::vector<std::uint8_t> in_island;
+  std::vector<double> diagonal; ///< each unknown's diagonal (0 for rows held at p = 0)
+  std::vector<int> diag_at;     ///< where each row's diagonal is stored in A
   /// Unit normals pointing into the fluid: of each wall particle that faces fluid, towards the
   /// fluid; of each fluid particle next to a boundary, that boundary's (boundary_normal).
   std::vector<Vec<D>> normal;
@@ -82,6 +85,12 @@ namespace {
 constexpr double kSetLooser = 100.0;
 /// How much tighter a preconditioner without a coarse correction solves (measured on the 3D tank).
 constexpr double kOneLevelTighter = 1e-3;
+
+/// Whether a fluid particle of height height_a and id id_a pins an island before one of height_b
+/// and id_b (pin_islands): the higher, or of equal heights the smaller id.
+bool pins_before(double height_a, std::uint32_t id_a, double height_b, std::uint32_t id_b) {
+  return height_a != height_b ? height_a > height_b : id_a < id_b;
+}
 
 } // namespace
 
@@ -157,6 +166,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
       reassemble_rows(c, v_star, v_ext, faces_fluid, changed, dt, st);
     // Islands appear only with the step's new free surface: a later pass holds walls (Dirichlet
     // rows, which anchor what they touch) or releases walls beside anchored water.
+    if (pass == 0) I.in_island.assign(n, 0);
     if (pass == 0 && !I.closed && (ranks_ ? pin_islands_over_ranks(P) : pin_islands(P)))
       assemble(c, v_star, v_ext, faces_fluid, dt, st);
     ++st.solves;
@@ -354,6 +364,9 @@ void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<
       if (I.coupled[j]) col[k] = static_cast<int>(j), val[k++] = 0.0;
       return;
     }
+    // A wall out of the system (no fluid within its support: a pair at the support's edge, W = 0)
+    // is no boundary condition; only uncoupled fluid (the free surface) anchors the pressure.
+    if (!I.coupled[j] && !is_fluid(P.phase[j])) return;
     const double cij = laplacian_coefficient(c, i, q);
     diag += cij;
     if (fluid) {
@@ -429,6 +442,7 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
   auto& I = *impl_;
   const int rows = static_cast<int>(I.b.size());
   std::vector<int> component(rows, -1), stack;
+  std::vector<std::uint8_t> pinned_from(rows, 0); // the seeds of the islands pinned
   bool pinned = false;
   for (int seed = 0; seed < rows; ++seed) {
     if (component[seed] >= 0 || I.index[seed] < 0) continue;
@@ -440,7 +454,10 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
       const int r = stack.back();
       stack.pop_back();
       anchored = anchored || I.anchored[r];
-      if (is_fluid(P.phase[r]) && (fluid_row < 0 || P.id[r] < P.id[fluid_row])) fluid_row = r;
+      if (is_fluid(P.phase[r]) &&
+          (fluid_row < 0 ||
+           pins_before(height(P.x[r]), P.id[r], height(P.x[fluid_row]), P.id[fluid_row])))
+        fluid_row = r;
       for (CsrMatrix::InnerIterator it(I.A, r); it; ++it)
         if (component[it.col()] < 0 && I.index[it.col()] >= 0) { // not through held walls
           component[it.col()] = seed;
@@ -449,9 +466,12 @@ bool PressurePoisson<D>::pin_islands(Particles<D>& P) {
     }
     if (!anchored && fluid_row >= 0) {
       P.pressure_condition[fluid_row] = PressureCondition::Island;
+      pinned_from[seed] = 1;
       pinned = true;
     }
   }
+  for (int r = 0; r < rows; ++r)
+    I.in_island[r] = component[r] >= 0 && pinned_from[component[r]];
   return pinned;
 }
 
@@ -465,18 +485,24 @@ bool PressurePoisson<D>::pin_islands_over_ranks(Particles<D>& P) {
   // each touches; a ghost may touch several (their link is on its owner's rank).
   std::vector<int> component(rows, -1), stack;
   std::vector<std::pair<int, int>> touches; // (component, ghost row)
-  std::vector<std::uint32_t> fluid;         // of each component: its fluid's smallest id
+  std::vector<std::uint32_t> fluid;         // of each component: its candidate pin's id,
+  std::vector<double> top;                  // that particle's height
   std::vector<std::uint8_t> anchored;       // and whether a free surface anchors it
+  const auto take = [&](int k, double h, std::uint32_t id) {
+    const bool better = fluid[k] == none || pins_before(h, id, top[k], fluid[k]);
+    if (better) fluid[k] = id, top[k] = h;
+    return better;
+  };
   for (int seed = 0; seed < owned; ++seed) {
     if (component[seed] >= 0 || I.index[seed] < 0) continue;
     const int k = static_cast<int>(fluid.size());
-    fluid.push_back(none), anchored.push_back(0);
+    fluid.push_back(none), top.push_back(0.0), anchored.push_back(0);
     component[seed] = k;
     stack.assign(1, seed);
     while (!stack.empty()) {
       const int r = stack.back();
       stack.pop_back();
-      if (is_fluid(P.phase[r])) fluid[k] = std::min(fluid[k], P.id[r]);
+      if (is_fluid(P.phase[r])) take(k, height(P.x[r]), P.id[r]);
       anchored[k] |= I.anchored[r];
       for (CsrMatrix::InnerIterator it(I.A, r); it; ++it) {
         const int j = static_cast<int>(it.col());
@@ -494,26 +520,32 @@ bool PressurePoisson<D>::pin_islands_over_ranks(Particles<D>& P) {
   // An island may span ranks: its components exchange their values through the ghost rows they
   // touch until no value changes on any rank.
   std::vector<std::uint32_t> row_fluid(rows, none);
+  std::vector<double> row_top(rows, 0.0);
   std::vector<std::uint8_t> row_anchored(rows, 0);
   for (bool changed = true; changed;) {
     for (int r = 0; r < owned; ++r)
-      if (I.index[r] >= 0)
-        row_fluid[r] = fluid[component[r]], row_anchored[r] = anchored[component[r]];
-    R.share(row_fluid), R.share(row_anchored);
+      if (I.index[r] >= 0) {
+        const int k = component[r];
+        row_fluid[r] = fluid[k], row_top[r] = top[k], row_anchored[r] = anchored[k];
+      }
+    R.share(row_fluid), R.share(row_top), R.share(row_anchored);
     changed = false;
     for (const auto& [k, j] : touches) {
-      if (row_fluid[j] < fluid[k]) fluid[k] = row_fluid[j], changed = true;
+      if (row_fluid[j] != none && take(k, row_top[j], row_fluid[j])) changed = true;
       if (row_anchored[j] > anchored[k]) anchored[k] = 1, changed = true;
     }
     changed = R.any(changed);
   }
   bool pinned = false;
-  for (int r = 0; r < owned; ++r)
-    if (I.index[r] >= 0 && !anchored[component[r]] && fluid[component[r]] == P.id[r]) {
+  for (int r = 0; r < owned; ++r) {
+    if (I.index[r] < 0) continue;
+    I.in_island[r] = !anchored[component[r]] && fluid[component[r]] != none;
+    if (I.in_island[r] && fluid[component[r]] == P.id[r]) {
       P.pressure_condition[r] = PressureCondition::Island;
       pinned = true;
     }
-  R.share(P.pressure_condition);
+  }
+  R.share(P.pressure_condition), R.share(I.in_island);
   return R.any(pinned);
 }
 
@@ -566,7 +598,8 @@ void PressurePoisson<D>::solve_system(Particles<D>& P, PressureStats& st, double
     const bool keep = suction_ && suction_->size() == P.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.size(); ++i)
-      if (is_fluid(P.phase[i]) && !(keep && (*suction_)[i])) P.p[i] = std::max(0.0, P.p[i]);
+      if (is_fluid(P.phase[i]) && !(keep && (*suction_)[i]) && !I.in_island[i])
+        P.p[i] = std::max(0.0, P.p[i]);
   }
 }
 

@@ -33,6 +33,7 @@ Simulation<D>::Simulation(const SimulationConfig& cfg, Particles<D> particles, M
     domain_.periodic[a] = cfg_.periodic[a];
     gravity_[a] = cfg_.gravity[a];
   }
+  ppe_.set_gravity(gravity_);
   int ranks = 1;
   if (comm != MPI_COMM_NULL) MPI_Comm_size(comm, &ranks);
   // The ghost layer's skin is h: a migration every h / 2 of the fastest particle's travel.

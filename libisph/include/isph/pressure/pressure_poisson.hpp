@@ -69,6 +69,9 @@ public:
   /// The density change a step at which the iterative solvers stop, in place of
   /// pressure.density_error (the coupled projection's tighter one: Simulation).
   void set_density_error(double eta) { settings_.density_error = eta; }
+  /// The body acceleration, whose direction is down for the pin of water cut off from every free
+  /// surface (pin_islands).
+  void set_gravity(const Vec<D>& g) { gravity_ = g; }
   /// Over several ranks (docs/parallel.md): the store is `ranks`' owned particles and ghosts; the
   /// system's rows are the owned particles', numbered globally, solved over all ranks. The caller
   /// keeps it alive; null (the default): one rank.
@@ -105,16 +108,20 @@ private:
                          std::vector<std::uint8_t>& changed);
   /// Water cut off from every free surface (trapped between a structure and the floor, say) makes
   /// an island of the system with only Neumann conditions: singular, and its right-hand side in
-  /// general inconsistent, which breaks the solvers. The fluid particle of the smallest id of each
-  /// such island is set to p = 0 (as a free surface), as the global closed-domain case fixes the
-  /// mean; by id, so that the island's pressure is the same on any rank count. Returns
-  /// whether it pinned any (the system must then be assembled again).
+  /// general inconsistent, which breaks the solvers. Each such island's highest fluid particle
+  /// (against gravity; of equal heights, the smallest id, so that the island's pressure is the
+  /// same on any rank count) is set to p = 0 (as a free surface), as the global closed-domain case
+  /// fixes the mean. Pinned at its top, the island's hydrostatic pressure is nowhere negative;
+  /// and its fluid is left out of pressure.clamp_negative, since sealed water has no surface to
+  /// part from and its pressure is relative to the pin (docs/method.md, "Rules beside free
+  /// bodies"). Returns whether it pinned any (the system must then be assembled again).
   bool pin_islands(Particles<D>& P);
   /// pin_islands() over several ranks: an island may span them, so the components within each
-  /// rank (found once) exchange their fluid's smallest id and whether they are anchored through
-  /// the ghost rows they touch until nothing changes on any rank; an island's fluid particle of
-  /// the smallest id is pinned.
+  /// rank (found once) exchange their candidate for the pin and whether they are anchored through
+  /// the ghost rows they touch until nothing changes on any rank.
   bool pin_islands_over_ranks(Particles<D>& P);
+  /// The height of x against gravity (the potential -g . x; 0 without gravity).
+  double height(const Vec<D>& x) const { return -gravity_.dot(x); }
   /// solve_system()'s solve over several ranks: the owned rows, their columns in the global
   /// numbering, by `solver` (made over the ranks' communicator); the ghosts' pressures from their
   /// owners.
@@ -127,6 +134,7 @@ private:
   PressureSettings settings_;
   const std::vector<std::uint8_t>* suction_ = nullptr;
   const Ranks* ranks_ = nullptr;
+  Vec<D> gravity_ = Vec<D>::Zero();
   std::unique_ptr<Impl> impl_;
 };
 
