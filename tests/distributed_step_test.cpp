@@ -160,8 +160,11 @@ void compare_with_one_rank(const char* name, const Fill& fill, double height, do
 using isph::Phase;
 
 TEST(DistributedStep, HydrostaticTankAsOnOneRank) {
+  // The pressure to 1e-3 Pa, as the other cases: the rounding the ranks' sums leave is amplified
+  // by the run's sequence of steps, 7.9e-6 Pa on 3 ranks with steps cut short only to land on the
+  // end, 2.5e-4 with the same 89 steps made equal (|dx| 4e-12 m either way; docs/parallel.md).
   compare_with_one_rank("hydrostatic tank", column(0.5, 0.5, Phase::Water), 0.5, 0.5, 0.2, 1e-9,
-                        1e-7, 1e-4);
+                        1e-7, 1e-3);
 }
 
 TEST(DistributedStep, DamBreakAsOnOneRank) {

@@ -197,6 +197,35 @@ TEST(Hydrostatic, WaterSealedUnderAStructureStaysAtRest) {
   EXPECT_GT(pmin, -0.01 * rho * g * dx);
 }
 
+TEST(Hydrostatic, Tank3DStaysStillAcrossOutputTimes) {
+  // The steps land on output times every 0.05 s, as `isph run` writes frames: in equal steps over
+  // each interval, so that the step never changes abruptly. Cut to land (two steps of 0.66 dt
+  // before each frame), the still tank's edges were kicked at the water line at each frame: max
+  // |v| 0.21 m/s by t = 0.15 s (0.37 by 0.5 s), against 4e-3 m/s without the stops.
+  const double H = 0.3, width = 0.15, dx = 0.01, interval = 0.05, g = 9.81;
+  isph::LatticeCase<3> lattice(dx);
+  lattice.container(tank_box<3>(width, 1.5 * H));
+  lattice.box(isph::Region::Water, tank_box<3>(width, H));
+  auto sim = testing_support::simulation_of(lattice);
+  double last_dt = 0.0, smallest_ratio = 1.0;
+  long frame = 1;
+  isph::run_until<3>(
+      *sim, 0.15,
+      [&](const isph::StepStats& s) {
+        if (last_dt > 0.0) smallest_ratio = std::min(smallest_ratio, s.dt / last_dt);
+        last_dt = s.dt;
+        if (s.time >= frame * interval * (1 - 1e-12)) ++frame;
+        return isph::Continue::Yes;
+      },
+      [&] { return frame * interval; });
+  const auto r = measure_tank(sim->particles(), H, width, dx);
+  fmt::print("3D tank with output times: max |v| / sqrt(gH) = {:.2e}, smallest step ratio {:.3f}\n",
+             r.max_speed_ratio, smallest_ratio);
+  EXPECT_EQ(frame, 4); // it landed on 0.05, 0.1 and 0.15
+  EXPECT_GT(smallest_ratio, 0.9);
+  EXPECT_LT(r.max_speed_ratio * std::sqrt(g * H), 0.01);
+}
+
 TEST(HydrostaticValidation, Tank3DCoarse) {
   // H / dx = 30, as in 2D: the free-surface condition sits at the top particles, dx/2 below the
   // water surface, a first-order error of dx / 2H in the bottom pressure (3.3 % at H / dx = 15).

@@ -371,11 +371,12 @@ double Simulation<D>::choose_dt(const std::vector<Vec<D>>& acc, double dt_cap) c
   if (coupled_ && solid_.solid_count() > 0)
     dt = std::min(dt, cfg_.coupling.cfl * h / solid_.material().wave_speed());
   if (!rigid_.empty()) dt = std::min(dt, contact_dt());
-  // Land on dt_cap (an output time) in at most two equal steps rather than one tiny one: the
-  // projection's wall condition divides by dt.
-  if (dt_cap <= dt) return dt_cap;
-  if (dt_cap < 2.0 * dt) return 0.5 * dt_cap;
-  return dt;
+  // Land on dt_cap (an output time) in equal steps, as many as the limit asks: the step then
+  // changes by a step's share at most, never abruptly before an output. The projection divides
+  // by dt (the wall rows' target, the density term by dt^2), and a step cut short to land on a
+  // frame kicked still water: in a 3D tank two steps of 0.66 dt started 7 mm/s a step at its
+  // edges' water line (docs/method.md, "The step's length").
+  return dt_cap / std::ceil(dt_cap / dt * (1.0 - 1e-12));
 }
 
 template <int D>
