@@ -96,15 +96,13 @@ TEST(Hydrostatic, Tank2DCholmod) {
   report("2D tank, CHOLMOD", run_tank<2>(0.5, 0.5, 0.0125, 1.0, "cholmod"),
          "hydrostatic_tank_2d_cholmod");
 }
-/// Least-squares slope dp/dy over the particles of `phase` with lo < y < hi.
-template <int D>
-double pressure_slope(const isph::Particles<D>& P, isph::Phase phase, double lo, double hi) {
+/// Least-squares slope dp/dy over the particles i with keep(i) whose pressure was solved for.
+template <int D, class Keep>
+double pressure_slope(const isph::Particles<D>& P, Keep&& keep) {
   double n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!keep(i) || P.pressure_condition[i] != isph::PressureCondition::Solved) continue;
     const double y = P.x[i][D - 1];
-    if (P.phase[i] != phase || P.pressure_condition[i] != isph::PressureCondition::Solved ||
-        y <= lo || y >= hi)
-      continue;
     n += 1;
     sy += y;
     sp += P.p[i];
@@ -112,6 +110,14 @@ double pressure_slope(const isph::Particles<D>& P, isph::Phase phase, double lo,
     syp += y * P.p[i];
   }
   return (n * syp - sy * sp) / (n * syy - sy * sy);
+}
+
+/// The same over the particles of `phase` with lo < y < hi.
+template <int D>
+double pressure_slope(const isph::Particles<D>& P, isph::Phase phase, double lo, double hi) {
+  return pressure_slope<D>(P, [&](std::size_t i) {
+    return P.phase[i] == phase && P.x[i][D - 1] > lo && P.x[i][D - 1] < hi;
+  });
 }
 
 TEST(Hydrostatic, TwoLayerColumn2D) {
@@ -178,15 +184,15 @@ TEST(Hydrostatic, WaterSealedUnderAStructureStaysAtRest) {
     return P.phase[i] == isph::Phase::Water && P.x[i][0] > pocket_lo && P.x[i][0] < pocket_hi &&
            P.x[i][1] < pocket_top;
   };
-  double vmax = 0.0, pmin = 1e300, n = 0, sy = 0, sp = 0, syy = 0, syp = 0;
+  double vmax = 0.0, pmin = 1e300;
+  int n = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (!sealed(i)) continue;
     vmax = std::max(vmax, P.v[i].norm());
     pmin = std::min(pmin, P.p[i]);
-    const double y = P.x[i][1];
-    n += 1, sy += y, sp += P.p[i], syy += y * y, syp += y * P.p[i];
+    ++n;
   }
-  const double slope = -(n * syp - sy * sp) / (n * syy - sy * sy);
+  const double slope = -pressure_slope<2>(P, sealed);
   fmt::print("sealed water: {} particles, max |v| {:.2e} m/s, slope {:.1f} (rho g = {:.1f}), "
              "lowest pressure {:.2f} Pa\n",
              n, vmax, slope, rho * g, pmin);
