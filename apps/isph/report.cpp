@@ -111,11 +111,20 @@ Section dam_break_case(const fs::path& dir, const fs::path& out) {
     s.markdown += fmt::format("#### {}\n\n![{}]({})\n\nLargest relative error {:.1f} %.\n\n{}\n",
                               label, label, png, 100 * worst, rows);
   }
+  // One run's front speed depends on its sequence of steps: the test runs at three cfl numbers
+  // and asserts their mean (front_speed); the runs' own are front_speed_at_cfl.
+  std::string runs;
+  for (std::size_t k = 0; k < quantity.size(); ++k)
+    if (quantity[k] == "front_speed_at_cfl")
+      runs += fmt::format("{}cfl {:.2f}: {:.3f} ({:+.1f} %)", runs.empty() ? "" : "; ", at[k],
+                          sim[k], 100 * err[k]);
   for (std::size_t k = 0; k < quantity.size(); ++k)
     if (quantity[k] == "front_speed")
       s.markdown +=
-          fmt::format("Front speed: experiment {:.3f}, simulation {:.3f} ({:+.1f} %).\n\n", exp[k],
-                      sim[k], 100 * err[k]);
+          fmt::format("Front speed over 1.5 <= T <= 3.3: experiment {:.3f}, simulation {:.3f} "
+                      "({:+.1f} %){}.\n\n",
+                      exp[k], sim[k], 100 * err[k],
+                      runs.empty() ? "" : fmt::format(", the mean of the runs at {}", runs));
   return s;
 }
 
