@@ -26,6 +26,16 @@ double bins_origin(const isph::Particles<D>& P, double x_lo, double x_hi, double
   }
   return x_lo;
 }
+
+/// A free body's rotation from its initial orientation: the signed angle in 2D, the angle about
+/// the rotation's axis in 3D.
+template <int D>
+double rotation_angle(const isph::Mat<D>& M) {
+  if constexpr (D == 2)
+    return std::atan2(M(1, 0), M(0, 0));
+  else
+    return std::acos(std::clamp(0.5 * (M.trace() - 1.0), -1.0, 1.0));
+}
 } // namespace
 
 std::vector<std::vector<double>> read_metrics(const fs::path& file) {
@@ -66,40 +76,45 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D
     resume->value(max_pressure_);
     resume->array(last_);
   }
+  const auto& config = sim.config();
+  for (std::size_t k = 0; k < sc.bodies.size(); ++k) {
+    MovingBody m{static_cast<int>(k), sc.bodies[k].name};
+    for (std::size_t j = 0; j < config.prescribed.size(); ++j)
+      if (config.prescribed[j].body == m.body) m.prescribed = static_cast<int>(j);
+    const auto it = std::find(config.free_bodies.begin(), config.free_bodies.end(), m.body);
+    if (it != config.free_bodies.end()) m.rigid = static_cast<int>(it - config.free_bodies.begin());
+    if (m.prescribed >= 0 || m.rigid >= 0) moving_.push_back(std::move(m));
+  }
   const auto& mb = sc.metrics;
   for (std::size_t k = 0; k < sc.bodies.size() && body_ < 0; ++k)
     if (sc.bodies[k].kind == scene::Body::Kind::Structure &&
         (mb.structure.empty() || sc.bodies[k].name == mb.structure))
       body_ = static_cast<int>(k);
-  if (body_ < 0) return;
-  structure_ = sc.bodies[body_].name;
-  const auto& free = sim.config().free_bodies;
-  const auto it = std::find(free.begin(), free.end(), body_);
-  if (it != free.end()) rigid_ = static_cast<int>(it - free.begin());
-  const auto& P = sim.particles();
-  // The window behind the structure: from its landward face at t = 0 to the domain's end.
-  double back = -1e300, n = 0;
-  centre0_.setZero();
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.body[i] == body_) {
-      back = std::max(back, P.x[i][0] + 0.5 * sim.config().dx);
-      centre0_ += P.x[i];
-      ++n;
-    }
-  centre0_ /= n;
-  x_lo_ = mb.behind_given ? mb.behind[0] : back;
-  x_hi_ = mb.behind_given ? mb.behind[1] : sim.domain().hi[0];
-  bins_lo_ = bins_origin(P, x_lo_, x_hi_, sim.config().dx);
-  initial_ = isph::height_profile(P, bins_lo_, x_hi_, sim.config().dx, sim.config().dx,
-                                  sim.config().vertical_axis());
-  if (resume) {
+  if (!on()) return;
+  if (body_ >= 0) {
+    structure_ = sc.bodies[body_].name;
+    const auto it = std::find(config.free_bodies.begin(), config.free_bodies.end(), body_);
+    if (it != config.free_bodies.end()) rigid_ = static_cast<int>(it - config.free_bodies.begin());
+    const auto& P = sim.particles();
+    // The window behind the structure: from its landward face at t = 0 to the domain's end.
+    double back = -1e300;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.body[i] == body_) back = std::max(back, P.x[i][0] + 0.5 * config.dx);
+    centre0_ = isph::body_centre(P, body_);
+    x_lo_ = mb.behind_given ? mb.behind[0] : back;
+    x_hi_ = mb.behind_given ? mb.behind[1] : sim.domain().hi[0];
+    bins_lo_ = bins_origin(P, x_lo_, x_hi_, config.dx);
+    initial_ =
+        isph::height_profile(P, bins_lo_, x_hi_, config.dx, config.dx, config.vertical_axis());
+    // The water behind the structure at t = 0 (measuring it moves the maxima: restored after).
     const double max_force = max_force_, max_pressure = max_pressure_;
-    landward0_ = measure()[6]; // of the initial state (it moves the maxima: restored after)
+    landward0_ = measure()[6];
     max_force_ = max_force, max_pressure_ = max_pressure;
+  }
+  if (resume) {
     csv_ = std::make_unique<isph::CsvLog>(out / "metrics.csv", resume_bytes);
     return;
   }
-  landward0_ = measure()[6];
   csv_ = std::make_unique<isph::CsvLog>(out / "metrics.csv",
                                         fmt::format("{}\n", fmt::join(logged_columns(), ",")));
   frame(0.0);
@@ -107,26 +122,60 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D
 
 template <int D>
 void MetricsLog<D>::describe(std::vector<CsvDescription>& csvs) const {
-  if (body_ < 0) return;
-  const std::string about = fmt::format(
-      "structure '{}': the scour and the overtopping over x in [{:.4g}, {:.4g}] m (behind it){}; "
-      "the water's pressure force and pressure on it, their largest so far",
-      structure_, x_lo_, x_hi_, D == 2 ? ", per metre of width" : "");
-  auto units = metric_units(D);
-  csvs.push_back({"metrics_summary.csv", "at the end of the run: " + about, metric_names(), units});
-  units.insert(units.begin(), "s");
-  csvs.push_back({"metrics.csv", "one row per output frame: " + about, logged_columns(), units});
+  if (!on()) return;
+  std::vector<std::string> units{"s"}, about;
+  if (body_ >= 0) {
+    about.push_back(fmt::format(
+        "structure '{}': the scour and the overtopping over x in [{:.4g}, {:.4g}] m (behind it){}; "
+        "the water's pressure force and pressure on it, their largest so far",
+        structure_, x_lo_, x_hi_, D == 2 ? ", per metre of width" : ""));
+    const auto structure_units = metric_units(D);
+    csvs.push_back({"metrics_summary.csv", "at the end of the run: " + about.back(), metric_names(),
+                    structure_units});
+    units.insert(units.end(), structure_units.begin(), structure_units.end());
+  }
+  if (!moving_.empty())
+    about.push_back(
+        "each moving body's centre (the mean of its particles) and its rotation from t = 0 (a "
+        "prescribed body's angle about its axis; a free body's signed in 2D, about its rotation's "
+        "axis in 3D)");
+  for (std::size_t k = 0; k < moving_.size(); ++k) {
+    units.insert(units.end(), D, "m");
+    units.push_back("rad");
+  }
+  csvs.push_back({"metrics.csv",
+                  fmt::format("one row per output frame: {}", fmt::join(about, "; ")),
+                  logged_columns(), units});
 }
 
 template <int D>
-std::vector<std::string> MetricsLog<D>::logged_columns() {
-  auto columns = metric_names();
-  columns.insert(columns.begin(), "time");
+std::vector<std::string> MetricsLog<D>::logged_columns() const {
+  std::vector<std::string> columns{"time"};
+  if (body_ >= 0) columns.insert(columns.end(), metric_names().begin(), metric_names().end());
+  const char* axis[] = {"x", "y", "z"};
+  for (const auto& m : moving_) {
+    for (int a = 0; a < D; ++a)
+      columns.push_back(m.name + "_" + axis[a]);
+    columns.push_back(m.name + "_rotation");
+  }
   return columns;
 }
 
 template <int D>
+std::vector<double> MetricsLog<D>::locate_moving(double time) const {
+  std::vector<double> out;
+  for (const auto& m : moving_) {
+    const isph::Vec<D> centre = isph::body_centre(sim_->particles(), m.body);
+    out.insert(out.end(), centre.data(), centre.data() + D);
+    out.push_back(m.prescribed >= 0 ? sim_->config().prescribed[m.prescribed].angle.at(time).value
+                                    : rotation_angle<D>(sim_->rigid_bodies().rotation(m.rigid)));
+  }
+  return out;
+}
+
+template <int D>
 std::vector<double> MetricsLog<D>::measure() {
+  if (body_ < 0) return {};
   const auto& P = sim_->particles();
   const double dx = sim_->config().dx;
   const auto change = isph::soil_loss(
@@ -135,11 +184,7 @@ std::vector<double> MetricsLog<D>::measure() {
   if (rigid_ >= 0) {
     const auto& R = sim_->rigid_bodies();
     displacement = (R.centre(rigid_) - centre0_).norm();
-    const auto& M = R.rotation(rigid_);
-    if constexpr (D == 2)
-      rotation = std::atan2(M(1, 0), M(0, 0));
-    else
-      rotation = std::acos(std::clamp(0.5 * (M.trace() - 1.0), -1.0, 1.0));
+    rotation = rotation_angle<D>(R.rotation(rigid_));
   }
   // The water's pressure on the structure: the largest of the water particles within 1.5 dx of it.
   const auto c = sim_->context();
@@ -160,9 +205,13 @@ std::vector<double> MetricsLog<D>::measure() {
 
 template <int D>
 void MetricsLog<D>::frame(double time) {
-  if (body_ < 0) return;
+  if (!on()) return;
   last_ = measure();
-  csv_->row(fmt::format("{:.6g},{:.6g}\n", time, fmt::join(last_, ",")));
+  std::vector<double> row{time};
+  row.insert(row.end(), last_.begin(), last_.end());
+  const auto moving = locate_moving(time);
+  row.insert(row.end(), moving.begin(), moving.end());
+  csv_->row(fmt::format("{:.6g}\n", fmt::join(row, ",")));
   csv_->flush();
 }
 

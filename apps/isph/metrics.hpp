@@ -3,7 +3,8 @@
 /// What a design is judged by (`DIR/metrics.csv`, one row per output frame, and
 /// `DIR/metrics_summary.csv`, one row at the end): the scour behind the structure (the soil
 /// lost from each column since t = 0, isph::soil_loss), the structure's displacement and rotation,
-/// the largest water force and pressure on it, and the water that went over it. Measurements of the
+/// the largest water force and pressure on it, and the water that went over it; and, after those,
+/// where every moving body (a paddle, a free structure) is at each frame. Measurements of the
 /// particle store and the simulation's bodies; no physics.
 #include "isph/core/state_archive.hpp"
 #include "isph/io/output.hpp"
@@ -40,23 +41,37 @@ std::vector<std::vector<double>> read_metrics(const std::filesystem::path& file)
 template <int D>
 class MetricsLog {
 public:
-  /// Off (writes nothing) when the scene has no structure body. `sim` at t = 0; `resume` (else
-  /// null): a checkpoint's reader at this log's state (what save() wrote).
+  /// Off (writes nothing) when the scene has neither a structure body nor a moving one. `sim` at
+  /// t = 0; `resume` (else null): a checkpoint's reader at this log's state (what save() wrote).
   MetricsLog(const scene::Scene& sc, const std::filesystem::path& out, RunView<D>& sim,
              isph::StateReader* resume = nullptr);
   void frame(double time);
   /// Writes metrics_summary.csv (the last frame's scour, displacement, rotation and overtopping;
   /// the largest force and pressure over the run).
   void finish();
-  /// What metrics.csv and metrics_summary.csv hold, for run.json (nothing without a structure).
+  /// What metrics.csv and metrics_summary.csv hold, for run.json (metrics_summary.csv only with a
+  /// structure).
   void describe(std::vector<CsvDescription>& csvs) const;
   /// metrics.csv's length and the largest force and pressure so far, for a checkpoint.
   void save(isph::StateWriter& w) const;
 
 private:
+  /// A body that moves, prescribed or free: metrics.csv's NAME_x, NAME_y (NAME_z) and
+  /// NAME_rotation.
+  struct MovingBody {
+    int body = -1;       ///< its scene body
+    std::string name;    ///< its scene name
+    int prescribed = -1; ///< its index among the prescribed motions, else -1
+    int rigid = -1;      ///< its index among the free bodies, else -1
+  };
+
+  bool on() const { return body_ >= 0 || !moving_.empty(); }
+  /// The structure's metrics (metric_names() order; empty without a structure).
   std::vector<double> measure();
-  /// metrics.csv's columns: the time, then metric_names().
-  static std::vector<std::string> logged_columns();
+  /// The moving bodies' centres and rotations at `time`.
+  std::vector<double> locate_moving(double time) const;
+  /// metrics.csv's columns: the time, the structure's metric_names(), the moving bodies'.
+  std::vector<std::string> logged_columns() const;
 
   RunView<D>* sim_ = nullptr;
   std::filesystem::path dir_;
@@ -70,7 +85,8 @@ private:
   double landward0_ = 0.0;
   double max_force_ = 0.0, max_pressure_ = 0.0;
   std::vector<double> last_;
-  std::unique_ptr<isph::CsvLog> csv_; ///< DIR/metrics.csv; null without a structure
+  std::vector<MovingBody> moving_;
+  std::unique_ptr<isph::CsvLog> csv_; ///< DIR/metrics.csv; null when off
 };
 
 } // namespace app

@@ -537,14 +537,15 @@ void write_checkpoint(RunOutputs<D>* outputs, const isph::Simulation<D>& sim, in
   sim.save(unused);
 }
 
-/// Whether rank 0 reads every rank's particles at each frame: for the renders, the profiles and a
-/// structure's metrics.
+/// Whether rank 0 reads every rank's particles at each frame: for the renders, the profiles and the
+/// metrics (of a structure or of moving bodies).
 bool frames_read_on_root(const scene::Scene& sc) {
   const auto structure = [](const scene::Body& b) {
     return b.kind == scene::Body::Kind::Structure;
   };
   return sc.render.enabled || sc.profiles.enabled ||
-         std::any_of(sc.bodies.begin(), sc.bodies.end(), structure);
+         std::any_of(sc.bodies.begin(), sc.bodies.end(), structure) ||
+         !sc.config.free_bodies.empty() || !sc.config.prescribed.empty();
 }
 
 /// What a restart continues from: the checkpoint's reader at the simulation's state, one of its

@@ -300,12 +300,8 @@ std::vector<double> Probes<D>::measure(const SphContext<D>& c) const {
         [&](std::size_t j) { return inside(P.x[j], lo, hi) && edge_on_solid(c, j, 1.5 * dx_); }));
   }
   for (const auto& b : s_.bodies) {
-    Vec<D> centre = Vec<D>::Zero();
-    double n = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.body[i] == b.body) centre += P.x[i], n += 1.0;
-    for (int a = 0; a < D; ++a)
-      out.push_back(n > 0 ? centre[a] / n : nan);
+    const Vec<D> centre = body_centre(P, b.body);
+    out.insert(out.end(), centre.data(), centre.data() + D);
   }
   for (const auto& l : s_.loads) {
     const Vec<D> about = vec<D>(l.about), lo = vec<D>(l.lo), hi = vec<D>(l.hi);

@@ -4,6 +4,7 @@
 #include "isph/core/types.hpp"
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -101,6 +102,17 @@ std::vector<std::uint32_t> slots_by_id(const Particles<D>& P, std::uint32_t top 
   for (std::size_t i = 0; i < P.size(); ++i)
     slot[P.id[i]] = static_cast<std::uint32_t>(i);
   return slot;
+}
+
+/// The mean position of the particles of scene body `body` (a paddle's, a structure's); NaN in
+/// every coordinate when the store holds none.
+template <int D>
+Vec<D> body_centre(const Particles<D>& P, int body) {
+  Vec<D> sum = Vec<D>::Zero();
+  double n = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.body[i] == body) sum += P.x[i], n += 1.0;
+  return n > 0 ? Vec<D>(sum / n) : Vec<D>::Constant(std::numeric_limits<double>::quiet_NaN());
 }
 
 } // namespace isph
