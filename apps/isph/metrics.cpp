@@ -77,12 +77,15 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D
     resume->array(last_);
   }
   const auto& config = sim.config();
+  // A scene body's index among the free bodies, -1 if it is not free.
+  const auto free_index = [&](int body) {
+    const auto it = std::find(config.free_bodies.begin(), config.free_bodies.end(), body);
+    return it == config.free_bodies.end() ? -1 : static_cast<int>(it - config.free_bodies.begin());
+  };
   for (std::size_t k = 0; k < sc.bodies.size(); ++k) {
-    MovingBody m{static_cast<int>(k), sc.bodies[k].name};
+    MovingBody m{static_cast<int>(k), sc.bodies[k].name, -1, free_index(static_cast<int>(k))};
     for (std::size_t j = 0; j < config.prescribed.size(); ++j)
       if (config.prescribed[j].body == m.body) m.prescribed = static_cast<int>(j);
-    const auto it = std::find(config.free_bodies.begin(), config.free_bodies.end(), m.body);
-    if (it != config.free_bodies.end()) m.rigid = static_cast<int>(it - config.free_bodies.begin());
     if (m.prescribed >= 0 || m.rigid >= 0) moving_.push_back(std::move(m));
   }
   const auto& mb = sc.metrics;
@@ -93,8 +96,7 @@ MetricsLog<D>::MetricsLog(const scene::Scene& sc, const fs::path& out, RunView<D
   if (!on()) return;
   if (body_ >= 0) {
     structure_ = sc.bodies[body_].name;
-    const auto it = std::find(config.free_bodies.begin(), config.free_bodies.end(), body_);
-    if (it != config.free_bodies.end()) rigid_ = static_cast<int>(it - config.free_bodies.begin());
+    rigid_ = free_index(body_);
     const auto& P = sim.particles();
     // The window behind the structure: from its landward face at t = 0 to the domain's end.
     double back = -1e300;
