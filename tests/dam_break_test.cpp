@@ -128,7 +128,7 @@ TEST(DamBreakValidation, MartinMoyceFrontAndHeight) {
   const auto dir = testing_support::results_dir();
   std::ofstream cmp(dir / "dam_break_vs_martin_moyce.csv");
   cmp << "quantity,T_or_tau,experiment,simulation,error\n";
-  double mean_speed_err = 0.0, mean_speed_sim = 0.0, speed_exp = 0.0;
+  double mean_speed_sim = 0.0, speed_exp = 0.0;
   const std::vector<double> cfls{0.9 * default_cfl, default_cfl, 1.1 * default_cfl};
   for (const double cfl : cfls) {
     const auto s = run_dam_break(per_a, cfl);
@@ -156,12 +156,12 @@ TEST(DamBreakValidation, MartinMoyceFrontAndHeight) {
       cmp << "fitted_delay_T,,0," << c.delay << ",\n";
       cmp << "front_after_delay,,0," << c.shifted_front << ",\n";
     }
-    mean_speed_err += c.speed_err / cfls.size();
     mean_speed_sim += c.speed_sim / cfls.size();
     speed_exp = c.speed_exp;
     EXPECT_LT(c.shifted_front, 0.05) << "cfl " << cfl;
     EXPECT_LT(c.worst_height, 0.05) << "cfl " << cfl;
   }
+  const double mean_speed_err = (mean_speed_sim - speed_exp) / speed_exp;
   fmt::print("front speed, the mean over cfl {:.2f}: error {:+.1f} %\n", fmt::join(cfls, ", "),
              100 * mean_speed_err);
   cmp << "front_speed,," << speed_exp << "," << mean_speed_sim << "," << mean_speed_err << "\n";

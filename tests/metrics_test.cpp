@@ -189,8 +189,7 @@ time: {end: 0.1}
                                "still");
   isph::Simulation<2> sim{sc.config, scene::seed_particles<2>(sc)};
   app::RunView<2> view{sim};
-  const auto dir = std::filesystem::temp_directory_path() / "isph_metrics_test_off";
-  std::filesystem::create_directories(dir);
+  const auto dir = fresh_dir();
   app::MetricsLog<2> log{sc, dir, view};
   log.frame(0.1);
   EXPECT_FALSE(std::filesystem::exists(dir / "metrics.csv"));

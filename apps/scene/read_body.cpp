@@ -1,3 +1,4 @@
+#include "isph/io/output.hpp"
 #include "reader.hpp"
 
 namespace scene {
@@ -12,17 +13,16 @@ Body read_body(const Reader& r, const YAML::Node& b, std::size_t k,
   Body body;
   body.name = b["name"] ? b["name"].as<std::string>() : fmt::format("body{}", k);
   // Probes and metrics.csv name a body by its name, which heads CSV columns.
-  if (body.name.empty() || body.name.find_first_of(",\"\n\r ") != std::string::npos)
+  if (!isph::is_column_name(body.name))
     r.fail(b["name"], path + ".name",
            fmt::format("'{}' is empty or has a comma, quote or space; use letters, digits, _",
                        body.name));
-  for (std::size_t j = 0; j < s.bodies.size(); ++j)
-    if (s.bodies[j].name == body.name)
-      r.fail(b["name"] ? b["name"] : b, path + ".name",
-             fmt::format(
-                 "'{}' is bodies.{}'s name too: give each body a name of its own{}", body.name, j,
-                 b["name"] ? ""
-                           : " (this one has none, so it takes 'body" + std::to_string(k) + "')"));
+  if (const int j = find_body(s.bodies, body.name); j >= 0)
+    r.fail(
+        b["name"] ? b["name"] : b, path + ".name",
+        fmt::format(
+            "'{}' is bodies.{}'s name too: give each body a name of its own{}", body.name, j,
+            b["name"] ? "" : " (this one has none, so it takes 'body" + std::to_string(k) + "')"));
   if (!b["kind"]) r.fail(b, path + ".kind", "missing (water, soil, wall, container or structure)");
   body.kind = r.choice<Body::Kind>(b["kind"], path + ".kind");
   const char* kind = isph::word_of(body.kind);

@@ -13,8 +13,7 @@ int body_index(const Reader& r, const YAML::Node& probe, const std::string& path
   if (!n) r.fail(probe, key, "missing (a scene body's index or name)");
   if (n.IsScalar()) {
     const auto& text = n.Scalar();
-    for (std::size_t k = 0; k < bodies.size(); ++k)
-      if (bodies[k].name == text) return static_cast<int>(k);
+    if (const int k = find_body(bodies, text); k >= 0) return k;
     if (!text.empty() && text.find_first_not_of("0123456789") == std::string::npos)
       return r.integer(n, key);
   }

@@ -48,12 +48,11 @@ void read_wavemaker(const Reader& r, const YAML::Node& n, const std::filesystem:
   if (!n["paddle"]) r.fail(n, path + ".paddle", "missing: the paddle's box at rest ({lo, hi})");
   Body paddle;
   paddle.name = "wavemaker";
-  for (std::size_t j = 0; j < s.bodies.size(); ++j)
-    if (s.bodies[j].name == paddle.name)
-      r.fail(n, path,
-             fmt::format("bodies.{} is named 'wavemaker', the name of the paddle this block makes: "
-                         "rename that body",
-                         j));
+  if (const int j = find_body(s.bodies, paddle.name); j >= 0)
+    r.fail(n, path,
+           fmt::format("bodies.{} is named 'wavemaker', the name of the paddle this block makes: "
+                       "rename that body",
+                       j));
   paddle.kind = Body::Kind::Wall;
   paddle.box = r.box(n["paddle"], path + ".paddle", c.dim);
   const std::string kind =

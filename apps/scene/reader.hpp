@@ -131,6 +131,13 @@ private:
   std::set<std::string> overridden_;
 };
 
+/// The index of the body named `name` among `bodies`, -1 if none is.
+inline int find_body(const std::vector<Body>& bodies, const std::string& name) {
+  for (std::size_t k = 0; k < bodies.size(); ++k)
+    if (bodies[k].name == name) return static_cast<int>(k);
+  return -1;
+}
+
 /// Loads, places and checks the mesh of body `path` (mesh: {file, unit, scale, rotate, translate,
 /// section}); file paths are relative to `base`, the scene file's directory. A placed size far
 /// from the particle spacing or far beyond the domain (when given) is taken for a unit mistake.

@@ -1,5 +1,6 @@
 #include "isph/io/probes.hpp"
 #include "isph/core/operators.hpp"
+#include "isph/io/output.hpp"
 #include "isph/pressure/water_load.hpp"
 #include <Eigen/Dense>
 #include <cmath>
@@ -30,7 +31,7 @@ void validate(const ProbeSettings& s, const SimulationConfig& c, int bodies) {
   std::set<std::string> names;
   const auto check_name = [&](const std::string& key, const std::string& name) {
     if (name.empty()) fail(key + ".name", "missing: every probe has a name (a CSV column)");
-    if (name.find_first_of(",\"\n\r ") != std::string::npos)
+    if (!is_column_name(name))
       fail(key + ".name",
            fmt::format("'{}' has a comma, quote or space; use letters, digits, _", name));
     if (!names.insert(name).second) fail(key + ".name", fmt::format("'{}' is used twice", name));

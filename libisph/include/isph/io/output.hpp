@@ -72,6 +72,12 @@ private:
   std::vector<Frame> frames_;
 };
 
+/// Whether `name` can head a CSV column as pandas, numpy and gnuplot read it by default: not empty,
+/// and no comma, quote, line break or space.
+inline bool is_column_name(const std::string& name) {
+  return !name.empty() && name.find_first_of(",\"\n\r ") == std::string::npos;
+}
+
 /// A CSV log of a run (diagnostics.csv, probes.csv): rows are kept in memory and written whole by
 /// flush(), so that a killed run leaves no partial row, and a checkpoint records its length.
 class CsvLog {
