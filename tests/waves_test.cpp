@@ -204,28 +204,47 @@ double standing_wave_viscous_decay(double B, double d, double nu) {
 // deep, kd = 1.06, the regular-wave flume's wave; left by four periods of shaking, some 25 mm at
 // the walls) decays at most three times as fast as water's viscosity damps it (0.0023 1/s),
 // read at both walls' antinodes in windows of two periods over t = 4.8-14.4 s (eight periods).
-// The regular wave's 5 % over three wavelengths (WavesValidation.RegularWaveHasItsHeightAndPeriod)
-// needs a rate below about 0.01 1/s (its energy takes 4.7 s to run 3 L at the group velocity).
+// One run's rate depends on its sequence of steps (0.015-0.039 1/s for one code, docs/waves.md),
+// so the rate asserted is the mean of three runs at time.force 0.9, 1 and 1.1 times the default
+// (the limit that sets this scene's step). The regular wave's 5 % over three wavelengths
+// (WavesValidation.RegularWaveHasItsHeightAndPeriod) needs a rate below about 0.01 1/s (its energy
+// takes 4.7 s to run 3 L at the group velocity).
 TEST(WavesValidation, StandingWaveDecaysAtItsViscousRate) {
   const double B = 0.885, d = 0.3, from = 4.8, to = 14.4;
   const double k = std::numbers::pi / B,
                T = 2 * std::numbers::pi / std::sqrt(g * k * std::tanh(k * d));
   const double viscous = standing_wave_viscous_decay(B, d, 1.0e-6);
-  const auto G = testing_support::record_probes<2>("standing_wave_2d.yaml", {}, to);
-  std::vector<double> t, log_amplitude;
-  for (double t0 = from; t0 + 2 * T <= to + 1e-9; t0 += 2 * T) {
-    const double a = 0.5 * (std::abs(harmonic(window(G.t, G.column("left"), t0, t0 + 2 * T), T)) +
-                            std::abs(harmonic(window(G.t, G.column("right"), t0, t0 + 2 * T), T)));
-    t.push_back(t0 + T), log_amplitude.push_back(std::log(a));
+  const double default_force = isph::SimulationConfig{}.time.force;
+  const std::vector<double> forces{0.9 * default_force, default_force, 1.1 * default_force};
+  std::vector<testing_support::Check> checks;
+  double mean_rate = 0.0;
+  for (const double force : forces) {
+    const auto G = testing_support::record_probes<2>("standing_wave_2d.yaml",
+                                                     {fmt::format("time.force={}", force)}, to);
+    std::vector<double> t, log_amplitude;
+    for (double t0 = from; t0 + 2 * T <= to + 1e-9; t0 += 2 * T) {
+      const double a =
+          0.5 * (std::abs(harmonic(window(G.t, G.column("left"), t0, t0 + 2 * T), T)) +
+                 std::abs(harmonic(window(G.t, G.column("right"), t0, t0 + 2 * T), T)));
+      t.push_back(t0 + T), log_amplitude.push_back(std::log(a));
+    }
+    ASSERT_GE(t.size(), 3u);
+    const double rate = -testing_support::least_squares_slope(t, log_amplitude);
+    fmt::print("standing wave, time.force {:.3f}: amplitude {:.2f} mm at t = {:.1f} s, {:.2f} mm "
+               "at {:.1f} s; decay rate {:.4f} 1/s, {:.1f} times water's viscous {:.4f} 1/s\n",
+               force, 1e3 * std::exp(log_amplitude.front()), t.front(),
+               1e3 * std::exp(log_amplitude.back()), t.back(), rate, rate / viscous, viscous);
+    checks.push_back({fmt::format("decay rate at time.force {:.3f} [1/s]", force), viscous, rate});
+    mean_rate += rate / forces.size();
   }
-  ASSERT_GE(t.size(), 3u);
-  const double rate = -testing_support::least_squares_slope(t, log_amplitude);
-  fmt::print(
-      "standing wave: amplitude {:.2f} mm at t = {:.1f} s, {:.2f} mm at {:.1f} s; decay rate "
-      "{:.4f} 1/s, {:.1f} times water's viscous {:.4f} 1/s\n",
-      1e3 * std::exp(log_amplitude.front()), t.front(), 1e3 * std::exp(log_amplitude.back()),
-      t.back(), rate, rate / viscous, viscous);
-  EXPECT_LT(rate, 3 * viscous);
+  fmt::print("standing wave: the mean decay rate {:.4f} 1/s, {:.1f} times water's viscous\n",
+             mean_rate, mean_rate / viscous);
+  checks.push_back({"mean decay rate [1/s]", viscous, mean_rate});
+  testing_support::write_checks("standing_wave_decay",
+                                "a standing wave's decay rate against water's viscous rate "
+                                "(Keulegan 1959's boundary layers and 2 nu k^2)",
+                                checks);
+  EXPECT_LT(mean_rate, 3 * viscous);
 }
 
 /// Where `v` is largest (the first such sample).
