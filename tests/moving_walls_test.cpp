@@ -1,14 +1,15 @@
 // A tank of water moved as a whole (every wall prescribed, core/prescribed_motion.hpp) with a
 // horizontal acceleration a = 0.1 g that starts smoothly (over 2 s, 2.5 sloshing periods, so that
-// little sloshing is left, and that averaged over 1 s): the water is at rest in the tank under the
-// effective gravity g - a, its pressure p = rho (g (d_s - y) - a (x - x_c)) (x_c the tank's middle,
-// x and y relative to the tank), its surface a plane of slope -a / g, and the walls carry that
-// pressure too. d_s = d - dx / 2 is where the projection holds p = 0: the top layer's centres (the
-// still tank reads its pressures within 0.1 % of that field). The tank's path is a table of the
-// exact motion (the spline's velocity and acceleration: the prescribed motion's own).
+// little sloshing is left, and that fitted out over 1 s): the water is at rest in the tank under
+// the effective gravity g - a, its pressure p = rho (g (d_s - y) - a (x - x_c)) (x_c the tank's
+// middle, x and y relative to the tank), its surface a plane of slope -a / g, and the walls carry
+// that pressure too. d_s = d - dx / 2 is where the projection holds p = 0: the top layer's centres
+// (the still tank reads its pressures within 0.1 % of that field). The tank's path is a table of
+// the exact motion (the spline's velocity and acceleration: the prescribed motion's own).
 #include "isph/io/probes.hpp"
 #include "support.hpp"
 #include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -97,24 +98,33 @@ Fit accelerated_tank(double a) {
   where.bodies = {{"tank", tank}};
   const isph::Probes<2> probe(where, sim->config());
   const double start = probe.measure(sim->context())[0];
-  Fit mean{};
+  // Some sloshing is left (water hardly damps it: a fifth of a / g in the slope, of the first
+  // mode): each quantity is fitted as a constant plus that mode over the window (1.3 periods),
+  // whose plain mean would carry a part of a period's oscillation.
+  const double k = std::numbers::pi / L, g_eff = std::hypot(g, a);
+  const double omega = std::sqrt(g_eff * k * std::tanh(k * d));
+  std::array<Plane, 7> fit;
   int samples = 0;
   testing_support::run_until(*sim, end, [&](const isph::StepStats& s) {
     if (s.time < 2.6) return;
     const Fit f = measure(sim->particles(), tank_position(s.time, a, ramp), L, a);
-    mean.p_floor += f.p_floor, mean.dp_dx += f.dp_dx, mean.dp_dy += f.dp_dy;
-    mean.slope += f.slope, mean.rear += f.rear, mean.floor += f.floor, mean.front += f.front;
+    const double cosine = std::cos(omega * s.time), sine = std::sin(omega * s.time);
+    const double values[7] = {f.p_floor, f.slope, f.dp_dx, f.dp_dy, f.rear, f.floor, f.front};
+    for (int q = 0; q < 7; ++q)
+      fit[q].add(cosine, sine, values[q]);
     ++samples;
   });
   EXPECT_NEAR(probe.measure(sim->context())[0] - start, tank_position(sim->time(), a, ramp), 1e-9);
-  for (double* v :
-       {&mean.p_floor, &mean.dp_dx, &mean.dp_dy, &mean.slope, &mean.rear, &mean.floor, &mean.front})
-    *v /= samples;
-  fmt::print("accelerated tank, t = 2.6-3.6 s ({} steps): floor p {:.1f} Pa (exact {:.1f}), dp/dx "
-             "{:.1f} ({:.1f}), dp/dy {:.1f} ({:.1f}), surface slope {:.4f} ({:.4f}); walls' first "
-             "layer (p - exact) / (rho g d): rear {:+.4f}, floor {:+.4f}, front {:+.4f}\n",
-             samples, mean.p_floor, rho * g * (d - 0.5 * dx), mean.dp_dx, -rho * a, mean.dp_dy,
-             -rho * g, mean.slope, -a / g, mean.rear, mean.floor, mean.front);
+  const Eigen::Vector3d slope = fit[1].solve();
+  const auto level = [&](int q) { return fit[q].solve()[0]; };
+  const Fit mean{level(0), level(2), level(3), level(1), level(4), level(5), level(6)};
+  fmt::print("accelerated tank, t = 2.6-3.6 s ({} steps; less the sloshing, period {:.3f} s, of "
+             "slope amplitude {:.4f}): floor p {:.1f} Pa (exact {:.1f}), dp/dx {:.1f} ({:.1f}), "
+             "dp/dy {:.1f} ({:.1f}), surface slope {:.4f} ({:.4f}); walls' first layer (p - exact) "
+             "/ (rho g d): rear {:+.4f}, floor {:+.4f}, front {:+.4f}\n",
+             samples, 2.0 * std::numbers::pi / omega, std::hypot(slope[1], slope[2]), mean.p_floor,
+             rho * g * (d - 0.5 * dx), mean.dp_dx, -rho * a, mean.dp_dy, -rho * g, mean.slope,
+             -a / g, mean.rear, mean.floor, mean.front);
   return mean;
 }
 

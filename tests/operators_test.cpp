@@ -88,6 +88,53 @@ TEST(Operators, Quintic3D) {
   check_operators<3>(isph::KernelType::Quintic, 1.0, 0.0625, 2e-3, 1e-2);
 }
 
+// The linear reconstruction (pressure.divergence split) returns a linear velocity field at every
+// particle, those whose support the lattice's edges cut (a free surface, a corner) included, on
+// a jittered lattice too, but where M is near-singular (Shepard's average alone: one jittered
+// corner particle); of x^2 it misses, in a full support of the regular lattice (centroid at the
+// particle), the kernel-weighted second moment sum_j W_ij (x_j - x_i)^2 / sum_j W_ij.
+TEST(Operators, LinearReconstructionIsExactForALinearField) {
+  for (const double jitter : {0.0, 0.2}) {
+    Lattice<2> L(0.02, 1.0, isph::KernelType::Quintic, jitter);
+    auto c = L.ctx();
+    std::vector<isph::Vec<2>> v(L.P.size()), q(L.P.size());
+    for (std::size_t i = 0; i < L.P.size(); ++i) {
+      const isph::Vec<2>& x = L.P.x[i];
+      v[i] = isph::Vec<2>(0.3 + 2.0 * x[0] + x[1], -0.5 * x[1] - 1.5 * x[0]);
+      q[i] = isph::Vec<2>(x[0] * x[0], 0.0);
+    }
+    double worst = 0.0;
+    int singular = 0;
+    for (std::size_t i = 0; i < L.P.size(); ++i) {
+      isph::Mat<2> M = isph::Mat<2>::Zero();
+      c.for_each_pair(
+          i, [&](const isph::Pair<2>& p) { M -= c.volume(p.j) * p.gradW() * p.rij.transpose(); });
+      if (std::abs(M.determinant()) <= 0.1) {
+        ++singular;
+        continue;
+      }
+      worst = std::max(worst, (isph::linear_reconstruction(c, v, i) - v[i]).norm());
+    }
+    EXPECT_LT(worst, 1e-12) << "jitter " << jitter;
+    EXPECT_LE(singular, jitter > 0.0 ? 4 : 0);
+    if (jitter > 0.0) continue;
+    int checked = 0;
+    for (std::size_t i = 0; i < L.P.size(); ++i) {
+      if (!L.interior(i)) continue;
+      double moment = 0.0, weight = c.kernel.W(0.0);
+      c.for_each_pair(i, [&](const isph::Pair<2>& p) {
+        moment += p.W * p.rij[0] * p.rij[0];
+        weight += p.W;
+      });
+      const double missed = q[i][0] - isph::linear_reconstruction(c, q, i)[0];
+      EXPECT_NEAR(missed, -moment / weight, 1e-12);
+      EXPECT_GT(moment / weight, 0.1 * L.dx * L.dx);
+      ++checked;
+    }
+    EXPECT_GT(checked, 10);
+  }
+}
+
 // Divergence of a linear velocity field and the symmetric pressure acceleration of a linear
 // pressure (which equals grad p / rho in a full support).
 TEST(Operators, DivergenceAndPressureAcceleration2D) {

@@ -7,9 +7,10 @@
 # at the group velocity (1.12 m/s), is whole at the farthest gauge from t = 10 s.
 dimension: 2
 dx: 0.01
-# The PPE's density-invariance gamma 0.05, not the default 0.02: with it the free surface's rows
-# grow less noise under waves (docs/method.md, "The density-invariance term at the free surface").
-pressure: {gamma: 0.05}
+# The PPE's density-invariance gamma 0.05, not the default 0.02, and its divergence split: with
+# them the free surface's rows grow less noise under waves (docs/method.md, "The density-invariance
+# term at the free surface", "The PPE's divergence").
+pressure: {gamma: 0.05, divergence: split}
 gravity: [0, -9.81]
 domain: {lo: [-0.06, -0.06], hi: [20.06, 0.8]}
 bodies:

@@ -7,9 +7,9 @@
 # window of the record starts. A sponge over the last 5 m (1.5 L).
 dimension: 2
 dx: 0.01
-# As the other wave scenes: the free surface's rows grow less noise under waves with it
-# (docs/method.md, "The density-invariance term at the free surface").
-pressure: {gamma: 0.05}
+# As the other wave scenes: the free surface's rows grow less noise under waves with them
+# (docs/method.md, "The density-invariance term at the free surface", "The PPE's divergence").
+pressure: {gamma: 0.05, divergence: split}
 gravity: [0, -9.81]
 domain: {lo: [-0.06, -0.06], hi: [16.06, 0.8]}
 bodies:

@@ -4,9 +4,10 @@
 # takes some 1.5 % of H over 50 depths, Keulegan 1948). Gauges at 5, 15, 30 and 50 depths.
 dimension: 2
 dx: 0.02
-# The PPE's density-invariance gamma 0.05, not the default 0.02: with it the free surface's rows
-# grow less noise under waves (docs/method.md, "The density-invariance term at the free surface").
-pressure: {gamma: 0.05}
+# The PPE's density-invariance gamma 0.05, not the default 0.02, and its divergence split: with
+# them the free surface's rows grow less noise under waves (docs/method.md, "The density-invariance
+# term at the free surface", "The PPE's divergence").
+pressure: {gamma: 0.05, divergence: split}
 gravity: [0, -9.81]
 domain: {lo: [-0.06, -0.06], hi: [20.06, 1.0]}
 bodies:

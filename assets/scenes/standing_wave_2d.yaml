@@ -7,8 +7,9 @@
 # and the end walls; WavesValidation.StandingWaveDecaysAtItsViscousRate).
 dimension: 2
 dx: 0.01
-# As the other wave scenes (docs/method.md, "The density-invariance term at the free surface").
-pressure: {gamma: 0.05}
+# As the other wave scenes (docs/method.md, "The density-invariance term at the free surface",
+# "The PPE's divergence").
+pressure: {gamma: 0.05, divergence: split}
 gravity: [0, -9.81]
 domain: {lo: [-0.08, -0.06], hi: [0.97, 0.7]}
 bodies:

@@ -134,6 +134,10 @@ std::vector<Setting<C>> make_table() {
           "pressure.gradient", "",
           "the corrector's pressure gradient: corrected (first-order consistent) or symmetric "
           "(Eq. 29)"),
+      setting<C, &C::pressure, &P::divergence>(
+          "pressure.divergence", "",
+          "the PPE's velocity divergence: difference (Eq. 28) or split (the linear part so, the "
+          "remainder in the sum form, which damps the free surface's noise; docs/method.md)"),
       setting<C, &C::pressure, &P::clamp_negative>(
           "pressure.clamp_negative", "",
           "free-surface flows: negative pressures set to 0 after the solve (not in closed "

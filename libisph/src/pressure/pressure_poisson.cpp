@@ -32,7 +32,10 @@ struct PressurePoisson<D>::Impl {
   /// fluid; of each fluid particle next to a boundary, that boundary's (boundary_normal).
   std::vector<Vec<D>> normal;
   std::vector<std::uint8_t> sees_one_body; ///< fluid whose boundary neighbours are of one body
-  bool closed = false;                     ///< no Dirichlet condition anywhere: p up to a constant
+  /// Of each fluid particle, its predicted velocity less its linear reconstruction (0 elsewhere):
+  /// the part of the divergence taken in the sum form (fill_row).
+  std::vector<Vec<D>> remainder;
+  bool closed = false; ///< no Dirichlet condition anywhere: p up to a constant
   /// sqrt(unknowns) / dt^2: |b - A p| over it is the RMS density change a step the solve leaves.
   double reference = 0.0;
   /// The system has a row for every particle, in store order, so that its size and numbering
@@ -104,15 +107,21 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
 
   // Walls that face fluid, and the fluid's predicted velocity extended into them (Shepard
   // average): the velocity divergence sees the fluid's own field there, so that the wall acts on
-  // the pressure through the wall rows only, never twice.
+  // the pressure through the wall rows only, never twice. With pressure.divergence split the
+  // fluid's own velocity is split into its linear reconstruction (v_ext) and the remainder.
   std::vector<std::uint8_t> faces_fluid(n, 0);
   std::vector<Vec<D>> v_ext(v_star);
   I.normal.assign(n, Vec<D>::Zero());
   I.sees_one_body.assign(n, 0);
+  I.remainder.assign(n, Vec<D>::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_fluid(P.phase[i])) {
       I.sees_one_body[i] = boundary_normal(c, i, I.normal[i]);
+      if (settings_.divergence == PressureDivergence::Split) {
+        v_ext[i] = linear_reconstruction(c, v_star, i);
+        I.remainder[i] = v_star[i] - v_ext[i];
+      }
     } else if (c.fluid_average(i, v_star, v_ext[i])) {
       faces_fluid[i] = 1;
       Vec<D> normal = Vec<D>::Zero();
@@ -123,7 +132,7 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     }
   }
   if (ranks_) {
-    ranks_->share(faces_fluid), ranks_->share(v_ext);
+    ranks_->share(faces_fluid), ranks_->share(v_ext), ranks_->share(I.remainder);
     ranks_->share(I.normal), ranks_->share(I.sees_one_body);
   }
 
@@ -370,7 +379,12 @@ void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<
     const double cij = laplacian_coefficient(c, i, q);
     diag += cij;
     if (fluid) {
-      div += c.volume(j) * (v_ext[j] - v_ext[i]).dot(q.gradW());
+      // The linear part in the difference form (exact for it in any support), the remainder (0
+      // but with pressure.divergence split) in the sum form, the adjoint of the conservative
+      // gradient, which differs from the difference form only where the support is cut and there
+      // opposes the remainder's normal velocity (docs/method.md, "The PPE's divergence").
+      const Vec<D> u = v_ext[j] - v_ext[i] + I.remainder[j] + I.remainder[i];
+      div += c.volume(j) * u.dot(q.gradW());
     } else {
       rhs += cij * wall_target(c, v_star, I.normal, I.sees_one_body, i, q, dt);
     }

@@ -25,6 +25,10 @@ enum class Preconditioner { Jacobi, IncompleteCholesky, IncompleteLU, AMG };
 /// The corrector's pressure gradient: the paper's symmetric form (Eq. 29, momentum-conserving) or
 /// the kernel-corrected difference form (first-order consistent; the default, see docs/method.md).
 enum class PressureGradient { Corrected, Symmetric };
+/// The PPE's velocity divergence: the difference form of Eq. 28 throughout, or split into the
+/// velocity's linear reconstruction in that form and the remainder in the sum form, which damps
+/// the free surface's noise instead of feeding it (docs/method.md, "The PPE's divergence").
+enum class PressureDivergence { Difference, Split };
 
 struct PressureSettings {
   LinearSolver solver = LinearSolver::CG;
@@ -37,6 +41,7 @@ struct PressureSettings {
   double gamma = 0.02;       ///< density-invariance relaxation of Eq. 18, 0 <= gamma <= 1
   double surface_threshold = 0.9; ///< beta: free surface where sum_j V_j W_ij < beta
   PressureGradient gradient = PressureGradient::Corrected;
+  PressureDivergence divergence = PressureDivergence::Difference;
   /// Free-surface flows: negative pressures (which pull particles together at a surge front,
   /// the tensile instability) are set to 0 after the solve. Not applied in closed domains.
   bool clamp_negative = true;
@@ -247,6 +252,11 @@ template <>
 struct Words<PressureGradient> {
   static constexpr std::array<std::pair<const char*, PressureGradient>, 2> table{
       {{"corrected", PressureGradient::Corrected}, {"symmetric", PressureGradient::Symmetric}}};
+};
+template <>
+struct Words<PressureDivergence> {
+  static constexpr std::array<std::pair<const char*, PressureDivergence>, 2> table{
+      {{"difference", PressureDivergence::Difference}, {"split", PressureDivergence::Split}}};
 };
 template <>
 struct Words<SoilModel> {

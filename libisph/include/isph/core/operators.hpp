@@ -139,6 +139,33 @@ Vec<D> corrected_pressure_acceleration(const SphContext<D>& c, const std::vector
   return g;
 }
 
+/// First-order reconstruction of the field f at fluid particle i from its fluid neighbours:
+/// Shepard's average sum_j W_ij f_j / sum_j W_ij (i included) is a linear field's value at the
+/// neighbours' centroid x_bar; the corrected gradient times (x_i - x_bar) takes it to x_i, so that
+/// the reconstruction is exact for a linear field also where the support is cut by a free surface
+/// or a wall. Where the fluid neighbours' M is near-singular, Shepard's average alone.
+template <int D>
+Vec<D> linear_reconstruction(const SphContext<D>& c, const std::vector<Vec<D>>& f, std::size_t i) {
+  const auto& P = c.particles;
+  const double w0 = c.kernel.W(0.0);
+  Vec<D> sum = w0 * f[i], to_centroid = Vec<D>::Zero();
+  Mat<D> M = Mat<D>::Zero(), grad = Mat<D>::Zero();
+  double weight = w0;
+  c.for_each_pair(i, [&](const Pair<D>& q) {
+    if (!is_fluid(P.phase[q.j])) return;
+    const double V = c.volume(q.j);
+    sum += q.W * f[q.j];
+    weight += q.W;
+    to_centroid -= q.W * q.rij; // rij = x_i - x_j
+    M.noalias() -= V * q.gradW() * q.rij.transpose();
+    grad.noalias() += V * (f[q.j] - f[i]) * q.gradW().transpose();
+  });
+  const Vec<D> shepard = sum / weight;
+  if (std::abs(M.determinant()) <= 0.1) return shepard;
+  // grad = (grad f) M for a linear f (M is symmetric), to_centroid / weight = x_bar - x_i.
+  return shepard - grad * M.inverse() * to_centroid / weight;
+}
+
 /// eta^2 = 1e-4 h^2 keeps the Morris-type Laplacians finite as r -> 0 (Eq. 33-34).
 inline double laplacian_eta2(const Kernel& k) {
   return 1e-4 * k.h() * k.h();
