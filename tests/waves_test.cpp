@@ -247,6 +247,31 @@ TEST(WavesValidation, StandingWaveDecaysAtItsViscousRate) {
   EXPECT_LT(mean_rate, 3 * viscous);
 }
 
+// Without the eddy viscosity (water's own 1e-6 m^2/s) the standing wave's surface noise, which a
+// wall's water line seeds, grew until the run stopped (t = 5.9-7.4 s, some 1 900 particles over the
+// speed limit) with the PPE's divergence in the difference form; split (the scene's
+// `pressure.divergence`) it stays bounded: the run reaches t = 9.6 s, the shaking leaves a wave
+// of over 20 mm (the sum form throughout left 7 mm) and two periods from t = 7.2 s keep at least
+// 80 % of those from 4.8 s (measured 2026-12-25: 23.96 and 21.91 mm, 91 %; docs/method.md, "The
+// PPE's divergence").
+TEST(Waves, SplitDivergenceHoldsAStandingWaveWithoutEddyViscosity) {
+  const double B = 0.885, d = 0.3, from = 4.8;
+  const double k = std::numbers::pi / B,
+               T = 2 * std::numbers::pi / std::sqrt(g * k * std::tanh(k * d));
+  const auto G = testing_support::record_probes<2>("standing_wave_2d.yaml",
+                                                   {"turbulence.enabled=false"}, from + 4 * T);
+  const auto amplitude = [&](double t0) {
+    return 0.5 * (std::abs(harmonic(window(G.t, G.column("left"), t0, t0 + 2 * T), T)) +
+                  std::abs(harmonic(window(G.t, G.column("right"), t0, t0 + 2 * T), T)));
+  };
+  const double first = amplitude(from), second = amplitude(from + 2 * T);
+  fmt::print("standing wave without eddy viscosity: {:.2f} mm over t = {:.1f}-{:.1f} s, {:.2f} mm "
+             "over the next two periods ({:.0f} %)\n",
+             1e3 * first, from, from + 2 * T, 1e3 * second, 100 * second / first);
+  EXPECT_GT(first, 0.02);
+  EXPECT_GT(second, 0.8 * first);
+}
+
 /// Where `v` is largest (the first such sample).
 std::size_t highest_sample(const std::vector<double>& v) {
   return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());

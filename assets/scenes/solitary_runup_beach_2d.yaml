@@ -5,10 +5,9 @@
 # = 0.137. The run-up probe reads the water's edge on the beach (its elevation; R is it less d).
 dimension: 2
 dx: 0.005
-# The PPE's density-invariance gamma 0.05, not the default 0.02, and its divergence split: with
-# them the free surface's rows grow less noise under waves (docs/method.md, "The density-invariance
-# term at the free surface", "The PPE's divergence").
-pressure: {gamma: 0.05, divergence: split}
+# The PPE's density-invariance gamma 0.05, not the default 0.02: with it the free surface's rows
+# grow less noise under waves (docs/method.md, "The density-invariance term at the free surface").
+pressure: {gamma: 0.05}
 gravity: [0, -9.81]
 bodies:
   - {name: flume, kind: container, inner: {lo: [0, 0], hi: [4.0, 0.5]}, open_top: true}

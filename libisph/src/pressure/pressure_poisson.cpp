@@ -380,9 +380,9 @@ void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<
     diag += cij;
     if (fluid) {
       // The linear part in the difference form (exact for it in any support), the remainder (0
-      // but with pressure.divergence split) in the sum form, the adjoint of the conservative
-      // gradient, which differs from the difference form only where the support is cut and there
-      // opposes the remainder's normal velocity (docs/method.md, "The PPE's divergence").
+      // but with pressure.divergence split) in the sum form, the adjoint of the corrector's
+      // difference-form gradient, so that the projection takes kinetic energy out of the
+      // remainder where the support is cut (docs/method.md, "The PPE's divergence").
       const Vec<D> u = v_ext[j] - v_ext[i] + I.remainder[j] + I.remainder[i];
       div += c.volume(j) * u.dot(q.gradW());
     } else {

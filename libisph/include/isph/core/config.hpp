@@ -26,8 +26,9 @@ enum class Preconditioner { Jacobi, IncompleteCholesky, IncompleteLU, AMG };
 /// the kernel-corrected difference form (first-order consistent; the default, see docs/method.md).
 enum class PressureGradient { Corrected, Symmetric };
 /// The PPE's velocity divergence: the difference form of Eq. 28 throughout, or split into the
-/// velocity's linear reconstruction in that form and the remainder in the sum form, which damps
-/// the free surface's noise instead of feeding it (docs/method.md, "The PPE's divergence").
+/// velocity's linear reconstruction in that form and the remainder in the sum form (the adjoint
+/// of the corrector's difference-form gradient), which damps the free surface's noise instead of
+/// feeding it (docs/method.md, "The PPE's divergence").
 enum class PressureDivergence { Difference, Split };
 
 struct PressureSettings {
