@@ -32,8 +32,9 @@ struct PressurePoisson<D>::Impl {
   /// fluid; of each fluid particle next to a boundary, that boundary's (boundary_normal).
   std::vector<Vec<D>> normal;
   std::vector<std::uint8_t> sees_one_body; ///< fluid whose boundary neighbours are of one body
-  /// Of each fluid particle, its predicted velocity less its linear reconstruction (0 elsewhere):
-  /// the part of the divergence taken in the sum form (fill_row).
+  /// With pressure.divergence split (else empty), of each fluid particle its predicted velocity
+  /// less its linear reconstruction (0 elsewhere): the part of the divergence taken in the sum
+  /// form (fill_row).
   std::vector<Vec<D>> remainder;
   bool closed = false; ///< no Dirichlet condition anywhere: p up to a constant
   /// sqrt(unknowns) / dt^2: |b - A p| over it is the RMS density change a step the solve leaves.
@@ -113,12 +114,13 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
   std::vector<Vec<D>> v_ext(v_star);
   I.normal.assign(n, Vec<D>::Zero());
   I.sees_one_body.assign(n, 0);
-  I.remainder.assign(n, Vec<D>::Zero());
+  const bool split = settings_.divergence == PressureDivergence::Split;
+  I.remainder.assign(split ? n : 0, Vec<D>::Zero());
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (is_fluid(P.phase[i])) {
       I.sees_one_body[i] = boundary_normal(c, i, I.normal[i]);
-      if (settings_.divergence == PressureDivergence::Split) {
+      if (split) {
         v_ext[i] = linear_reconstruction(c, v_star, i);
         I.remainder[i] = v_star[i] - v_ext[i];
       }
@@ -132,8 +134,9 @@ PressureStats PressurePoisson<D>::solve(const SphContext<D>& c, const std::vecto
     }
   }
   if (ranks_) {
-    ranks_->share(faces_fluid), ranks_->share(v_ext), ranks_->share(I.remainder);
+    ranks_->share(faces_fluid), ranks_->share(v_ext);
     ranks_->share(I.normal), ranks_->share(I.sees_one_body);
+    if (split) ranks_->share(I.remainder);
   }
 
   // A new numbering (a Morton reorder, a migration over ranks) starts afresh: the last solution
@@ -379,11 +382,12 @@ void PressurePoisson<D>::fill_row(const SphContext<D>& c, const std::vector<Vec<
     const double cij = laplacian_coefficient(c, i, q);
     diag += cij;
     if (fluid) {
-      // The linear part in the difference form (exact for it in any support), the remainder (0
-      // but with pressure.divergence split) in the sum form, the adjoint of the corrector's
+      // The linear part in the difference form (exact for it in any support); with
+      // pressure.divergence split the remainder in the sum form, the adjoint of the corrector's
       // difference-form gradient, so that the projection takes kinetic energy out of the
       // remainder where the support is cut (docs/method.md, "The PPE's divergence").
-      const Vec<D> u = v_ext[j] - v_ext[i] + I.remainder[j] + I.remainder[i];
+      Vec<D> u = v_ext[j] - v_ext[i];
+      if (!I.remainder.empty()) u += I.remainder[j] + I.remainder[i];
       div += c.volume(j) * u.dot(q.gradW());
     } else {
       rhs += cij * wall_target(c, v_star, I.normal, I.sees_one_body, i, q, dt);
