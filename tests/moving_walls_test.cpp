@@ -109,15 +109,15 @@ Fit accelerated_tank(double a) {
     if (s.time < 2.6) return;
     const Fit f = measure(sim->particles(), tank_position(s.time, a, ramp), L, a);
     const double cosine = std::cos(omega * s.time), sine = std::sin(omega * s.time);
-    const double values[7] = {f.p_floor, f.slope, f.dp_dx, f.dp_dy, f.rear, f.floor, f.front};
+    const double values[7] = {f.p_floor, f.dp_dx, f.dp_dy, f.slope, f.rear, f.floor, f.front};
     for (int q = 0; q < 7; ++q)
       fit[q].add(cosine, sine, values[q]);
     ++samples;
   });
   EXPECT_NEAR(probe.measure(sim->context())[0] - start, tank_position(sim->time(), a, ramp), 1e-9);
-  const Eigen::Vector3d slope = fit[1].solve();
+  const Eigen::Vector3d slope = fit[3].solve();
   const auto level = [&](int q) { return fit[q].solve()[0]; };
-  const Fit mean{level(0), level(2), level(3), level(1), level(4), level(5), level(6)};
+  const Fit mean{level(0), level(1), level(2), level(3), level(4), level(5), level(6)};
   fmt::print("accelerated tank, t = 2.6-3.6 s ({} steps; less the sloshing, period {:.3f} s, of "
              "slope amplitude {:.4f}): floor p {:.1f} Pa (exact {:.1f}), dp/dx {:.1f} ({:.1f}), "
              "dp/dy {:.1f} ({:.1f}), surface slope {:.4f} ({:.4f}); walls' first layer (p - exact) "

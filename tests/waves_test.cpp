@@ -200,6 +200,21 @@ double standing_wave_viscous_decay(double B, double d, double nu) {
   return 2 * layers / (g * B) + 2 * nu * k * k;
 }
 
+/// The scene standing_wave_2d.yaml's tank (0.885 m of water 0.3 m deep) and the period of its
+/// first mode.
+constexpr double standing_length = 0.885, standing_depth = 0.3;
+double standing_wave_period() {
+  const double k = std::numbers::pi / standing_length;
+  return 2 * std::numbers::pi / std::sqrt(g * k * std::tanh(k * standing_depth));
+}
+
+/// The standing wave's amplitude over two periods from t0: the mean of the first harmonics at the
+/// gauges beside both end walls (its antinodes).
+double antinodes_amplitude(const testing_support::ProbeRecord& G, double t0, double T) {
+  return 0.5 * (std::abs(harmonic(window(G.t, G.column("left"), t0, t0 + 2 * T), T)) +
+                std::abs(harmonic(window(G.t, G.column("right"), t0, t0 + 2 * T), T)));
+}
+
 // A standing wave (assets/scenes/standing_wave_2d.yaml: the first mode of 0.885 m of water 0.3 m
 // deep, kd = 1.06, the regular-wave flume's wave; left by four periods of shaking, some 25 mm at
 // the walls) decays at most three times as fast as water's viscosity damps it (0.0023 1/s),
@@ -210,10 +225,8 @@ double standing_wave_viscous_decay(double B, double d, double nu) {
 // (WavesValidation.RegularWaveHasItsHeightAndPeriod) needs a rate below about 0.01 1/s (its energy
 // takes 4.7 s to run 3 L at the group velocity).
 TEST(WavesValidation, StandingWaveDecaysAtItsViscousRate) {
-  const double B = 0.885, d = 0.3, from = 4.8, to = 14.4;
-  const double k = std::numbers::pi / B,
-               T = 2 * std::numbers::pi / std::sqrt(g * k * std::tanh(k * d));
-  const double viscous = standing_wave_viscous_decay(B, d, 1.0e-6);
+  const double from = 4.8, to = 14.4, T = standing_wave_period();
+  const double viscous = standing_wave_viscous_decay(standing_length, standing_depth, 1.0e-6);
   const double default_force = isph::SimulationConfig{}.time.force;
   const std::vector<double> forces{0.9 * default_force, default_force, 1.1 * default_force};
   std::vector<testing_support::Check> checks;
@@ -223,10 +236,7 @@ TEST(WavesValidation, StandingWaveDecaysAtItsViscousRate) {
                                                      {fmt::format("time.force={}", force)}, to);
     std::vector<double> t, log_amplitude;
     for (double t0 = from; t0 + 2 * T <= to + 1e-9; t0 += 2 * T) {
-      const double a =
-          0.5 * (std::abs(harmonic(window(G.t, G.column("left"), t0, t0 + 2 * T), T)) +
-                 std::abs(harmonic(window(G.t, G.column("right"), t0, t0 + 2 * T), T)));
-      t.push_back(t0 + T), log_amplitude.push_back(std::log(a));
+      t.push_back(t0 + T), log_amplitude.push_back(std::log(antinodes_amplitude(G, t0, T)));
     }
     ASSERT_GE(t.size(), 3u);
     const double rate = -testing_support::least_squares_slope(t, log_amplitude);
@@ -252,19 +262,14 @@ TEST(WavesValidation, StandingWaveDecaysAtItsViscousRate) {
 // speed limit) with the PPE's divergence in the difference form; split (the scene's
 // `pressure.divergence`) it stays bounded: the run reaches t = 9.6 s, the shaking leaves a wave
 // of over 20 mm (the sum form throughout left 7 mm) and two periods from t = 7.2 s keep at least
-// 80 % of those from 4.8 s (measured 2026-12-25: 23.96 and 21.91 mm, 91 %; docs/method.md, "The
-// PPE's divergence").
+// 80 % of those from 4.8 s (measured 2026-12-25: 23.93 and 22.11 mm, 92 %, on 2 threads;
+// docs/method.md, "The PPE's divergence").
 TEST(Waves, SplitDivergenceHoldsAStandingWaveWithoutEddyViscosity) {
-  const double B = 0.885, d = 0.3, from = 4.8;
-  const double k = std::numbers::pi / B,
-               T = 2 * std::numbers::pi / std::sqrt(g * k * std::tanh(k * d));
+  const double from = 4.8, T = standing_wave_period();
   const auto G = testing_support::record_probes<2>("standing_wave_2d.yaml",
                                                    {"turbulence.enabled=false"}, from + 4 * T);
-  const auto amplitude = [&](double t0) {
-    return 0.5 * (std::abs(harmonic(window(G.t, G.column("left"), t0, t0 + 2 * T), T)) +
-                  std::abs(harmonic(window(G.t, G.column("right"), t0, t0 + 2 * T), T)));
-  };
-  const double first = amplitude(from), second = amplitude(from + 2 * T);
+  const double first = antinodes_amplitude(G, from, T);
+  const double second = antinodes_amplitude(G, from + 2 * T, T);
   fmt::print("standing wave without eddy viscosity: {:.2f} mm over t = {:.1f}-{:.1f} s, {:.2f} mm "
              "over the next two periods ({:.0f} %)\n",
              1e3 * first, from, from + 2 * T, 1e3 * second, 100 * second / first);
